@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(stwo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STWO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STWO_BUILD_BENCH "Build the Google Benchmark suite" ON)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.0 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_library(stwo_core
+  src/stwo/radio.cpp
+  src/stwo/optical.cpp
+  src/stwo/world.cpp
+  src/stwo/heuristic.cpp
+  src/stwo/planners.cpp
+  src/stwo/metrics.cpp
+  src/stwo/scenario_io.cpp
+  src/stwo/result_io.cpp
+  src/stwo/default_scenario.cpp
+  src/stwo/generator.cpp
+  src/stwo/evaluate.cpp
+  src/stwo/files.cpp)
+target_include_directories(stwo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json)
+target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
+
+add_library(stwo_cli_lib src/cli/commands.cpp src/cli/progress.cpp)
+target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
+
+add_executable(stwo src/cli/main.cpp)
+target_link_libraries(stwo PRIVATE stwo_cli_lib)
+# The CLI binary lands at build/stwo whatever the generator's layout.
+set_target_properties(stwo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(STWO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STWO_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is skipped")
+  endif()
+endif()

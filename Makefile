@@ -1,0 +1,39 @@
+# Two commands on a fresh Debian 12 machine: `make run` and `make test`.
+BUILD   ?= build
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: all deps configure build run test bench clean format
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+
+configure: $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# Installs what is missing, builds Release and runs the main job: all four
+# planners on the embedded paper-default scenario.
+run: deps
+	$(MAKE) build
+	./$(BUILD)/stwo compare
+
+test: deps
+	$(MAKE) build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: deps
+	$(MAKE) build
+	./$(BUILD)/bench/stwo_bench --benchmark_counters_tabular=true
+
+format:
+	clang-format -i src/*/*.hpp src/*/*.cpp tests/*.cpp bench/*.cpp
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,49 @@
+#include "stwo/default_scenario.hpp"
+
+#include "stwo/generator.hpp"
+
+namespace stwo {
+
+Scenario default_scenario() {
+  Scenario s;
+  s.name = "paper-default";
+  s.grid = {100, 100, 10.0};
+  s.altitude_m = 100.0;
+  // Layout (the paper gives none): see README "The default scenario".
+  s.buildings = {
+      {"B1", 300, 200, 420, 330, 150},
+      {"B2", 550, 450, 700, 560, 120},
+      {"B3", 650, 700, 760, 800, 90},
+  };
+  s.base_stations = {
+      {"BS1", 150, 150, 25, {"BS1-AGG1", "AGG1-CORE"}},
+      {"BS2", 450, 100, 30, {"BS2-AGG1", "AGG1-CORE"}},
+      {"BS3", 200, 550, 30, {"BS3-AGG2", "AGG2-CORE"}},
+      {"BS4", 600, 650, 25, {"BS4-AGG2", "AGG2-CORE"}},
+      {"BS5", 850, 850, 30, {"BS5-AGG3", "AGG3-CORE"}},
+  };
+  s.links = {
+      {"BS1-AGG1", "bs_agg", 50, 0}, {"BS2-AGG1", "bs_agg", 50, 0},
+      {"BS3-AGG2", "bs_agg", 50, 0}, {"BS4-AGG2", "bs_agg", 50, 0},
+      {"BS5-AGG3", "bs_agg", 50, 0}, {"AGG1-CORE", "agg_core", 100, 0},
+      {"AGG2-CORE", "agg_core", 100, 0}, {"AGG3-CORE", "agg_core", 100, 0},
+  };
+  UavGenerator g;
+  g.count = 120;
+  g.seed = 1;
+  g.region[0] = 0;
+  g.region[1] = 0;
+  g.region[2] = 600;
+  g.region[3] = 600;
+  g.goal = {900, 900};
+  g.rate_mbps = 1000;
+  s.uav_generator = g;
+  s.radio = {-35.0, 25.0, -76.0, std::nullopt};
+  s.cost = {1.0, 2.5, 1800.0, 0.8, 16.0};
+  s.metrics = {1.0, 0.8};
+  s.motion = {false, 400};
+  regenerate_uavs(s);
+  return s;
+}
+
+}  // namespace stwo

@@ -1,0 +1,112 @@
+// The scenario as a user writes it (SPEC §1, §5, §6): plain data, no derived tables.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace stwo {
+
+// Raised for any bad input; the message names the file, field or UAV.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct GridSpec {
+  int width = 100;
+  int height = 100;
+  double resolution_m = 10.0;
+};
+
+// Axis-aligned box [x0,x1] x [y0,y1] x [0,height_m] in metres, closed.
+struct Building {
+  std::string name;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  double height_m = 0;
+};
+
+struct BaseStation {
+  std::string name;
+  double x = 0, y = 0, height_m = 0;
+  std::vector<std::string> backhaul;  // link names, BS -> core
+};
+
+struct Link {
+  std::string name;
+  std::string kind;  // "bs_agg", "agg_core", or any user label
+  double capacity_gbps = 0;
+  double background_gbps = 0;
+};
+
+struct UavSpec {
+  int id = 0;
+  Point2 start;
+  Point2 goal;
+  double rate_mbps = 1000.0;
+  int departure = 0;
+};
+
+struct UavGenerator {
+  int count = 0;
+  std::uint64_t seed = 1;
+  double region[4] = {0, 0, 0, 0};  // x0, y0, x1, y1 in metres
+  Point2 goal;
+  double rate_mbps = 1000.0;
+};
+
+struct RadioParams {
+  double p0_dbm = -35.0;
+  double block_loss_db = 25.0;
+  double rsrp_target_dbm = -76.0;
+  std::optional<double> rsrp_min_dbm;  // attach floor; unset: every BS eligible
+};
+
+struct CostParams {
+  double alpha = 1.0;
+  double beta = 2.5;
+  double gamma = 1800.0;
+  double theta = 0.8;
+  double k = 16.0;
+};
+
+struct MetricParams {
+  double congestion_threshold = 1.0;
+  double hotspot_threshold = 0.8;
+};
+
+struct MotionParams {
+  bool allow_wait = false;
+  std::optional<int> horizon;  // unset: 2 * (width + height)
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  GridSpec grid;
+  double altitude_m = 100.0;
+  std::vector<Building> buildings;
+  std::vector<BaseStation> base_stations;
+  std::vector<Link> links;
+  std::vector<UavSpec> uavs;
+  std::optional<UavGenerator> uav_generator;
+  RadioParams radio;
+  CostParams cost;
+  MetricParams metrics;
+  MotionParams motion;
+
+  int horizon() const { return motion.horizon.value_or(2 * (grid.width + grid.height)); }
+};
+
+// Replaces the UAV list by `count` UAVs drawn from the scenario's generator
+// (SPEC §5): uniform start nodes in the start region, avoiding no-fly nodes,
+// coverage holes and the goal node. Deterministic in the seed.
+void regenerate_uavs(Scenario& scenario);
+
+}  // namespace stwo

@@ -1,0 +1,149 @@
+#include "stwo/planners.hpp"
+
+#include <chrono>
+#include <map>
+#include <sstream>
+
+namespace stwo {
+
+std::string method_name(Method m) {
+  switch (m) {
+    case Method::Vanilla: return "vanilla";
+    case Method::Signal: return "signal";
+    case Method::Optical: return "optical";
+    case Method::Stwo: return "stwo";
+  }
+  return "?";
+}
+
+std::string method_label(Method m) {
+  switch (m) {
+    case Method::Vanilla: return "Vanilla A*";
+    case Method::Signal: return "Signal-Aware A*";
+    case Method::Optical: return "Sequential Optical-only A*";
+    case Method::Stwo: return "STWO";
+  }
+  return "?";
+}
+
+std::optional<Method> parse_method(const std::string& name) {
+  for (Method m : kAllMethods)
+    if (method_name(m) == name) return m;
+  return std::nullopt;
+}
+
+bool uses_load_feedback(Method m) { return m == Method::Optical || m == Method::Stwo; }
+
+int time_steps_needed(const World& world) {
+  int latest = 0;
+  for (const auto& u : world.scenario().uavs) latest = std::max(latest, u.departure);
+  return latest + world.scenario().horizon() + 1;
+}
+
+namespace {
+
+std::string where(const UavSpec& u, std::size_t k) {
+  std::ostringstream s;
+  s << "uavs[" << k << "] (id " << u.id << ")";
+  return s.str();
+}
+
+template <class Policy>
+void plan_all(const World& world, const Policy& policy, LoadState& load, bool sequential,
+              PlanResult& out, const PlanOptions& options) {
+  const auto& scenario = world.scenario();
+  const auto nodes = validate_uavs(world);
+  const int horizon = scenario.horizon();
+
+  std::vector<double> static_part(world.node_count());
+  for (int n = 0; n < world.node_count(); ++n) static_part[n] = policy.static_lower_bound(n);
+  auto time_prefix = [&] {
+    std::vector<double> per_step(load.time_steps());
+    for (int t = 0; t < load.time_steps(); ++t) per_step[t] = policy.time_lower_bound(t);
+    return prefix_sums(per_step);
+  };
+  std::vector<double> prefix = time_prefix();
+
+  std::map<int, StaticCostToGo> cost_to_go;  // one backward Dijkstra per distinct goal
+  SearchArena arena;
+  const int total = static_cast<int>(scenario.uavs.size());
+  for (int k = 0; k < total; ++k) {
+    const auto& spec = scenario.uavs[k];
+    auto it = cost_to_go.find(nodes[k].goal);
+    if (it == cost_to_go.end())
+      it = cost_to_go
+               .emplace(nodes[k].goal, static_cost_to_go(world, nodes[k].goal, static_part,
+                                                         scenario.cost.alpha))
+               .first;
+    const StaticCostToGo& h = it->second;
+    const int need = h.steps[nodes[k].start];
+    if (need == kUnreachable)
+      throw InputError(where(spec, k) +
+                       ": no flyable path joins its start and goal (buildings or coverage holes "
+                       "cut them apart)");
+    if (need > horizon)
+      throw InputError(where(spec, k) + ": its goal needs at least " + std::to_string(need) +
+                       " steps, more than motion.horizon = " + std::to_string(horizon));
+
+    const SearchQuery query{nodes[k].start, nodes[k].goal, spec.departure, horizon,
+                            scenario.motion.allow_wait};
+    SearchResult r = space_time_astar(world, policy, h, prefix, query, arena);
+    if (!r.found)
+      throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
+                       std::to_string(horizon));
+
+    UavPlan p;
+    p.id = spec.id;
+    p.rate_mbps = spec.rate_mbps;
+    p.departure = spec.departure;
+    p.arrival = spec.departure + static_cast<int>(r.nodes.size()) - 1;
+    for (std::size_t s = 1; s < r.nodes.size(); ++s) {
+      const int di = std::abs(world.node_i(r.nodes[s]) - world.node_i(r.nodes[s - 1]));
+      const int dj = std::abs(world.node_j(r.nodes[s]) - world.node_j(r.nodes[s - 1]));
+      p.length_m += (di && dj) ? world.move_length(4) : (di || dj) ? world.resolution() : 0.0;
+    }
+    p.cost = r.cost;
+    p.expansions = r.expansions;
+    p.nodes = std::move(r.nodes);
+    p.serving = std::move(r.serving);
+    out.expansions += p.expansions;
+    if (sequential) {
+      load.add_traffic(p.departure, p.serving, p.rate_mbps);  // Alg. 1, line 15
+      prefix = time_prefix();
+    }
+    out.uavs.push_back(std::move(p));
+    if (options.on_progress) options.on_progress(k + 1, total);
+  }
+}
+
+}  // namespace
+
+PlanResult plan(const World& world, Method method, const PlanOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult out;
+  out.method = method;
+  LoadState load(world, time_steps_needed(world));
+  switch (method) {
+    case Method::Vanilla: plan_all(world, VanillaPolicy(world), load, false, out, options); break;
+    case Method::Signal: plan_all(world, SignalPolicy(world), load, false, out, options); break;
+    case Method::Optical:
+      plan_all(world, OpticalPolicy(world, load), load, true, out, options);
+      break;
+    case Method::Stwo: plan_all(world, StwoPolicy(world, load), load, true, out, options); break;
+  }
+  out.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+Serving serve_for(Method method, const World& world, const LoadState& load, int node, int t) {
+  switch (method) {
+    case Method::Vanilla: return VanillaPolicy(world).serve(node, t);
+    case Method::Signal: return SignalPolicy(world).serve(node, t);
+    case Method::Optical: return OpticalPolicy(world, load).serve(node, t);
+    case Method::Stwo: return StwoPolicy(world, load).serve(node, t);
+  }
+  return {};
+}
+
+}  // namespace stwo
