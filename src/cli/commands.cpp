@@ -140,7 +140,7 @@ int cmd_plan(const ScenarioOptions& so, const std::string& method_text, const st
   const PlanResult r = plan_with_progress(world, method, source_name(so));
   const Metrics m = compute_metrics(world, r.uavs);
   write_file_atomic(out, result_to_json(world, r, m, !no_timing).dump() + "\n");
-  std::cerr << "stwo: " << method_name(method) << ": " << r.uavs.size() << " UAVs in "
+  std::cerr << "stwo plan: " << method_name(method) << ", " << r.uavs.size() << " UAVs in "
             << fixed(r.wall_ms, 1) << " ms, peak load " << fixed(100 * m.peak_load, 2)
             << " %, wrote " << out << "\n";
   return 0;

@@ -42,3 +42,38 @@ StaticCostToGo static_cost_to_go(const World& world, int goal, const std::vector
 std::vector<double> prefix_sums(const std::vector<double>& per_step);
 
 }  // namespace stwo
+
+namespace stwo {
+
+// The exact cost to go J(p, t) of a time-dependent node cost w(p, t), by a
+// backward dynamic programme over time layers (no deadline):
+//   J(goal, t) = 0,  J(p, t) = min_m [(alpha*len_m + w(q, t+1)) + J(q, t+1)],
+// and for t >= t_flat, where w no longer depends on t, J(p, t) = H_flat(p).
+// Because sequential planning only ever adds load, C_opt and hence w never
+// decrease, so a table built under an earlier load state stays a lower bound
+// of every later step cost and keeps h consistent: J_old(p,t) <= c_old + J_old(p',t+1)
+// <= c_new + J_old(p',t+1). The search takes max(h, J_old), itself consistent.
+class TimeCostToGo {
+ public:
+  int goal = -1;
+  int t_first = 0;  // first layer held
+  int t_flat = 0;   // from here on J = flat
+  std::vector<double> flat;    // H_flat(p)
+  std::vector<double> layers;  // J(p, t) for t_first <= t < t_flat, [t - t_first][p]
+  int node_count = 0;
+
+  double at(int node, int t) const {
+    if (t >= t_flat) return flat[node];
+    return layers[static_cast<std::size_t>(t - t_first) * node_count + node];
+  }
+};
+
+// `node_cost(t, out)` fills w(., t) for every node (+inf where impassable);
+// w must not depend on t for t >= t_flat.
+template <class NodeCostAtTime>
+TimeCostToGo time_cost_to_go(const World& world, int goal, int t_first, int t_flat,
+                             bool allow_wait, NodeCostAtTime&& node_cost);
+
+}  // namespace stwo
+
+#include "stwo/heuristic_impl.hpp"

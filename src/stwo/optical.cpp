@@ -53,6 +53,7 @@ void LoadState::add_traffic(int departure, const std::vector<int>& serving_bs, d
     if (t >= time_steps_) break;
     for (int l : world_.backhaul(serving_bs[s])) load_[idx(l, t)] += rate_mbps;
     refresh(t);
+    quiet_from_ = std::max(quiet_from_, t + 1);
   }
 }
 

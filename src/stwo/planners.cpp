@@ -1,7 +1,9 @@
 #include "stwo/planners.hpp"
 
 #include <chrono>
+#include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 
 namespace stwo {
@@ -49,23 +51,84 @@ std::string where(const UavSpec& u, std::size_t k) {
 }
 
 template <class Policy>
+constexpr bool kLoadAware = requires(const Policy& p) { p.load(); };
+
+// term(b, p) in BS-major order, +inf where b is not eligible at p or p is
+// impassable, so one layer of w is a few passes of adds and mins.
+template <class Policy>
+std::vector<double> bs_major_terms(const World& world, const Policy& policy) {
+  const int n = world.node_count(), nb = world.bs_count();
+  std::vector<double> terms(static_cast<std::size_t>(n) * nb, std::numeric_limits<double>::infinity());
+  for (int p = 0; p < n; ++p) {
+    if (!world.passable(p)) continue;
+    for (int b : world.eligible(p)) terms[static_cast<std::size_t>(b) * n + p] = policy.bs_term(p, b);
+  }
+  return terms;
+}
+
+template <class Policy>
+TimeCostToGo build_table(const World& world, const Policy& policy, const std::vector<double>& terms,
+                         int goal) {
+  const int n = world.node_count(), nb = world.bs_count();
+  const LoadState& load = policy.load();
+  const int t_flat = std::min(load.quiet_from(), load.time_steps() - 1);
+  return time_cost_to_go(world, goal, 0, t_flat, world.scenario().motion.allow_wait,
+                         [&](int t, std::vector<double>& w) {
+                           std::fill(w.begin(), w.end(), std::numeric_limits<double>::infinity());
+                           const double* copt = load.c_opt_row(t);
+                           for (int b = 0; b < nb; ++b) {
+                             const double oc = policy.gamma() * copt[b];
+                             const double* term = &terms[static_cast<std::size_t>(b) * n];
+                             for (int p = 0; p < n; ++p) w[p] = std::min(w[p], term[p] + oc);
+                           }
+                         });
+}
+
+template <class Policy>
+std::vector<double> static_lower_bounds(const World& world, const Policy& policy) {
+  std::vector<double> s(world.node_count());
+  for (int n = 0; n < world.node_count(); ++n) s[n] = policy.static_lower_bound(n);
+  return s;
+}
+
+template <class Policy>
+std::vector<double> time_prefix(const Policy& policy, int steps) {
+  std::vector<double> per_step(steps);
+  for (int t = 0; t < steps; ++t) per_step[t] = policy.time_lower_bound(t);
+  return prefix_sums(per_step);
+}
+
+template <class Policy>
+HeuristicParts parts_for(const World& world, const Policy& policy, int steps, int goal,
+                         bool with_table) {
+  HeuristicParts parts;
+  parts.to_go = static_cost_to_go(world, goal, static_lower_bounds(world, policy),
+                                  world.scenario().cost.alpha);
+  parts.time_prefix = time_prefix(policy, steps);
+  if constexpr (kLoadAware<Policy>)
+    if (with_table) parts.table = build_table(world, policy, bs_major_terms(world, policy), goal);
+  return parts;
+}
+
+template <class Policy>
 void plan_all(const World& world, const Policy& policy, LoadState& load, bool sequential,
               PlanResult& out, const PlanOptions& options) {
   const auto& scenario = world.scenario();
   const auto nodes = validate_uavs(world);
   const int horizon = scenario.horizon();
 
-  std::vector<double> static_part(world.node_count());
-  for (int n = 0; n < world.node_count(); ++n) static_part[n] = policy.static_lower_bound(n);
-  auto time_prefix = [&] {
-    std::vector<double> per_step(load.time_steps());
-    for (int t = 0; t < load.time_steps(); ++t) per_step[t] = policy.time_lower_bound(t);
-    return prefix_sums(per_step);
-  };
-  std::vector<double> prefix = time_prefix();
+  const std::vector<double> static_part = static_lower_bounds(world, policy);
+  std::vector<double> prefix = time_prefix(policy, load.time_steps());
 
   std::map<int, StaticCostToGo> cost_to_go;  // one backward Dijkstra per distinct goal
   SearchArena arena;
+  // Exact cost-to-go tables, for load-aware policies only (see heuristic.hpp).
+  const bool uses_tables = sequential && options.table_refresh_ratio > 0;
+  std::vector<double> terms;
+  if constexpr (kLoadAware<Policy>)
+    if (uses_tables) terms = bs_major_terms(world, policy);
+  std::unique_ptr<TimeCostToGo> table;
+  bool refresh_table = true;
   const int total = static_cast<int>(scenario.uavs.size());
   for (int k = 0; k < total; ++k) {
     const auto& spec = scenario.uavs[k];
@@ -87,10 +150,19 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
 
     const SearchQuery query{nodes[k].start, nodes[k].goal, spec.departure, horizon,
                             scenario.motion.allow_wait};
-    SearchResult r = space_time_astar(world, policy, h, prefix, query, arena);
+    if constexpr (kLoadAware<Policy>) {
+      if (uses_tables && (!table || table->goal != nodes[k].goal || refresh_table)) {
+        table = std::make_unique<TimeCostToGo>(build_table(world, policy, terms, nodes[k].goal));
+        ++out.exact_tables;
+      }
+    }
+    const Heuristic heuristic{&h, &prefix, table.get()};
+    SearchResult r = space_time_astar(world, policy, heuristic, query, arena);
     if (!r.found)
       throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
                        std::to_string(horizon));
+    refresh_table = static_cast<double>(r.expansions) >
+                    options.table_refresh_ratio * static_cast<double>(r.nodes.size());
 
     UavPlan p;
     p.id = spec.id;
@@ -109,7 +181,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     out.expansions += p.expansions;
     if (sequential) {
       load.add_traffic(p.departure, p.serving, p.rate_mbps);  // Alg. 1, line 15
-      prefix = time_prefix();
+      prefix = time_prefix(policy, load.time_steps());
     }
     out.uavs.push_back(std::move(p));
     if (options.on_progress) options.on_progress(k + 1, total);
@@ -134,6 +206,18 @@ PlanResult plan(const World& world, Method method, const PlanOptions& options) {
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,
+                               bool with_table) {
+  const int steps = load.time_steps();
+  switch (method) {
+    case Method::Vanilla: return parts_for(world, VanillaPolicy(world), steps, goal, with_table);
+    case Method::Signal: return parts_for(world, SignalPolicy(world), steps, goal, with_table);
+    case Method::Optical: return parts_for(world, OpticalPolicy(world, load), steps, goal, with_table);
+    case Method::Stwo: return parts_for(world, StwoPolicy(world, load), steps, goal, with_table);
+  }
+  return {};
 }
 
 Serving serve_for(Method method, const World& world, const LoadState& load, int node, int t) {

@@ -53,6 +53,10 @@ class SignalPolicy {
   double beta_;
 };
 
+// Load-aware policies also describe their node cost as
+//   w(p, t) = min over eligible b of (bs_term(p, b) + gamma * C_opt(b, t)),
+// so that whole time layers of w can be filled in one vectorisable pass for
+// the exact cost-to-go tables (heuristic.hpp). The values are bit-identical to serve().
 class OpticalPolicy {
  public:
   OpticalPolicy(const World& w, const LoadState& load)
@@ -67,6 +71,9 @@ class OpticalPolicy {
   }
   double static_lower_bound(int) const { return 0.0; }
   double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
+  double bs_term(int /*node*/, int /*bs*/) const { return 0.0; }
+  const LoadState& load() const { return load_; }
+  double gamma() const { return gamma_; }
 
  private:
   const World& world_;
@@ -92,6 +99,9 @@ class StwoPolicy {
   }
   double static_lower_bound(int node) const { return beta_ * world_.min_csig(node); }
   double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
+  double bs_term(int node, int bs) const { return beta_ * world_.csig(node, bs); }
+  const LoadState& load() const { return load_; }
+  double gamma() const { return gamma_; }
 
  private:
   const World& world_;
@@ -115,12 +125,19 @@ struct PlanResult {
   Method method = Method::Stwo;
   std::vector<UavPlan> uavs;
   std::int64_t expansions = 0;
+  int exact_tables = 0;  // exact cost-to-go tables built
   double wall_ms = 0;
 };
 
 struct PlanOptions {
   // Called after each UAV with (planned, total); for progress display.
   std::function<void(int, int)> on_progress;
+  // Load-aware methods: build an exact time-dependent cost-to-go table
+  // (heuristic.hpp) before a UAV when the previous search expanded more than
+  // this many states per step of its path; 0 never builds one (plain
+  // heuristic). Either way every path is optimal; this only trades table
+  // building against search effort.
+  double table_refresh_ratio = 4.0;
 };
 
 // Plans every UAV of the world's scenario with `method`. Sequential methods see
@@ -131,6 +148,18 @@ PlanResult plan(const World& world, Method method, const PlanOptions& options = 
 
 // Steps the load arrays must cover: latest departure + horizon + 1.
 int time_steps_needed(const World& world);
+
+// The heuristic a search of `method` uses under `load` (exposed for tests and
+// tools): the static-plus-time bound and, for the load-aware methods when
+// asked, the exact cost-to-go table.
+struct HeuristicParts {
+  StaticCostToGo to_go;
+  std::vector<double> time_prefix;
+  std::optional<TimeCostToGo> table;
+  Heuristic view() const { return {&to_go, &time_prefix, table ? &*table : nullptr}; }
+};
+HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,
+                               bool with_table);
 
 // The node part of the step cost for `method` at (node, t) under `load`,
 // through the same policy objects the search uses.

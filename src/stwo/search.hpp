@@ -5,6 +5,7 @@
 // maps in the inner loop.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -125,22 +126,32 @@ struct SearchResult {
   std::int64_t expansions = 0;
 };
 
+// h(p, t) of heuristic.hpp: the static-plus-time bound, raised to the exact
+// cost-to-go table where one is given (max of consistent bounds is consistent).
+struct Heuristic {
+  const StaticCostToGo* to_go = nullptr;
+  const std::vector<double>* time_prefix = nullptr;  // M(t), absolute time
+  const TimeCostToGo* table = nullptr;
+
+  int steps(int node) const { return to_go->steps[node]; }
+  double operator()(int node, int t) const {
+    const double simple =
+        to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
+    return table ? std::max(simple, table->at(node, t)) : simple;
+  }
+};
+
 // Exact A*: with a consistent heuristic the first goal state popped is a
-// minimum-cost path (Alg. 1, lines 3-14). `time_prefix` is M(t) in absolute
-// time; it must cover departure + horizon.
+// minimum-cost path (Alg. 1, lines 3-14). The heuristic's M(t) must cover
+// departure + horizon.
 template <class Policy>
-SearchResult space_time_astar(const World& world, const Policy& policy, const StaticCostToGo& h,
-                              const std::vector<double>& time_prefix, const SearchQuery& q,
-                              SearchArena& arena) {
+SearchResult space_time_astar(const World& world, const Policy& policy, const Heuristic& h,
+                              const SearchQuery& q, SearchArena& arena) {
   SearchResult result;
   const std::uint64_t n_nodes = static_cast<std::uint64_t>(world.node_count());
   const double alpha = world.scenario().cost.alpha;
-  if (h.steps[q.start] > q.horizon) return result;
-
-  auto heuristic = [&](int node, int tau) {
-    const int t = q.departure + tau;
-    return h.cost[node] + (time_prefix[t + h.steps[node]] - time_prefix[t]);
-  };
+  if (h.steps(q.start) > q.horizon) return result;
+  auto heuristic = [&](int node, int tau) { return h(node, q.departure + tau); };
 
   arena.table.reset(n_nodes * static_cast<std::uint64_t>(q.horizon + 1));
   arena.open.clear();
@@ -173,7 +184,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const St
     for (int m = 0; m <= last_move; ++m) {
       if (m < kMoveCount && !(mask & (1u << m))) continue;
       const int next = world.move_target(node, m);
-      if (tau + 1 + h.steps[next] > q.horizon) continue;  // cannot arrive in time
+      if (tau + 1 + h.steps(next) > q.horizon) continue;  // cannot arrive in time
       const Serving s = policy.serve(next, t_next);
       const double g = item.g + (alpha * world.move_length(m) + s.cost);
       const std::uint64_t state = layer + static_cast<std::uint64_t>(next);

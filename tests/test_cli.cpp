@@ -1,0 +1,274 @@
+// The command line as a user meets it: bad input gives one clear message, a
+// non-zero status and no output file; reruns are byte-identical; the default
+// scenario at N = 200 shows the paper's qualitative claims.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/stwo-cli-XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun stwo(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string("cd '") + dir_.string() + "' && '" + STWO_BINARY + "' " + args +
+                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    CliRun r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  fs::path path(const std::string& name) const { return dir_ / name; }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+  }
+  json default_scenario_json() {
+    const CliRun r = stwo("scenario --uavs 4 --out base.json");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return json::parse(slurp(path("base.json")));
+  }
+  // Runs `plan` on a scenario and expects a refusal naming `needle`, with no output.
+  void expect_refused(const json& scenario, const std::string& needle, const std::string& extra = "") {
+    write("bad.json", scenario.dump());
+    const CliRun r = stwo("plan --scenario bad.json --method stwo --out out.json " + extra);
+    EXPECT_TRUE(r.status == 1 || r.status == 2) << "status " << r.status << ", stderr: " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
+    EXPECT_NE(r.err.find("bad.json"), std::string::npos) << "stderr should name the file: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one message: " << r.err;
+    EXPECT_FALSE(fs::exists(path("out.json")));
+    for (const auto& e : fs::directory_iterator(dir_))
+      EXPECT_EQ(e.path().filename().string().find("out.json.tmp"), std::string::npos);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpAndVersion) {
+  for (const char* cmd : {"--help", "scenario --help", "plan --help", "compare --help", "check --help",
+                          "generate --help"}) {
+    const CliRun r = stwo(cmd);
+    EXPECT_EQ(r.status, 0) << cmd;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  }
+  const CliRun v = stwo("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find("stwo "), std::string::npos);
+  EXPECT_EQ(stwo("").status, 2);  // a subcommand is required
+}
+
+TEST_F(Cli, UnreadableAndMalformedFiles) {
+  CliRun r = stwo("plan --scenario missing.json --method stwo --out out.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("missing.json: cannot read"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("out.json")));
+  write("broken.json", "{\"grid\": {\"width\": 10,");
+  r = stwo("plan --scenario broken.json --method stwo --out out.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("broken.json: malformed JSON"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("out.json")));
+}
+
+TEST_F(Cli, MissingAndWrongTypedFields) {
+  json s = default_scenario_json();
+  json bad = s;
+  bad.erase("links");
+  expect_refused(bad, "links: missing required field");
+  bad = s;
+  bad["grid"]["height"] = "tall";
+  expect_refused(bad, "grid.height: expected an integer, got string");
+  bad = s;
+  bad["cost"]["gamma"] = json::array();
+  expect_refused(bad, "cost.gamma: expected a number, got array");
+}
+
+TEST_F(Cli, UnknownMethod) {
+  const CliRun r = stwo("plan --method dijkstra --out out.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown method \"dijkstra\""), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("out.json")));
+  const CliRun c = stwo("compare --methods stwo,nope");
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("unknown method \"nope\""), std::string::npos) << c.err;
+  EXPECT_TRUE(c.out.empty());
+}
+
+TEST_F(Cli, UnknownLinkAndBadCapacities) {
+  json s = default_scenario_json();
+  json bad = s;
+  bad["base_stations"][2]["backhaul"][1] = "AGG9-CORE";
+  expect_refused(bad, "base_stations[2] (BS3).backhaul[1]: unknown link \"AGG9-CORE\"");
+  bad = s;
+  bad["links"][0]["capacity_gbps"] = 0;
+  expect_refused(bad, "links[0] (BS1-AGG1).capacity_gbps must be a positive number, got 0");
+  bad = s;
+  bad["links"][6]["capacity_gbps"] = -5;
+  expect_refused(bad, "capacity_gbps must be a positive number, got -5");
+  bad = s;
+  bad["uavs"][1]["rate_mbps"] = -1000;
+  expect_refused(bad, "uavs[1] (id 1).rate_mbps must be a positive number");
+  bad = s;
+  bad["grid"]["width"] = 0;
+  expect_refused(bad, "grid.width: must be positive");
+  // Overrides are checked too.
+  const CliRun r = stwo("plan --method stwo --rate-mbps 0 --out out.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--rate-mbps must be a positive number"), std::string::npos) << r.err;
+  EXPECT_EQ(stwo("plan --method stwo --agg-core-gbps -1 --out out.json").status, 2);
+  EXPECT_FALSE(fs::exists(path("out.json")));
+}
+
+TEST_F(Cli, BadStartsAndGoals) {
+  json s = default_scenario_json();
+  json bad = s;
+  bad["uavs"][0]["start"] = json::array({2000, 10});
+  expect_refused(bad, "uavs[0] (id 0).start (2000, 10) is outside the grid");
+  bad = s;
+  bad["uavs"][1]["goal"] = json::array({-100, 0});
+  expect_refused(bad, "uavs[1] (id 1).goal (-100, 0) is outside the grid");
+  bad = s;
+  const auto& b1 = s["buildings"][0];
+  bad["uavs"][2]["start"] = json::array({b1["x0"], b1["y0"]});
+  expect_refused(bad, "uavs[2] (id 2).start");
+  expect_refused(bad, "is inside a building");
+  bad = s;
+  bad["radio"]["rsrp_min_dbm"] = -80.0;  // far corners of the map fall below the floor
+  bad["uavs"][3]["start"] = json::array({0, 990});
+  expect_refused(bad, "uavs[3] (id 3).start (0, 990) is in a coverage hole");
+  bad = s;
+  bad["motion"]["horizon"] = 20;
+  expect_refused(bad, "more than motion.horizon = 20");
+  // A goal walled in by buildings.
+  bad = s;
+  bad["buildings"].push_back({{"name", "wall"}, {"x0", 850}, {"y0", 850}, {"x1", 950}, {"y1", 950}, {"height_m", 300}});
+  bad["buildings"].push_back({{"name", "hole"}, {"x0", 900}, {"y0", 900}, {"x1", 900}, {"y1", 900}, {"height_m", 0}});
+  bad["uavs"][0]["goal"] = json::array({900, 900});
+  expect_refused(bad, "is inside a building");
+}
+
+TEST_F(Cli, UnreachableGoalNamesTheUav) {
+  json s = default_scenario_json();
+  // A ring of tall buildings around the goal (900, 900) leaves it unreachable.
+  s["buildings"] = json::array({
+      {{"name", "S"}, {"x0", 860}, {"y0", 860}, {"x1", 940}, {"y1", 860}, {"height_m", 300}},
+      {{"name", "N"}, {"x0", 860}, {"y0", 940}, {"x1", 940}, {"y1", 940}, {"height_m", 300}},
+      {{"name", "W"}, {"x0", 860}, {"y0", 860}, {"x1", 860}, {"y1", 940}, {"height_m", 300}},
+      {{"name", "E"}, {"x0", 940}, {"y0", 860}, {"x1", 940}, {"y1", 940}, {"height_m", 300}}});
+  expect_refused(s, "uavs[0] (id 0): no flyable path joins its start and goal");
+}
+
+TEST_F(Cli, PlanWritesACheckableResultAndRerunsAreByteIdentical) {
+  CliRun r = stwo("plan --method stwo --uavs 30 --no-timing --out a.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = stwo("plan --method stwo --uavs 30 --no-timing --out b.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(path("a.json")), slurp(path("b.json")));
+  const json a = json::parse(slurp(path("a.json")));
+  EXPECT_EQ(a["schema"], "stwo.result/1");
+  EXPECT_EQ(a["uavs"].size(), 30u);
+  EXPECT_FALSE(a["stats"].contains("wall_ms"));
+  r = stwo("check a.json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("ok"), std::string::npos);
+
+  // With timing, files differ only in stats.wall_ms.
+  ASSERT_EQ(stwo("plan --method stwo --uavs 30 --out c.json").status, 0);
+  json c = json::parse(slurp(path("c.json")));
+  EXPECT_TRUE(c["stats"].contains("wall_ms"));
+  c["stats"].erase("wall_ms");
+  EXPECT_EQ(c, a);
+
+  // A tampered cost is caught.
+  json t = a;
+  t["uavs"][4]["cost"] = t["uavs"][4]["cost"].get<double>() + 1.0;
+  write("t.json", t.dump());
+  r = stwo("check t.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("uavs[4]: reported cost"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, ScenarioCommandRoundTrips) {
+  ASSERT_EQ(stwo("scenario --uavs 7 --seed 3 --rate-mbps 1500 --agg-core-gbps 60 --out s.json").status, 0);
+  const json s = json::parse(slurp(path("s.json")));
+  EXPECT_EQ(s["schema"], "stwo.scenario/1");
+  EXPECT_EQ(s["uavs"].size(), 7u);
+  EXPECT_EQ(s["uav_generator"]["seed"], 3);
+  for (const auto& u : s["uavs"]) EXPECT_EQ(u["rate_mbps"], 1500.0);
+  for (const auto& l : s["links"])
+    EXPECT_EQ(l["capacity_gbps"], l["kind"] == "agg_core" ? 60.0 : 50.0);
+  ASSERT_EQ(stwo("scenario --scenario s.json --out s2.json").status, 0);
+  EXPECT_EQ(json::parse(slurp(path("s2.json"))), s);
+}
+
+TEST_F(Cli, CompareFormats) {
+  CliRun r = stwo("compare --uavs 10 --format json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["schema"], "stwo.compare/1");
+  ASSERT_EQ(j["results"].size(), 4u);
+  EXPECT_EQ(j["results"][0]["method"], "vanilla");
+  EXPECT_EQ(j["results"][3]["method"], "stwo");
+  for (const auto& row : j["results"]) {
+    EXPECT_TRUE(row["metrics"].contains("peak_load"));
+    EXPECT_TRUE(row["stats"].contains("wall_ms"));
+  }
+  r = stwo("compare --uavs 10 --methods vanilla,stwo --format csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3);
+  EXPECT_EQ(r.out.rfind("method,peak_load,", 0), 0u);
+  r = stwo("compare --uavs 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* label : {"Vanilla A*", "Signal-Aware A*", "Sequential Optical-only A*", "STWO", "PeakLoad(%)", "AvgRSRP(dBm)"})
+    EXPECT_NE(r.out.find(label), std::string::npos) << label;
+  EXPECT_EQ(stwo("compare --format xml").status, 2);
+}
+
+TEST_F(Cli, DefaultScenarioShowsThePapersClaimsAtN200) {
+  const CliRun r = stwo("compare --uavs 200 --format json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  std::map<std::string, json> m;
+  for (const auto& row : j["results"]) m[row["method"]] = row["metrics"];
+  auto v = [&](const char* method, const char* key) { return m.at(method)[key].get<double>(); };
+  const double best_peak = std::min(v("vanilla", "peak_load"), v("signal", "peak_load"));
+  const double best_cong = std::min(v("vanilla", "congestion_ratio"), v("signal", "congestion_ratio"));
+  EXPECT_LE(v("stwo", "peak_load"), 0.6 * best_peak);
+  EXPECT_GT(best_cong, 0.0);
+  EXPECT_LE(v("stwo", "congestion_ratio"), 0.5 * best_cong);
+  EXPECT_GE(v("stwo", "avg_rsrp_dbm"), v("vanilla", "avg_rsrp_dbm") - 1.0);
+  EXPECT_GT(v("signal", "avg_rsrp_dbm"), v("vanilla", "avg_rsrp_dbm"));
+  for (const char* other : {"signal", "optical", "stwo"})
+    EXPECT_LE(v("vanilla", "avg_length_m"), v(other, "avg_length_m")) << other;
+}
+
+}  // namespace

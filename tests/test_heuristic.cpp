@@ -1,0 +1,116 @@
+// The heuristic is admissible (never above the brute-force cost to go) and
+// consistent (h(n) <= c(n, n') + h(n')) on random states of random scenarios,
+// for every method, with the plain bound and with an exact table built under
+// an earlier, lighter load state (the reuse the planner relies on).
+#include <gtest/gtest.h>
+
+#include "support.hpp"
+
+using namespace stwo;
+using namespace stwo::test;
+
+namespace {
+
+class HeuristicTest : public ::testing::TestWithParam<Method> {};
+
+TEST_P(HeuristicTest, AdmissibleAndConsistentOnRandomStates) {
+  const Method method = GetParam();
+  int consistency_checks = 0, admissibility_checks = 0;
+  for (std::uint64_t seed = 300; seed < 340; ++seed) {
+    RandomOptions o;
+    o.allow_wait = seed % 2 == 0;
+    o.background = seed % 3 == 0;
+    o.attach_floor = seed % 4 == 1;
+    o.departures = seed % 5 < 2;
+    const Scenario s = random_scenario(seed, o);
+    const World world(s);
+    const Reference ref(s);
+    const PlanResult r = plan(world, method);
+    const int k = static_cast<int>(s.uavs.size()) - 1;  // the last UAV sees the most load
+    const auto nodes = validate_uavs(world);
+    const int goal = nodes[k].goal, dep = s.uavs[k].departure, deadline = dep + s.horizon();
+
+    LoadState stale(world, time_steps_needed(world)), load(world, time_steps_needed(world));
+    if (uses_load_feedback(method))
+      for (int u = 0; u < k; ++u) {
+        load.add_traffic(r.uavs[u].departure, r.uavs[u].serving, r.uavs[u].rate_mbps);
+        if (u < k / 2) stale.add_traffic(r.uavs[u].departure, r.uavs[u].serving, r.uavs[u].rate_mbps);
+      }
+    const HeuristicParts plain = heuristic_parts(method, world, load, goal, false);
+    HeuristicParts with_table = heuristic_parts(method, world, load, goal, false);
+    with_table.table = heuristic_parts(method, world, stale, goal, true).table;
+    const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + k);
+
+    SplitMix64 rng(seed);
+    for (int trial = 0; trial < 25; ++trial) {
+      const int p = static_cast<int>(rng.uniform_int(0, world.node_count() - 1));
+      const int t = static_cast<int>(rng.uniform_int(dep, deadline - 1));
+      if (!world.passable(p) || p == goal || t + plain.to_go.steps[p] > deadline) continue;
+      const HeuristicParts* variants[] = {&plain, &with_table};
+      for (const HeuristicParts* parts : variants) {
+        const Heuristic h = parts->view();
+        const double hp = h(p, t);
+        // Consistency over every successor the search could generate.
+        for (int m = 0; m <= kMoveCount; ++m) {
+          if (m == kWait ? !s.motion.allow_wait : !(world.move_mask(p) & (1u << m))) continue;
+          const int q = world.move_target(p, m);
+          if (t + 1 + h.steps(q) > deadline) continue;
+          const double c = s.cost.alpha * world.move_length(m) + serve_for(method, world, load, q, t + 1).cost;
+          EXPECT_LE(hp, c + h(q, t + 1) + 1e-9 * std::max(1.0, hp))
+              << method_name(method) << " seed " << seed << " node " << p << " t " << t << " move " << m;
+          ++consistency_checks;
+        }
+        // Admissibility against brute force from (p, t) with the UAV's deadline.
+        UavSpec from = s.uavs[k];
+        from.start = {world.node_i(p) * s.grid.resolution_m, world.node_j(p) * s.grid.resolution_m};
+        from.departure = t;
+        const double to_go = ref.brute_force_cost(method, earlier, from, deadline - t);
+        EXPECT_LE(hp, to_go + 1e-9 * std::max(1.0, to_go))
+            << method_name(method) << " seed " << seed << " node " << p << " t " << t;
+        ++admissibility_checks;
+      }
+    }
+  }
+  EXPECT_GT(consistency_checks, 500);
+  EXPECT_GT(admissibility_checks, 100);
+}
+
+TEST(Heuristic, ExactTableIsTheTrueCostToGoUnderItsOwnLoad) {
+  // Built under the very load the search sees, the table equals the brute-force
+  // cost to go wherever the deadline does not bind.
+  int checks = 0;
+  for (std::uint64_t seed = 400; seed < 420; ++seed) {
+    const Scenario s = random_scenario(seed, RandomOptions{});
+    const World world(s);
+    const Reference ref(s);
+    const PlanResult r = plan(world, Method::Stwo);
+    const int k = static_cast<int>(s.uavs.size()) - 1;
+    LoadState load(world, time_steps_needed(world));
+    for (int u = 0; u < k; ++u) load.add_traffic(r.uavs[u].departure, r.uavs[u].serving, r.uavs[u].rate_mbps);
+    const int goal = validate_uavs(world)[k].goal;
+    const HeuristicParts parts = heuristic_parts(Method::Stwo, world, load, goal, true);
+    ASSERT_TRUE(parts.table.has_value());
+    const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + k);
+    SplitMix64 rng(seed);
+    for (int trial = 0; trial < 10; ++trial) {
+      const int p = static_cast<int>(rng.uniform_int(0, world.node_count() - 1));
+      const int t = static_cast<int>(rng.uniform_int(0, 6));
+      if (!world.passable(p)) continue;
+      UavSpec from = s.uavs[k];
+      from.start = {world.node_i(p) * s.grid.resolution_m, world.node_j(p) * s.grid.resolution_m};
+      from.departure = t;
+      // A deadline far beyond every loaded step does not bind.
+      const double to_go = ref.brute_force_cost(Method::Stwo, earlier, from, 4 * (s.grid.width + s.grid.height));
+      EXPECT_NEAR(parts.table->at(p, t), to_go, 1e-9 * std::max(1.0, to_go)) << "seed " << seed;
+      ++checks;
+    }
+  }
+  EXPECT_GT(checks, 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllMethods, HeuristicTest,
+                         ::testing::Values(Method::Vanilla, Method::Signal, Method::Optical,
+                                           Method::Stwo),
+                         [](const auto& info) { return method_name(info.param); });
+
+}  // namespace

@@ -1,0 +1,118 @@
+// Exactness: on random small scenarios every planner's per-UAV cost equals a
+// brute-force Dijkstra over the whole space-time graph under the same load
+// state, for every method, with waits on and off, departures > 0, background
+// load and an attach floor; and the heuristic settings only change effort.
+#include <gtest/gtest.h>
+
+#include "stwo/evaluate.hpp"
+#include "support.hpp"
+
+using namespace stwo;
+using namespace stwo::test;
+
+namespace {
+
+RandomOptions options_for(std::uint64_t seed) {
+  RandomOptions o;
+  o.allow_wait = seed % 2 == 1;
+  o.departures = (seed / 2) % 2 == 1;
+  o.background = (seed / 4) % 2 == 1;
+  o.attach_floor = (seed / 8) % 2 == 1;
+  o.random_weights = (seed / 16) % 2 == 1;
+  return o;
+}
+
+bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
+
+constexpr int kScenarios = 64;  // per method: every combination of the five options, twice
+
+class Optimality : public ::testing::TestWithParam<Method> {};
+
+TEST_P(Optimality, EveryUavCostEqualsBruteForceDijkstra) {
+  const Method method = GetParam();
+  int uavs_checked = 0, with_wait = 0, with_departure = 0, with_floor = 0, with_background = 0;
+  for (std::uint64_t seed = 0; seed < kScenarios; ++seed) {
+    const RandomOptions o = options_for(seed);
+    const Scenario s = random_scenario(seed, o);
+    const World world(s);
+    const Reference ref(s);
+    const PlanResult r = plan(world, method);
+    ASSERT_EQ(r.uavs.size(), s.uavs.size());
+    for (std::size_t k = 0; k < s.uavs.size(); ++k) {
+      const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
+      const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
+      ASSERT_TRUE(near(r.uavs[k].cost, best))
+          << method_name(method) << " seed " << seed << " uav " << k << ": planner "
+          << r.uavs[k].cost << " vs brute force " << best;
+      ++uavs_checked;
+    }
+    with_wait += o.allow_wait;
+    with_departure += o.departures;
+    with_floor += o.attach_floor && s.radio.rsrp_min_dbm.has_value();
+    with_background += o.background;
+  }
+  EXPECT_GE(uavs_checked, 3 * kScenarios);
+  EXPECT_GT(with_wait, 0);
+  EXPECT_GT(with_departure, 0);
+  EXPECT_GT(with_floor, 0);
+  EXPECT_GT(with_background, 0);
+}
+
+TEST_P(Optimality, ReportedCostsAndServingAgreeWithReevaluation) {
+  const Method method = GetParam();
+  for (std::uint64_t seed = 100; seed < 100 + kScenarios; ++seed) {
+    const Scenario s = random_scenario(seed, options_for(seed));
+    const World world(s);
+    const PlanResult r = plan(world, method);
+    const Evaluation ev = evaluate_plans(world, method, r.uavs);
+    ASSERT_TRUE(ev.problems.empty()) << ev.problems.front();
+    for (std::size_t k = 0; k < r.uavs.size(); ++k) {
+      EXPECT_EQ(ev.costs[k], r.uavs[k].cost) << "seed " << seed << " uav " << k;
+      EXPECT_EQ(ev.lengths_m[k], r.uavs[k].length_m);
+    }
+    // The independent reference agrees on each step's serving BS.
+    const Reference ref(s);
+    for (std::size_t k = 0; k < r.uavs.size(); ++k) {
+      const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
+      const auto L = ref.loads(uses_load_feedback(method) ? earlier : std::vector<UavPlan>{},
+                               time_steps_needed(world) + 1);
+      const auto& u = r.uavs[k];
+      for (std::size_t t = 0; t < u.nodes.size(); ++t) {
+        const int bs = ref.node_cost(method, L, world.node_i(u.nodes[t]), world.node_j(u.nodes[t]),
+                                     u.departure + static_cast<int>(t)).second;
+        ASSERT_EQ(bs, u.serving[t]) << "seed " << seed << " uav " << k << " step " << t << ": "
+                                    << ref.describe(method, L, world.node_i(u.nodes[t]), world.node_j(u.nodes[t]), u.departure + static_cast<int>(t));
+      }
+    }
+  }
+}
+
+TEST_P(Optimality, EveryHeuristicSettingIsExact) {
+  // Ties may give other optimal paths, so later UAVs may see other loads:
+  // each run is checked against brute force under its own earlier plans.
+  const Method method = GetParam();
+  PlanOptions plain, every_uav;
+  plain.table_refresh_ratio = 0;         // never an exact table
+  every_uav.table_refresh_ratio = 1e-9;  // a fresh table before every UAV
+  for (std::uint64_t seed = 200; seed < 200 + kScenarios / 2; ++seed) {
+    const Scenario s = random_scenario(seed, options_for(seed));
+    const World world(s);
+    const Reference ref(s);
+    for (const PlanOptions* o : {&plain, &every_uav}) {
+      const PlanResult r = plan(world, method, *o);
+      for (std::size_t k = 0; k < r.uavs.size(); ++k) {
+        const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
+        const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
+        ASSERT_TRUE(near(r.uavs[k].cost, best))
+            << "seed " << seed << " uav " << k << " refresh " << o->table_refresh_ratio;
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllMethods, Optimality,
+                         ::testing::Values(Method::Vanilla, Method::Signal, Method::Optical,
+                                           Method::Stwo),
+                         [](const auto& info) { return method_name(info.param); });
+
+}  // namespace
