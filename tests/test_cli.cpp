@@ -178,7 +178,9 @@ TEST_F(Cli, BadStartsAndGoals) {
 
 TEST_F(Cli, UnreachableGoalNamesTheUav) {
   json s = default_scenario_json();
-  // A ring of tall buildings around the goal (900, 900) leaves it unreachable.
+  // A ring of tall buildings around the goal (900, 900) leaves it unreachable
+  // (no attach floor here, or the ring's radio shadow would make a coverage hole).
+  s["radio"]["rsrp_min_dbm"] = nullptr;
   s["buildings"] = json::array({
       {{"name", "S"}, {"x0", 860}, {"y0", 860}, {"x1", 940}, {"y1", 860}, {"height_m", 300}},
       {{"name", "N"}, {"x0", 860}, {"y0", 940}, {"x1", 940}, {"y1", 940}, {"height_m", 300}},

@@ -30,7 +30,7 @@ TEST(ScenarioIo, DefaultRoundTrips) {
   EXPECT_EQ(j["buildings"].size(), 3u);
   EXPECT_EQ(j["base_stations"].size(), 5u);
   EXPECT_EQ(j["motion"]["horizon"], 400);
-  EXPECT_TRUE(j["radio"]["rsrp_min_dbm"].is_null());
+  EXPECT_EQ(j["radio"]["rsrp_min_dbm"], -88.0);  // the attach floor chosen for the default
   EXPECT_EQ(scenario_to_json(scenario_from_json(j)), j);
 }
 

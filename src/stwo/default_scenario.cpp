@@ -38,7 +38,7 @@ Scenario default_scenario() {
   g.goal = {900, 900};
   g.rate_mbps = 1000;
   s.uav_generator = g;
-  s.radio = {-35.0, 25.0, -76.0, std::nullopt};
+  s.radio = {-35.0, 25.0, -76.0, -88.0};  // attach floor: see README
   s.cost = {1.0, 2.5, 1800.0, 0.8, 16.0};
   s.metrics = {1.0, 0.8};
   s.motion = {false, 400};
