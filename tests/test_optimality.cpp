@@ -91,20 +91,19 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
   // Ties may give other optimal paths, so later UAVs may see other loads:
   // each run is checked against brute force under its own earlier plans.
   const Method method = GetParam();
-  PlanOptions plain, every_uav;
-  plain.table_refresh_ratio = 0;         // never an exact table
-  every_uav.table_refresh_ratio = 1e-9;  // a fresh table before every UAV
+  PlanOptions plain;
+  plain.use_tables = false;  // the plain bound alone
   for (std::uint64_t seed = 200; seed < 200 + kScenarios / 2; ++seed) {
     const Scenario s = random_scenario(seed, options_for(seed));
     const World world(s);
     const Reference ref(s);
-    for (const PlanOptions* o : {&plain, &every_uav}) {
-      const PlanResult r = plan(world, method, *o);
+    {
+      const PlanResult r = plan(world, method, plain);
       for (std::size_t k = 0; k < r.uavs.size(); ++k) {
         const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
         const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
         ASSERT_TRUE(near(r.uavs[k].cost, best))
-            << "seed " << seed << " uav " << k << " refresh " << o->table_refresh_ratio;
+            << "seed " << seed << " uav " << k << " (plain heuristic)";
       }
     }
   }

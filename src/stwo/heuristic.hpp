@@ -45,35 +45,67 @@ std::vector<double> prefix_sums(const std::vector<double>& per_step);
 
 namespace stwo {
 
-// The exact cost to go J(p, t) of a time-dependent node cost w(p, t), by a
-// backward dynamic programme over time layers (no deadline):
+class LoadState;
+
+// The exact cost to go J(p, t) of the load-aware node cost
+//   w(p, t) = min over eligible b of (term(b, p) + gamma * C_opt(b, t)),
+// by a backward dynamic programme over time layers (no deadline):
 //   J(goal, t) = 0,  J(p, t) = min_m [(alpha*len_m + w(q, t+1)) + J(q, t+1)],
-// and for t >= t_flat, where w no longer depends on t, J(p, t) = H_flat(p).
-// Because sequential planning only ever adds load, C_opt and hence w never
-// decrease, so a table built under an earlier load state stays a lower bound
-// of every later step cost and keeps h consistent: J_old(p,t) <= c_old + J_old(p',t+1)
-// <= c_new + J_old(p',t+1). The search takes max(h, J_old), itself consistent.
-class TimeCostToGo {
+// and for t >= t_flat, where only background load remains, J(p, t) = H_flat(p)
+// (a static Dijkstra). The sums are formed exactly as the search forms its
+// step costs, so J(p,t) <= c + J(p',t+1) holds in floating point too.
+//
+// Why a table may be reused. Sequential planning only ever adds load, so C_opt
+// and w never decrease; a table built under an earlier load state stays a
+// lower bound of every later cost to go and stays consistent:
+//   J_old(p,t) <= c_old + J_old(p',t+1) <= c_new + J_old(p',t+1).
+// The search takes max(h, J_old), itself consistent. And since w changed only
+// at the steps the new UAVs flew, layers at or after their last arrival are
+// unchanged: update() recomputes only the layers below it.
+//
+// Layout: layers of a padded (width+2) x (height+2) grid whose border and
+// impassable cells hold +inf, so each layer is a few branch-free passes.
+class CostToGoTable {
  public:
-  int goal = -1;
-  int t_first = 0;  // first layer held
-  int t_flat = 0;   // from here on J = flat
-  std::vector<double> flat;    // H_flat(p)
-  std::vector<double> layers;  // J(p, t) for t_first <= t < t_flat, [t - t_first][p]
-  int node_count = 0;
+  // terms: term(b, p) BS-major over plain node indices, +inf where b is not
+  // eligible at p or p is impassable.
+  CostToGoTable(const World& world, int goal, const std::vector<double>& terms, double gamma,
+                const LoadState& load);
+
+  int goal() const { return goal_; }
+  int t_flat() const { return t_flat_; }
+
+  // Brings the table to `load` after UAVs whose steps all lie before
+  // `changed_until` added traffic (pass a large value for a full rebuild).
+  void update(const LoadState& load, int changed_until);
 
   double at(int node, int t) const {
-    if (t >= t_flat) return flat[node];
-    return layers[static_cast<std::size_t>(t - t_first) * node_count + node];
+    const std::size_t cell = cell_of_[node];
+    return t >= t_flat_ ? flat_[cell] : layers_[static_cast<std::size_t>(t) * cells_ + cell];
   }
+
+  std::size_t memory_bytes() const { return (layers_.capacity() + flat_.capacity()) * sizeof(double); }
+
+ private:
+  std::size_t padded(int node) const {
+    return static_cast<std::size_t>(node / width_ + 1) * stride_ + static_cast<std::size_t>(node % width_ + 1);
+  }
+  void layer(const LoadState& load, int t, const double* j_next, double* j_out) const;
+
+  int goal_;
+  int width_, height_;
+  std::size_t stride_, cells_;
+  int t_flat_ = 0;
+  int bs_count_;
+  double gamma_;
+  bool allow_wait_;
+  double alen_straight_, alen_diagonal_;
+  std::vector<double> terms_;         // [b][cell]
+  std::vector<double> diag_penalty_;  // [4][cell]: 0 or +inf (no corner cutting)
+  std::vector<double> flat_;          // H_flat per cell
+  std::vector<double> layers_;        // [t][cell], t < t_flat_
+  std::vector<std::uint32_t> cell_of_;  // node -> padded cell
+  mutable std::vector<double> w_, a_, d_;
 };
 
-// `node_cost(t, out)` fills w(., t) for every node (+inf where impassable);
-// w must not depend on t for t >= t_flat.
-template <class NodeCostAtTime>
-TimeCostToGo time_cost_to_go(const World& world, int goal, int t_first, int t_flat,
-                             bool allow_wait, NodeCostAtTime&& node_cost);
-
 }  // namespace stwo
-
-#include "stwo/heuristic_impl.hpp"

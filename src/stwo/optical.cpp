@@ -26,6 +26,7 @@ LoadState::LoadState(const World& world, int time_steps)
   copt_.resize(umax_.size());
   min_copt_.resize(time_steps_);
   for (int t = 0; t < time_steps_; ++t) refresh(t);
+  background_copt_.assign(copt_.begin(), copt_.begin() + bs_count_);
 }
 
 double LoadState::utilization(int link, int t) const {

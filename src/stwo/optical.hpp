@@ -29,6 +29,8 @@ class LoadState {
   double c_opt(int bs, int t) const { return copt_[static_cast<std::size_t>(t) * bs_count_ + bs]; }
   const double* c_opt_row(int t) const { return &copt_[static_cast<std::size_t>(t) * bs_count_]; }
   double min_c_opt(int t) const { return min_copt_[t]; }
+  // C_opt(b) under background load alone.
+  const std::vector<double>& background_c_opt() const { return background_copt_; }
   // First step from which no UAV traffic has been added: C_opt is constant after it.
   int quiet_from() const { return quiet_from_; }
 
@@ -50,6 +52,7 @@ class LoadState {
   std::vector<double> umax_;
   std::vector<double> copt_;
   std::vector<double> min_copt_;
+  std::vector<double> background_copt_;
   int quiet_from_ = 0;
 };
 

@@ -67,24 +67,6 @@ std::vector<double> bs_major_terms(const World& world, const Policy& policy) {
 }
 
 template <class Policy>
-TimeCostToGo build_table(const World& world, const Policy& policy, const std::vector<double>& terms,
-                         int goal) {
-  const int n = world.node_count(), nb = world.bs_count();
-  const LoadState& load = policy.load();
-  const int t_flat = std::min(load.quiet_from(), load.time_steps() - 1);
-  return time_cost_to_go(world, goal, 0, t_flat, world.scenario().motion.allow_wait,
-                         [&](int t, std::vector<double>& w) {
-                           std::fill(w.begin(), w.end(), std::numeric_limits<double>::infinity());
-                           const double* copt = load.c_opt_row(t);
-                           for (int b = 0; b < nb; ++b) {
-                             const double oc = policy.gamma() * copt[b];
-                             const double* term = &terms[static_cast<std::size_t>(b) * n];
-                             for (int p = 0; p < n; ++p) w[p] = std::min(w[p], term[p] + oc);
-                           }
-                         });
-}
-
-template <class Policy>
 std::vector<double> static_lower_bounds(const World& world, const Policy& policy) {
   std::vector<double> s(world.node_count());
   for (int n = 0; n < world.node_count(); ++n) s[n] = policy.static_lower_bound(n);
@@ -106,7 +88,8 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
                                   world.scenario().cost.alpha);
   parts.time_prefix = time_prefix(policy, steps);
   if constexpr (kLoadAware<Policy>)
-    if (with_table) parts.table = build_table(world, policy, bs_major_terms(world, policy), goal);
+    if (with_table)
+      parts.table.emplace(world, goal, bs_major_terms(world, policy), policy.gamma(), policy.load());
   return parts;
 }
 
@@ -123,12 +106,21 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   std::map<int, StaticCostToGo> cost_to_go;  // one backward Dijkstra per distinct goal
   SearchArena arena;
   // Exact cost-to-go tables, for load-aware policies only (see heuristic.hpp).
-  const bool uses_tables = sequential && options.table_refresh_ratio > 0;
+  // One table per distinct goal, at most kMaxTables of them, and none when a
+  // table would exceed kMaxTableCells cells; the plain bound serves otherwise.
+  constexpr std::size_t kMaxTables = 8;
+  constexpr double kMaxTableCells = 64e6;
+  const bool uses_tables =
+      sequential && options.use_tables &&
+      static_cast<double>(world.node_count()) * load.time_steps() <= kMaxTableCells;
   std::vector<double> terms;
   if constexpr (kLoadAware<Policy>)
     if (uses_tables) terms = bs_major_terms(world, policy);
-  std::unique_ptr<TimeCostToGo> table;
-  bool refresh_table = true;
+  struct TableSlot {
+    std::unique_ptr<CostToGoTable> table;
+    int changed_until = 0;  // traffic added since the last update lies before this step
+  };
+  std::map<int, TableSlot> tables;
   const int total = static_cast<int>(scenario.uavs.size());
   for (int k = 0; k < total; ++k) {
     const auto& spec = scenario.uavs[k];
@@ -150,19 +142,26 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
 
     const SearchQuery query{nodes[k].start, nodes[k].goal, spec.departure, horizon,
                             scenario.motion.allow_wait};
+    const CostToGoTable* table = nullptr;
     if constexpr (kLoadAware<Policy>) {
-      if (uses_tables && (!table || table->goal != nodes[k].goal || refresh_table)) {
-        table = std::make_unique<TimeCostToGo>(build_table(world, policy, terms, nodes[k].goal));
-        ++out.exact_tables;
+      auto slot = tables.find(nodes[k].goal);
+      if (uses_tables && slot == tables.end() && tables.size() < kMaxTables) {
+        slot = tables.emplace(nodes[k].goal, TableSlot{}).first;
+        slot->second.table = std::make_unique<CostToGoTable>(world, nodes[k].goal, terms,
+                                                             policy.gamma(), load);
+        ++out.table_builds;
+      } else if (slot != tables.end() && slot->second.changed_until > 0) {
+        slot->second.table->update(load, slot->second.changed_until);
+        slot->second.changed_until = 0;
+        ++out.table_updates;
       }
+      if (slot != tables.end()) table = slot->second.table.get();
     }
-    const Heuristic heuristic{&h, &prefix, table.get()};
+    const Heuristic heuristic{&h, &prefix, table};
     SearchResult r = space_time_astar(world, policy, heuristic, query, arena);
     if (!r.found)
       throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
                        std::to_string(horizon));
-    refresh_table = static_cast<double>(r.expansions) >
-                    options.table_refresh_ratio * static_cast<double>(r.nodes.size());
 
     UavPlan p;
     p.id = spec.id;
@@ -181,6 +180,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     out.expansions += p.expansions;
     if (sequential) {
       load.add_traffic(p.departure, p.serving, p.rate_mbps);  // Alg. 1, line 15
+      for (auto& [goal, slot] : tables) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
       prefix = time_prefix(policy, load.time_steps());
     }
     out.uavs.push_back(std::move(p));

@@ -125,19 +125,20 @@ struct PlanResult {
   Method method = Method::Stwo;
   std::vector<UavPlan> uavs;
   std::int64_t expansions = 0;
-  int exact_tables = 0;  // exact cost-to-go tables built
+  int table_builds = 0;   // exact cost-to-go tables built
+  int table_updates = 0;  // incremental table updates
   double wall_ms = 0;
 };
 
 struct PlanOptions {
   // Called after each UAV with (planned, total); for progress display.
   std::function<void(int, int)> on_progress;
-  // Load-aware methods: build an exact time-dependent cost-to-go table
-  // (heuristic.hpp) before a UAV when the previous search expanded more than
-  // this many states per step of its path; 0 never builds one (plain
-  // heuristic). Either way every path is optimal; this only trades table
-  // building against search effort.
-  double table_refresh_ratio = 4.0;
+  // Load-aware methods keep an exact cost-to-go table per goal
+  // (heuristic.hpp), brought up to date before each UAV; false uses the plain
+  // bound alone. Either way every path is optimal: this only trades table
+  // work against search effort (about 1 expansion per path step with tables,
+  // thousands without on the paper's scenario).
+  bool use_tables = true;
 };
 
 // Plans every UAV of the world's scenario with `method`. Sequential methods see
@@ -155,7 +156,7 @@ int time_steps_needed(const World& world);
 struct HeuristicParts {
   StaticCostToGo to_go;
   std::vector<double> time_prefix;
-  std::optional<TimeCostToGo> table;
+  std::optional<CostToGoTable> table;
   Heuristic view() const { return {&to_go, &time_prefix, table ? &*table : nullptr}; }
 };
 HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,

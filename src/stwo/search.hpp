@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -51,18 +52,24 @@ class StateTable {
   }
 
  private:
-  static constexpr int kPageBits = 12;
+  static constexpr int kPageBits = 8;  // 256 states, 4 KiB: a path touches few
   static constexpr std::uint64_t kPageSize = 1ull << kPageBits;
   std::vector<std::unique_ptr<Entry[]>> pages_;
   std::uint32_t stamp_ = 0;
 };
 
 // Binary min-heap on f, ties to larger g (deeper first), then smaller state id,
-// so the search order, and hence the returned path, is deterministic.
+// so the search order, and hence the returned path, is deterministic. f is
+// ordered by an integer key, f quantised to a quantum set per search (1e-11 of
+// h(start)): along an optimal path g + h is the same number up to rounding
+// noise of the two sums, and without the quantum that noise, not g, would
+// break the ties and the search would wander across plateaus of equally good
+// states. The goal is popped with f <= C* + quantum (1e-11 relative), far
+// below what the rounding of the sums themselves allows one to claim.
 class OpenList {
  public:
   struct Item {
-    double f;
+    std::int64_t key;
     double g;
     std::uint64_t state;
   };
@@ -98,7 +105,7 @@ class OpenList {
 
  private:
   static bool before(const Item& a, const Item& b) {
-    if (a.f != b.f) return a.f < b.f;
+    if (a.key != b.key) return a.key < b.key;
     if (a.g != b.g) return a.g > b.g;
     return a.state < b.state;
   }
@@ -131,7 +138,7 @@ struct SearchResult {
 struct Heuristic {
   const StaticCostToGo* to_go = nullptr;
   const std::vector<double>* time_prefix = nullptr;  // M(t), absolute time
-  const TimeCostToGo* table = nullptr;
+  const CostToGoTable* table = nullptr;
 
   int steps(int node) const { return to_go->steps[node]; }
   double operator()(int node, int t) const {
@@ -152,6 +159,11 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
   const double alpha = world.scenario().cost.alpha;
   if (h.steps(q.start) > q.horizon) return result;
   auto heuristic = [&](int node, int tau) { return h(node, q.departure + tau); };
+  // f(start) sits mid-bucket, so the rounding noise of an exact heuristic
+  // never carries an optimal path's f across a bucket boundary.
+  const double f_start = heuristic(q.start, 0);
+  const double quantum = 1e-11 * std::max(1.0, f_start);
+  auto key = [&](double f) { return std::llround((f - f_start) / quantum); };
 
   arena.table.reset(n_nodes * static_cast<std::uint64_t>(q.horizon + 1));
   arena.open.clear();
@@ -159,7 +171,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
   {
     auto& e = arena.table.at(static_cast<std::uint64_t>(q.start));
     e = {0.0, stamp, static_cast<std::uint8_t>(kWait), 0};
-    arena.open.push({heuristic(q.start, 0), 0.0, static_cast<std::uint64_t>(q.start)});
+    arena.open.push({key(heuristic(q.start, 0)), 0.0, static_cast<std::uint64_t>(q.start)});
   }
   const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
   std::uint64_t goal_state = 0;
@@ -191,7 +203,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       auto& e = arena.table.at(state);
       if (e.stamp == stamp && (e.closed || e.g <= g)) continue;
       e = {g, stamp, static_cast<std::uint8_t>(m), 0};
-      arena.open.push({g + heuristic(next, tau + 1), g, state});
+      arena.open.push({key(g + heuristic(next, tau + 1)), g, state});
     }
   }
   if (!result.found) return result;
