@@ -15,7 +15,19 @@ option(STWO_BUILD_BENCH "Build the Google Benchmark suite" ON)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 
+option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-add contraction: results are then the same bit for bit
+# whatever vector width the compiler picks, so runs stay reproducible.
+add_compile_options(-ffp-contract=off)
+if(STWO_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native STWO_HAS_MARCH_NATIVE)
+  if(STWO_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 
 add_library(stwo_core
   src/stwo/radio.cpp

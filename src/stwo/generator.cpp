@@ -9,6 +9,15 @@
 
 namespace stwo {
 
+namespace {
+// "BS" + 3 -> "BS3" (appending avoids a GCC 12 -Wrestrict false positive).
+std::string label(const char* prefix, long long n) {
+  std::string s(prefix);
+  s += std::to_string(n);
+  return s;
+}
+}  // namespace
+
 void regenerate_uavs(Scenario& scenario) {
   if (!scenario.uav_generator)
     throw InputError("uav_generator: the scenario has no UAV generator to draw UAVs from");
@@ -59,7 +68,7 @@ Scenario generate_city(const CityOptions& o) {
   if (o.uavs < 0) throw InputError("generate: --uavs must be >= 0");
   SplitMix64 rng(o.seed);
   Scenario s;
-  s.name = "city-" + std::to_string(o.width) + "x" + std::to_string(o.height) + "-seed" + std::to_string(o.seed);
+  s.name = label("city-", o.width) + label("x", o.height) + label("-seed", static_cast<long long>(o.seed));
   s.grid = {o.width, o.height, o.resolution_m};
   const double size_x = (o.width - 1) * o.resolution_m, size_y = (o.height - 1) * o.resolution_m;
   const double goal_x = std::round(0.9 * (o.width - 1)) * o.resolution_m;
@@ -68,7 +77,7 @@ Scenario generate_city(const CityOptions& o) {
   // Buildings: footprints 3-12 % of the side, kept off the goal.
   for (int b = 0; b < o.buildings; ++b) {
     Building box;
-    box.name = "B" + std::to_string(b + 1);
+    box.name = label("B", b + 1);
     for (int attempt = 0; attempt < 100; ++attempt) {
       const double w = (0.03 + 0.09 * rng.uniform01()) * size_x;
       const double h = (0.03 + 0.09 * rng.uniform01()) * size_y;
@@ -88,7 +97,7 @@ Scenario generate_city(const CityOptions& o) {
 
   // Optical links: one AGG-Core link per AGG, one BS-AGG link per BS.
   for (int a = 0; a < o.aggregation_nodes; ++a)
-    s.links.push_back({"AGG" + std::to_string(a + 1) + "-CORE", "agg_core", o.agg_core_gbps, 0.0});
+    s.links.push_back({label("AGG", a + 1) + "-CORE", "agg_core", o.agg_core_gbps, 0.0});
 
   // BSs on a jittered lattice; each homed on the nearest AGG slot.
   const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(o.base_stations))));
@@ -96,14 +105,14 @@ Scenario generate_city(const CityOptions& o) {
   for (int b = 0; b < o.base_stations; ++b) {
     const int c = b % cols, r = b / cols;
     BaseStation bs;
-    bs.name = "BS" + std::to_string(b + 1);
+    bs.name = label("BS", b + 1);
     bs.x = std::round(((c + 0.25 + 0.5 * rng.uniform01()) / cols) * size_x);
     bs.y = std::round(((r + 0.25 + 0.5 * rng.uniform01()) / rows) * size_y);
     bs.height_m = std::round(20.0 + 20.0 * rng.uniform01());
     const int agg = (b * o.aggregation_nodes) / o.base_stations;
     const std::string bs_link = bs.name + "-AGG" + std::to_string(agg + 1);
     s.links.push_back({bs_link, "bs_agg", o.bs_agg_gbps, 0.0});
-    bs.backhaul = {bs_link, "AGG" + std::to_string(agg + 1) + "-CORE"};
+    bs.backhaul = {bs_link, label("AGG", agg + 1) + "-CORE"};
     s.base_stations.push_back(bs);
   }
 

@@ -96,9 +96,9 @@ CostToGoTable::CostToGoTable(const World& world, int goal, const std::vector<dou
   for (int p = 0; p < n; ++p) cell_of_[p] = static_cast<std::uint32_t>(padded(p));
   // Room for every layer the load can ever need, so growing never copies.
   layers_.reserve(static_cast<std::size_t>(load.time_steps()) * cells_);
-  w_.assign(cells_, inf);
-  a_.assign(cells_, inf);
-  d_.assign(cells_, inf);
+  w_.assign(3 * stride_, inf);
+  a_.assign(3 * stride_, inf);
+  d_.assign(3 * stride_, inf);
 
   // Flat part: static Dijkstra under background load only.
   std::vector<double> w(cells_, inf);
@@ -136,55 +136,87 @@ CostToGoTable::CostToGoTable(const World& world, int goal, const std::vector<dou
 }
 
 // One backward layer: J(p, t) = min over moves of (alpha*len + w(q, t+1)) + J(q, t+1),
-// w(q, t+1) = min_b (term(b, q) + gamma*C_opt(b, t+1)), in branch-free passes
-// over the padded grid that the compiler vectorises.
+// w(q, t+1) = min_b (term(b, q) + gamma*C_opt(b, t+1)). Row by row, with the
+// straight and diagonal candidates of three rows in a small rolling buffer
+// that stays in L1, and branch-free loops that the compiler vectorises.
 void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, double* j_out) const {
   const std::size_t s = stride_;
-  double* w = w_.data();
-  double* a = a_.data();
-  double* d = d_.data();
+  const std::size_t rows = cells_ / s;
   const double* copt = load.c_opt_row(t + 1);
-  for (int b = 0; b < bs_count_; ++b) {
-    const double oc = gamma_ * copt[b];
-    const double* term = &terms_[static_cast<std::size_t>(b) * cells_];
-    if (b == 0) {
-      for (std::size_t c = 0; c < cells_; ++c) w[c] = term[c] + oc;
-    } else {
-      for (std::size_t c = 0; c < cells_; ++c) {
-        const double v = term[c] + oc;
-        w[c] = v < w[c] ? v : w[c];
+  double oc[kMaxBsInline];
+  std::vector<double> oc_heap;
+  double* ocp = oc;
+  if (bs_count_ > kMaxBsInline) {
+    oc_heap.resize(bs_count_);
+    ocp = oc_heap.data();
+  }
+  for (int b = 0; b < bs_count_; ++b) ocp[b] = gamma_ * copt[b];
+  // Rows r-1, r, r+1 of a (straight) and d (diagonal) live in slots (r % 3).
+  auto fill_row = [&](std::size_t r) {
+    double* w = &w_[(r % 3) * s];
+    double* a = &a_[(r % 3) * s];
+    double* d = &d_[(r % 3) * s];
+    const std::size_t base = r * s;
+    const double* term0 = &terms_[base];
+    for (std::size_t i = 0; i < s; ++i) w[i] = term0[i] + ocp[0];
+    for (int b = 1; b < bs_count_; ++b) {
+      const double* term = &terms_[static_cast<std::size_t>(b) * cells_ + base];
+      const double o = ocp[b];
+      for (std::size_t i = 0; i < s; ++i) {
+        const double v = term[i] + o;
+        w[i] = v < w[i] ? v : w[i];
+      }
+    }
+    const double* jn = &j_next[base];
+    for (std::size_t i = 0; i < s; ++i) {
+      a[i] = (alen_straight_ + w[i]) + jn[i];
+      d[i] = (alen_diagonal_ + w[i]) + jn[i];
+    }
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::fill_n(j_out, s, inf);
+  std::fill_n(j_out + (rows - 1) * s, s, inf);
+  fill_row(0);
+  fill_row(1);
+  for (std::size_t r = 1; r + 1 < rows; ++r) {
+    fill_row(r + 1);
+    const double* a_dn = &a_[((r - 1) % 3) * s];
+    const double* a_md = &a_[(r % 3) * s];
+    const double* a_up = &a_[((r + 1) % 3) * s];
+    const double* d_dn = &d_[((r - 1) % 3) * s];
+    const double* d_up = &d_[((r + 1) % 3) * s];
+    const std::size_t base = r * s;
+    const double* pen0 = &diag_penalty_[base];               // (+1, +1)
+    const double* pen1 = &diag_penalty_[cells_ + base];      // (+1, -1)
+    const double* pen2 = &diag_penalty_[2 * cells_ + base];  // (-1, +1)
+    const double* pen3 = &diag_penalty_[3 * cells_ + base];  // (-1, -1)
+    double* out = &j_out[base];
+    out[0] = inf;
+    out[s - 1] = inf;
+    for (std::size_t i = 1; i + 1 < s; ++i) {
+      double best = a_md[i + 1];
+      best = a_md[i - 1] < best ? a_md[i - 1] : best;
+      best = a_up[i] < best ? a_up[i] : best;
+      best = a_dn[i] < best ? a_dn[i] : best;
+      const double d0 = d_up[i + 1] + pen0[i];
+      const double d1 = d_dn[i + 1] + pen1[i];
+      const double d2 = d_up[i - 1] + pen2[i];
+      const double d3 = d_dn[i - 1] + pen3[i];
+      best = d0 < best ? d0 : best;
+      best = d1 < best ? d1 : best;
+      best = d2 < best ? d2 : best;
+      best = d3 < best ? d3 : best;
+      out[i] = best;
+    }
+    if (allow_wait_) {
+      const double* w_md = &w_[(r % 3) * s];
+      const double* jn = &j_next[base];
+      for (std::size_t i = 1; i + 1 < s; ++i) {
+        const double stay = (0.0 + w_md[i]) + jn[i];
+        out[i] = stay < out[i] ? stay : out[i];
       }
     }
   }
-  for (std::size_t c = 0; c < cells_; ++c) {
-    a[c] = (alen_straight_ + w[c]) + j_next[c];
-    d[c] = (alen_diagonal_ + w[c]) + j_next[c];
-  }
-  const double* pen0 = &diag_penalty_[0];           // (+1, +1)
-  const double* pen1 = &diag_penalty_[cells_];      // (+1, -1)
-  const double* pen2 = &diag_penalty_[2 * cells_];  // (-1, +1)
-  const double* pen3 = &diag_penalty_[3 * cells_];  // (-1, -1)
-  const std::size_t lo = s + 1, hi = cells_ - s - 1;
-  for (std::size_t c = lo; c < hi; ++c) {
-    double best = a[c + 1];
-    best = a[c - 1] < best ? a[c - 1] : best;
-    best = a[c + s] < best ? a[c + s] : best;
-    best = a[c - s] < best ? a[c - s] : best;
-    const double d0 = d[c + s + 1] + pen0[c];
-    const double d1 = d[c - s + 1] + pen1[c];
-    const double d2 = d[c + s - 1] + pen2[c];
-    const double d3 = d[c - s - 1] + pen3[c];
-    best = d0 < best ? d0 : best;
-    best = d1 < best ? d1 : best;
-    best = d2 < best ? d2 : best;
-    best = d3 < best ? d3 : best;
-    j_out[c] = best;
-  }
-  if (allow_wait_)
-    for (std::size_t c = lo; c < hi; ++c) {
-      const double stay = (0.0 + w[c]) + j_next[c];
-      j_out[c] = stay < j_out[c] ? stay : j_out[c];
-    }
   j_out[padded(goal_)] = 0.0;
 }
 

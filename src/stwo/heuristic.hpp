@@ -91,6 +91,7 @@ class CostToGoTable {
     return static_cast<std::size_t>(node / width_ + 1) * stride_ + static_cast<std::size_t>(node % width_ + 1);
   }
   void layer(const LoadState& load, int t, const double* j_next, double* j_out) const;
+  static constexpr int kMaxBsInline = 64;
 
   int goal_;
   int width_, height_;
@@ -105,7 +106,7 @@ class CostToGoTable {
   std::vector<double> flat_;          // H_flat per cell
   std::vector<double> layers_;        // [t][cell], t < t_flat_
   std::vector<std::uint32_t> cell_of_;  // node -> padded cell
-  mutable std::vector<double> w_, a_, d_;
+  mutable std::vector<double> w_, a_, d_;  // three-row rolling buffers
 };
 
 }  // namespace stwo
