@@ -4,7 +4,9 @@
 // load and an attach floor; and the heuristic settings only change effort.
 #include <gtest/gtest.h>
 
+#include "stwo/default_scenario.hpp"
 #include "stwo/evaluate.hpp"
+#include "stwo/generator.hpp"
 #include "support.hpp"
 
 using namespace stwo;
@@ -113,5 +115,49 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, Optimality,
                          ::testing::Values(Method::Vanilla, Method::Signal, Method::Optical,
                                            Method::Stwo),
                          [](const auto& info) { return method_name(info.param); });
+
+}  // namespace
+
+namespace {
+
+// Mid-size scenarios: the table-guided search and the plain-bound search give
+// the same cost for every UAV under the same load (that of the planned run).
+void expect_plain_search_agrees(const Scenario& s, Method method) {
+  const World world(s);
+  const PlanResult r = plan(world, method);
+  LoadState load(world, time_steps_needed(world));
+  for (std::size_t k = 0; k < r.uavs.size(); ++k) {
+    const SearchResult plain = plan_one(world, method, load, static_cast<int>(k), false);
+    const SearchResult tabled = plan_one(world, method, load, static_cast<int>(k), true);
+    ASSERT_TRUE(plain.found);
+    EXPECT_TRUE(near(plain.cost, r.uavs[k].cost)) << method_name(method) << " uav " << k << ": plain "
+                                                  << plain.cost << " vs planned " << r.uavs[k].cost;
+    EXPECT_TRUE(near(tabled.cost, r.uavs[k].cost)) << method_name(method) << " uav " << k;
+    EXPECT_LE(tabled.expansions, plain.expansions) << method_name(method) << " uav " << k;
+    load.add_traffic(r.uavs[k].departure, r.uavs[k].serving, r.uavs[k].rate_mbps);
+  }
+}
+
+TEST(MidSize, TablesAgreeWithThePlainSearchOnAGeneratedCity) {
+  CityOptions o;
+  o.width = o.height = 40;
+  o.buildings = 6;
+  o.base_stations = 6;
+  o.aggregation_nodes = 3;
+  o.uavs = 24;
+  o.bs_agg_gbps = 5;
+  o.agg_core_gbps = 10;
+  o.seed = 11;
+  const Scenario s = generate_city(o);
+  for (Method m : {Method::Optical, Method::Stwo}) expect_plain_search_agrees(s, m);
+}
+
+TEST(MidSize, TablesAgreeWithThePlainSearchOnThePaperScenario) {
+  Scenario s = default_scenario();
+  s.uav_generator->count = 8;
+  s.links[0].capacity_gbps = s.links[1].capacity_gbps = 5;  // make 8 UAVs congest
+  regenerate_uavs(s);
+  for (Method m : {Method::Optical, Method::Stwo}) expect_plain_search_agrees(s, m);
+}
 
 }  // namespace

@@ -69,8 +69,17 @@ std::vector<double> prefix_sums(const std::vector<double>& per_step) {
 
 namespace stwo {
 
+double CostToGoTable::bytes_for(const World& world, int layers) {
+  return (static_cast<double>(world.width()) + 2) * (static_cast<double>(world.height()) + 2) *
+         static_cast<double>(layers) * sizeof(double);
+}
+
+int CostToGoTable::layers_for(const LoadState& load) {
+  return std::min(load.quiet_from(), load.time_steps() - 1);
+}
+
 CostToGoTable::CostToGoTable(const World& world, int goal, const std::vector<double>& terms,
-                             double gamma, const LoadState& load)
+                             double gamma, const LoadState& load, std::size_t max_layers_reserved)
     : goal_(goal),
       width_(world.width()),
       height_(world.height()),
@@ -94,8 +103,9 @@ CostToGoTable::CostToGoTable(const World& world, int goal, const std::vector<dou
       if (world.move_mask(p) & (1u << m)) diag_penalty_[(m - 4) * cells_ + padded(p)] = 0.0;
   cell_of_.resize(n);
   for (int p = 0; p < n; ++p) cell_of_[p] = static_cast<std::uint32_t>(padded(p));
-  // Room for every layer the load can ever need, so growing never copies.
-  layers_.reserve(static_cast<std::size_t>(load.time_steps()) * cells_);
+  // Room for every layer the load can need (within the caller's budget), so
+  // growing never copies.
+  layers_.reserve(std::min<std::size_t>(load.time_steps(), max_layers_reserved) * cells_);
   w_.assign(3 * stride_, inf);
   a_.assign(3 * stride_, inf);
   d_.assign(3 * stride_, inf);
@@ -221,7 +231,7 @@ void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, do
 }
 
 void CostToGoTable::update(const LoadState& load, int changed_until) {
-  const int new_flat = std::min(load.quiet_from(), load.time_steps() - 1);
+  const int new_flat = layers_for(load);
   if (new_flat > t_flat_)
     layers_.resize(static_cast<std::size_t>(new_flat) * cells_, std::numeric_limits<double>::infinity());
   t_flat_ = std::max(t_flat_, new_flat);

@@ -70,7 +70,12 @@ class CostToGoTable {
   // terms: term(b, p) BS-major over plain node indices, +inf where b is not
   // eligible at p or p is impassable.
   CostToGoTable(const World& world, int goal, const std::vector<double>& terms, double gamma,
-                const LoadState& load);
+                const LoadState& load, std::size_t max_layers_reserved);
+
+  // Bytes the layers take for `layers` time steps on this world's grid.
+  static double bytes_for(const World& world, int layers);
+  // Layers the table holds after an update under `load`.
+  static int layers_for(const LoadState& load);
 
   int goal() const { return goal_; }
   int t_flat() const { return t_flat_; }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <limits>
 #include <map>
+#include <set>
 #include <memory>
 #include <sstream>
 
@@ -89,7 +90,8 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
   parts.time_prefix = time_prefix(policy, steps);
   if constexpr (kLoadAware<Policy>)
     if (with_table)
-      parts.table.emplace(world, goal, bs_major_terms(world, policy), policy.gamma(), policy.load());
+      parts.table.emplace(world, goal, bs_major_terms(world, policy), policy.gamma(), policy.load(),
+                          static_cast<std::size_t>(steps));
   return parts;
 }
 
@@ -106,13 +108,15 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   std::map<int, StaticCostToGo> cost_to_go;  // one backward Dijkstra per distinct goal
   SearchArena arena;
   // Exact cost-to-go tables, for load-aware policies only (see heuristic.hpp).
-  // One table per distinct goal, at most kMaxTables of them, and none when a
-  // table would exceed kMaxTableCells cells; the plain bound serves otherwise.
+  // One table per distinct goal, at most kMaxTables of them, within the
+  // memory budget; a goal whose table would outgrow it falls back to the
+  // plain bound (still exact, only slower).
   constexpr std::size_t kMaxTables = 8;
-  constexpr double kMaxTableCells = 64e6;
-  const bool uses_tables =
-      sequential && options.use_tables &&
-      static_cast<double>(world.node_count()) * load.time_steps() <= kMaxTableCells;
+  const double budget = options.table_memory_mb * 1024.0 * 1024.0;
+  const bool uses_tables = sequential && options.use_tables;
+  const auto reserve_layers = static_cast<std::size_t>(
+      std::max(1.0, budget / std::max(1.0, CostToGoTable::bytes_for(world, 1)) / kMaxTables));
+  std::set<int> over_budget;  // goals that fell back to the plain bound
   std::vector<double> terms;
   if constexpr (kLoadAware<Policy>)
     if (uses_tables) terms = bs_major_terms(world, policy);
@@ -144,11 +148,20 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
                             scenario.motion.allow_wait};
     const CostToGoTable* table = nullptr;
     if constexpr (kLoadAware<Policy>) {
-      auto slot = tables.find(nodes[k].goal);
-      if (uses_tables && slot == tables.end() && tables.size() < kMaxTables) {
-        slot = tables.emplace(nodes[k].goal, TableSlot{}).first;
-        slot->second.table = std::make_unique<CostToGoTable>(world, nodes[k].goal, terms,
-                                                             policy.gamma(), load);
+      const int goal = nodes[k].goal;
+      auto slot = tables.find(goal);
+      const double need = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(load)) *
+                          static_cast<double>(tables.size() + (slot == tables.end()));
+      if (uses_tables && need > budget && !over_budget.count(goal)) {
+        over_budget.insert(goal);
+        if (slot != tables.end()) tables.erase(slot);
+        slot = tables.end();
+        out.table_fallback = true;
+      }
+      if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
+        slot = tables.emplace(goal, TableSlot{}).first;
+        slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, policy.gamma(),
+                                                             load, reserve_layers);
         ++out.table_builds;
       } else if (slot != tables.end() && slot->second.changed_until > 0) {
         slot->second.table->update(load, slot->second.changed_until);
@@ -216,6 +229,32 @@ HeuristicParts heuristic_parts(Method method, const World& world, const LoadStat
     case Method::Signal: return parts_for(world, SignalPolicy(world), steps, goal, with_table);
     case Method::Optical: return parts_for(world, OpticalPolicy(world, load), steps, goal, with_table);
     case Method::Stwo: return parts_for(world, StwoPolicy(world, load), steps, goal, with_table);
+  }
+  return {};
+}
+
+namespace {
+template <class Policy>
+SearchResult plan_one_with(const World& world, const Policy& policy, const LoadState& load,
+                           int index, bool use_table) {
+  const auto nodes = validate_uavs(world);
+  const auto& spec = world.scenario().uavs.at(index);
+  const HeuristicParts parts = parts_for(world, policy, load.time_steps(), nodes[index].goal, use_table);
+  SearchArena arena;
+  return space_time_astar(world, policy, parts.view(),
+                          SearchQuery{nodes[index].start, nodes[index].goal, spec.departure,
+                                      world.scenario().horizon(), world.scenario().motion.allow_wait},
+                          arena);
+}
+}  // namespace
+
+SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
+                      bool use_table) {
+  switch (method) {
+    case Method::Vanilla: return plan_one_with(world, VanillaPolicy(world), load, index, use_table);
+    case Method::Signal: return plan_one_with(world, SignalPolicy(world), load, index, use_table);
+    case Method::Optical: return plan_one_with(world, OpticalPolicy(world, load), load, index, use_table);
+    case Method::Stwo: return plan_one_with(world, StwoPolicy(world, load), load, index, use_table);
   }
   return {};
 }

@@ -127,6 +127,7 @@ struct PlanResult {
   std::int64_t expansions = 0;
   int table_builds = 0;   // exact cost-to-go tables built
   int table_updates = 0;  // incremental table updates
+  bool table_fallback = false;  // some goal outgrew the table memory budget
   double wall_ms = 0;
 };
 
@@ -139,6 +140,8 @@ struct PlanOptions {
   // work against search effort (about 1 expansion per path step with tables,
   // thousands without on the paper's scenario).
   bool use_tables = true;
+  // Memory the tables may take together; past it a goal falls back to the plain bound.
+  double table_memory_mb = 2048;
 };
 
 // Plans every UAV of the world's scenario with `method`. Sequential methods see
@@ -161,6 +164,11 @@ struct HeuristicParts {
 };
 HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,
                                bool with_table);
+
+// The search a plan runs for UAV `index` alone under `load` (tests and tools):
+// with use_table false, the plain bound only.
+SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
+                      bool use_table);
 
 // The node part of the step cost for `method` at (node, t) under `load`,
 // through the same policy objects the search uses.

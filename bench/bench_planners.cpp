@@ -1,0 +1,134 @@
+// Planner benchmarks: wall time of one stwo::plan(world, method) call, i.e. all
+// UAVs of a scenario planned with one method (Alg. 1 for the load-aware ones).
+// Scenario and World are built outside the timed loop. Method numbers:
+// 0 vanilla, 1 signal, 2 optical, 3 stwo (stwo::Method order).
+//
+//   BM_DefaultScenario/method:M/uavs:N   embedded paper scenario, N UAVs
+//   BM_GridSize/method:M/side:S          generate_city S x S nodes, 100 UAVs
+//   BM_BaseStations/method:M/bs:B        generate_city 100 x 100, B BSs, 100 UAVs
+//   BM_Tables/method:M/tables:T          default scenario, 40 UAVs, exact
+//                                        cost-to-go tables on (1) or off (0)
+//
+// Counters (from the last iteration; planning is deterministic): uavs,
+// expansions (PlanResult::expansions), exp_per_step (expansions per path step,
+// summed over UAVs) and table_updates (PlanResult::table_updates).
+//
+// Run:  make bench
+//   or  ./build/bench/stwo_bench --benchmark_counters_tabular=true
+//           --benchmark_filter='BM_GridSize/.*'
+//           --benchmark_out=bench.json --benchmark_out_format=json
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <exception>
+#include <string>
+
+#include "stwo/default_scenario.hpp"
+#include "stwo/generator.hpp"
+#include "stwo/planners.hpp"
+#include "stwo/world.hpp"
+
+namespace {
+
+using stwo::Method;
+
+constexpr auto kVanilla = static_cast<std::int64_t>(Method::Vanilla);
+constexpr auto kSignal = static_cast<std::int64_t>(Method::Signal);
+constexpr auto kOptical = static_cast<std::int64_t>(Method::Optical);
+constexpr auto kStwo = static_cast<std::int64_t>(Method::Stwo);
+
+stwo::Scenario default_with_uavs(int n) {
+  stwo::Scenario s = stwo::default_scenario();
+  s.uav_generator->count = n;
+  stwo::regenerate_uavs(s);
+  return s;
+}
+
+stwo::Scenario city(int side, int buildings, int base_stations) {
+  stwo::CityOptions o;
+  o.width = o.height = side;
+  o.resolution_m = 10.0;
+  o.buildings = buildings;
+  o.base_stations = base_stations;
+  o.aggregation_nodes = std::max(3, base_stations / 3);
+  o.uavs = 100;
+  return stwo::generate_city(o);
+}
+
+// Times plan() over the benchmark loop and reports the counters.
+void time_plan(benchmark::State& state, const stwo::Scenario& scenario, Method method,
+               const stwo::PlanOptions& options = {}) {
+  const stwo::World world(scenario);
+  stwo::PlanResult result;
+  for (auto _ : state) {
+    try {
+      result = stwo::plan(world, method, options);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
+    benchmark::DoNotOptimize(result.expansions);
+  }
+  std::int64_t steps = 0;
+  for (const stwo::UavPlan& u : result.uavs)
+    if (!u.nodes.empty()) steps += static_cast<std::int64_t>(u.nodes.size()) - 1;
+  state.counters["uavs"] = static_cast<double>(result.uavs.size());
+  state.counters["expansions"] = static_cast<double>(result.expansions);
+  state.counters["exp_per_step"] =
+      steps > 0 ? static_cast<double>(result.expansions) / static_cast<double>(steps) : 0.0;
+  state.counters["table_updates"] = static_cast<double>(result.table_updates);
+  state.SetLabel(stwo::method_name(method));
+}
+
+Method method_of(const benchmark::State& state) { return static_cast<Method>(state.range(0)); }
+
+// 1. Against UAV count on the embedded default scenario.
+void BM_DefaultScenario(benchmark::State& state) {
+  time_plan(state, default_with_uavs(static_cast<int>(state.range(1))), method_of(state));
+}
+BENCHMARK(BM_DefaultScenario)
+    ->ArgNames({"method", "uavs"})
+    ->ArgsProduct({{kVanilla, kSignal, kOptical, kStwo}, {40, 80, 120, 160, 200}})
+    ->Args({kVanilla, 400})->Args({kStwo, 400})
+    ->Args({kVanilla, 1000})->Args({kStwo, 1000})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// 2. Against grid size: side x side nodes at 10 m, 100 UAVs, 5 BSs, 3 AGGs.
+void BM_GridSize(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(1));
+  const int buildings = static_cast<int>(state.range(2));
+  time_plan(state, city(side, buildings, 5), method_of(state));
+}
+BENCHMARK(BM_GridSize)
+    ->ArgNames({"method", "side", "buildings"})
+    ->ArgsProduct({{kVanilla, kStwo}, {100, 200, 400, 1000}, {10}})
+    ->ArgsProduct({{kVanilla, kStwo}, {200}, {40}})
+    ->ArgsProduct({{kVanilla, kStwo}, {400}, {160}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// 3. Against BS count: 100 x 100 city, 100 UAVs, max(3, bs / 3) AGGs.
+void BM_BaseStations(benchmark::State& state) {
+  time_plan(state, city(100, 10, static_cast<int>(state.range(1))), method_of(state));
+}
+BENCHMARK(BM_BaseStations)
+    ->ArgNames({"method", "bs"})
+    ->ArgsProduct({{kVanilla, kStwo}, {5, 10, 25, 50, 100}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// 4. Heuristic ablation: exact cost-to-go tables on vs off.
+void BM_Tables(benchmark::State& state) {
+  stwo::PlanOptions options;
+  options.use_tables = state.range(1) != 0;
+  time_plan(state, default_with_uavs(40), method_of(state), options);
+}
+BENCHMARK(BM_Tables)
+    ->ArgNames({"method", "tables"})
+    ->ArgsProduct({{kOptical, kStwo}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
