@@ -14,6 +14,7 @@ option(STWO_BUILD_BENCH "Build the Google Benchmark suite" ON)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
+find_package(Threads REQUIRED)
 
 option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 
@@ -41,13 +42,17 @@ add_library(stwo_core
   src/stwo/default_scenario.cpp
   src/stwo/generator.cpp
   src/stwo/evaluate.cpp
-  src/stwo/files.cpp)
+  src/stwo/files.cpp
+  src/stwo/sweep.cpp)
 target_include_directories(stwo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
 
 add_library(stwo_cli_lib src/cli/commands.cpp src/cli/progress.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
+# `stwo reproduce` runs the figure and report script from the source tree
+# (override with the STWO_TOOLS_DIR environment variable).
+target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
 
 add_executable(stwo src/cli/main.cpp)
 target_link_libraries(stwo PRIVATE stwo_cli_lib)

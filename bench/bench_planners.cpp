@@ -9,6 +9,10 @@
 //   BM_Tables/method:M/tables:T          default scenario, 40 UAVs, exact
 //                                        cost-to-go tables on (1) or off (0)
 //
+// Iteration counts are Google Benchmark's default (enough for 0.5 s, so one
+// for the slow cases); the slowest case takes about 10 s and the whole suite
+// a few minutes on 2 cores. Override with --benchmark_min_time=SECONDS.
+//
 // Counters (from the last iteration; planning is deterministic): uavs,
 // expansions (PlanResult::expansions), exp_per_step (expansions per path step,
 // summed over UAVs) and table_updates (PlanResult::table_updates).
@@ -90,24 +94,26 @@ void BM_DefaultScenario(benchmark::State& state) {
 BENCHMARK(BM_DefaultScenario)
     ->ArgNames({"method", "uavs"})
     ->ArgsProduct({{kVanilla, kSignal, kOptical, kStwo}, {40, 80, 120, 160, 200}})
-    ->Args({kVanilla, 400})->Args({kStwo, 400})
-    ->Args({kVanilla, 1000})->Args({kStwo, 1000})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->Args({kVanilla, 400})
+    ->Args({kStwo, 400})
+    ->Args({kVanilla, 1000})
+    ->Args({kStwo, 1000})
+    ->Unit(benchmark::kMillisecond);
 
 // 2. Against grid size: side x side nodes at 10 m, 100 UAVs, 5 BSs, 3 AGGs.
+// generate_city sizes building footprints as a fraction of the side, so a
+// fixed count of 10 keeps the layout (about 5 % impassable) the same at every
+// size. Stwo at 400 and 1000 is left out: its cost-to-go table outgrows the
+// default table memory budget there and the plain-bound fallback takes minutes.
 void BM_GridSize(benchmark::State& state) {
-  const int side = static_cast<int>(state.range(1));
-  const int buildings = static_cast<int>(state.range(2));
-  time_plan(state, city(side, buildings, 5), method_of(state));
+  time_plan(state, city(static_cast<int>(state.range(1)), 10, 5), method_of(state));
 }
 BENCHMARK(BM_GridSize)
-    ->ArgNames({"method", "side", "buildings"})
-    ->ArgsProduct({{kVanilla, kStwo}, {100, 200, 400, 1000}, {10}})
-    ->ArgsProduct({{kVanilla, kStwo}, {200}, {40}})
-    ->ArgsProduct({{kVanilla, kStwo}, {400}, {160}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->ArgNames({"method", "side"})
+    ->ArgsProduct({{kVanilla, kStwo}, {100, 200}})
+    ->Args({kVanilla, 400})
+    ->Args({kVanilla, 1000})
+    ->Unit(benchmark::kMillisecond);
 
 // 3. Against BS count: 100 x 100 city, 100 UAVs, max(3, bs / 3) AGGs.
 void BM_BaseStations(benchmark::State& state) {
@@ -116,8 +122,7 @@ void BM_BaseStations(benchmark::State& state) {
 BENCHMARK(BM_BaseStations)
     ->ArgNames({"method", "bs"})
     ->ArgsProduct({{kVanilla, kStwo}, {5, 10, 25, 50, 100}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->Unit(benchmark::kMillisecond);
 
 // 4. Heuristic ablation: exact cost-to-go tables on vs off.
 void BM_Tables(benchmark::State& state) {
@@ -128,7 +133,6 @@ void BM_Tables(benchmark::State& state) {
 BENCHMARK(BM_Tables)
     ->ArgNames({"method", "tables"})
     ->ArgsProduct({{kOptical, kStwo}, {1, 0}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

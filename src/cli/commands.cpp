@@ -1,7 +1,13 @@
 #include "commands.hpp"
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include <sys/wait.h>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -17,6 +23,7 @@
 #include "stwo/planners.hpp"
 #include "stwo/result_io.hpp"
 #include "stwo/scenario_io.hpp"
+#include "stwo/sweep.hpp"
 
 namespace stwo::cli {
 namespace {
@@ -256,6 +263,114 @@ int cmd_check(const std::string& file) {
   return 0;
 }
 
+struct SweepArgs {
+  std::vector<std::string> vary;
+  int seeds = 1;
+  std::vector<std::string> methods = {"vanilla", "signal", "optical", "stwo"};
+  int threads = 0;
+  std::string shard = "1/1";
+};
+
+int default_threads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : static_cast<int>(hw);
+}
+
+SweepSpec sweep_spec(const SweepArgs& a) {
+  SweepSpec spec;
+  for (const auto& v : a.vary) {
+    try {
+      spec.vary.push_back(parse_vary(v));
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  if (a.seeds < 1) throw UsageError("--seeds must be >= 1, got " + std::to_string(a.seeds));
+  spec.seeds = a.seeds;
+  spec.methods = parse_methods(a.methods, "--methods");
+  return spec;
+}
+
+int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir, int threads,
+                  Shard shard, const std::string& label) {
+  Progress progress("stwo: " + label, "jobs");
+  SweepOptions options;
+  options.threads = threads;
+  options.shard = shard;
+  options.on_progress = [&](int done, int total) { progress.update(done, total); };
+  const SweepOutcome o = run_sweep(base, spec, dir, options);
+  progress.finish();
+  std::cerr << "stwo: " << label << ": " << o.jobs_run << " jobs run, " << o.jobs_skipped
+            << " already done, " << o.jobs_total << " in this shard; wrote " << dir
+            << "/runs.csv and summary.csv\n";
+  return 0;
+}
+
+int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& out) {
+  if (a.vary.empty()) throw UsageError("--vary: give at least one PARAM=v1,v2,...");
+  const SweepSpec spec = sweep_spec(a);
+  Shard shard;
+  try {
+    shard = parse_shard(a.shard);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+  const Scenario base = load_scenario(so);
+  return run_one_sweep(base, spec, out, default_threads(a.threads), shard, "sweep");
+}
+
+int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
+  merge_sweeps(dirs, out);
+  std::cerr << "stwo: merged " << dirs.size() << " sweep directories into " << out << "\n";
+  return 0;
+}
+
+// The paper's evaluation: four sweeps, then figures and REPORT.md (tools/report.py).
+int cmd_reproduce(const ScenarioOptions& so, int seeds, int threads, const std::string& out,
+                  bool no_figures) {
+  if (seeds < 1) throw UsageError("--seeds must be >= 1");
+  const Scenario base = load_scenario(so);
+  struct Part {
+    const char* dir;
+    const char* vary;
+  };
+  // The ablation setting is not stated in the paper: Vanilla's 336 % is 168
+  // UAVs on a 50 Gbps link, which fits N = 240 at 1000 Mbps (README).
+  const Part parts[] = {{"uavs", "uavs=40,80,120,160,200"},
+                        {"rate", "rate_mbps=500,750,1000,1250,1500"},
+                        {"capacity", "agg_core_gbps=50,60,70,80,90,100"},
+                        {"ablation", "uavs=240"}};
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& part : parts) {
+    SweepSpec spec;
+    spec.vary.push_back(parse_vary(part.vary));
+    spec.seeds = seeds;
+    spec.methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
+    run_one_sweep(base, spec, out + "/" + part.dir, default_threads(threads), Shard{}, part.dir);
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cerr << "stwo: reproduce: sweeps took " << fixed(secs, 1) << " s\n";
+  if (no_figures) return 0;
+  const char* env = std::getenv("STWO_TOOLS_DIR");
+  const std::string tools = env ? env : STWO_TOOLS_DIR;
+  // Debian's matplotlib belongs to /usr/bin/python3, which a python3 earlier
+  // on PATH (pyenv, conda) may shadow; STWO_PYTHON overrides.
+  const char* py_env = std::getenv("STWO_PYTHON");
+  const std::string python = py_env                                   ? py_env
+                             : std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3"
+                                                                          : "python3";
+  const std::string cmd = "'" + python + "' '" + tools + "/report.py' '" + out + "'";
+  const int raw = std::system(cmd.c_str());
+  const int rc = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
+  if (rc != 0)
+    throw InputError("reproduce: " + python + " " + tools + "/report.py failed (status " +
+                     std::to_string(rc) + "); the CSVs are in " + out +
+                     ". Figures need python3 with matplotlib (Debian: python3-matplotlib)");
+  std::cerr << "stwo: reproduce: wrote " << out << "/REPORT.md and the figures\n";
+  return 0;
+}
+
 int cmd_generate(const CityOptions& o, const std::string& out) {
   const Scenario s = generate_city(o);
   write_file_atomic(out, scenario_to_json(s).dump(2) + "\n");
@@ -312,6 +427,33 @@ int run(int argc, char** argv) {
   generate->add_option("--seed", city.seed, "Random seed")->capture_default_str();
   generate->add_option("--out", out, "Output scenario JSON")->required();
 
+  SweepArgs sweep_args;
+  auto* sweep = app.add_subcommand("sweep", "Run a parameter sweep: values x seeds x methods, resumable");
+  add_scenario_options(*sweep, so);
+  sweep->add_option("--vary", sweep_args.vary,
+                    "PARAM=v1,v2,... (repeatable; uavs, rate_mbps, agg_core_gbps, bs_agg_gbps, alpha, "
+                    "beta, gamma, theta, k, rsrp_min_dbm, horizon)")
+      ->required();
+  sweep->add_option("--seeds", sweep_args.seeds, "Seeds 1..K of the UAV generator")->capture_default_str();
+  sweep->add_option("--methods", sweep_args.methods, "Comma-separated methods (default: all four)")->delimiter(',');
+  sweep->add_option("--threads", sweep_args.threads, "Worker threads (default: all cores)");
+  sweep->add_option("--shard", sweep_args.shard, "Run only shard i of n (i/n), e.g. for a job array")->capture_default_str();
+  sweep->add_option("--out", out, "Sweep directory (a rerun resumes it)")->required();
+
+  std::vector<std::string> merge_dirs;
+  auto* merge = app.add_subcommand("merge", "Join the shards of one sweep into one directory");
+  merge->add_option("dirs", merge_dirs, "Sweep directories (shards)")->required();
+  merge->add_option("--out", out, "Merged sweep directory")->required();
+
+  int seeds = 10, threads = 0;
+  bool no_figures = false;
+  auto* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's evaluation: sweeps, Table II, Figures 2-4, REPORT.md");
+  add_scenario_options(*reproduce, so);
+  reproduce->add_option("--seeds", seeds, "Seeds per point")->capture_default_str();
+  reproduce->add_option("--threads", threads, "Worker threads (default: all cores)");
+  reproduce->add_flag("--no-figures", no_figures, "Write the CSVs only");
+  reproduce->add_option("--out", out, "Output directory")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -324,6 +466,9 @@ int run(int argc, char** argv) {
     if (compare->parsed()) return cmd_compare(so, methods, format);
     if (check->parsed()) return cmd_check(result_file);
     if (generate->parsed()) return cmd_generate(city, out);
+    if (sweep->parsed()) return cmd_sweep(so, sweep_args, out);
+    if (merge->parsed()) return cmd_merge(merge_dirs, out);
+    if (reproduce->parsed()) return cmd_reproduce(so, seeds, threads, out, no_figures);
   } catch (const UsageError& e) {
     std::cerr << "stwo: error: " << e.what() << "\n";
     return 2;

@@ -9,13 +9,14 @@ namespace stwo::cli {
 
 class Progress {
  public:
-  explicit Progress(std::string label);
+  explicit Progress(std::string label, std::string unit = "UAVs");
   ~Progress();
   void update(int done, int total);
   void finish();
 
  private:
   std::string label_;
+  std::string unit_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_{};
   bool enabled_;
