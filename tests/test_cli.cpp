@@ -273,4 +273,77 @@ TEST_F(Cli, DefaultScenarioShowsThePapersClaimsAtN200) {
     EXPECT_LE(v("vanilla", "avg_length_m"), v(other, "avg_length_m")) << other;
 }
 
+TEST_F(Cli, BadVaryIsRefusedBeforeAnyRun) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--vary speed=1,2", "unknown parameter \"speed\""},
+      {"--vary uavs=", "the list of values is empty"},
+      {"--vary rate_mbps=fast", "\"fast\" is not a number"},
+      {"--vary uavs=10,12.5", "uavs takes positive integers"},
+      {"--vary uavs=10 --shard 3/2", "--shard 3/2"},
+      {"--vary uavs=10 --methods stwo,astar", "unknown method \"astar\""}};
+  for (const auto& [args, needle] : cases) {
+    const CliRun r = stwo(std::string("sweep ") + args + " --out sw");
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(path("sw"))) << args;
+  }
+}
+
+TEST_F(Cli, KilledSweepResumesToTheSameFiles) {
+  const std::string sweep = "sweep --vary uavs=30,60 --seeds 4 --methods vanilla,stwo --threads 2";
+  ASSERT_EQ(stwo(sweep + " --out clean").status, 0);
+  // Killed part-way (or, on a fast machine, finished): a rerun completes it.
+  stwo("--version");  // warm the binary
+  const std::string kill = std::string("cd '") + dir_.string() + "' && timeout -s KILL 0.4 '" +
+                           STWO_BINARY + "' " + sweep + " --out cut >/dev/null 2>&1";
+  (void)std::system(kill.c_str());
+  const CliRun again = stwo(sweep + " --out cut");
+  ASSERT_EQ(again.status, 0) << again.err;
+  auto strip = [&](const fs::path& p) {
+    // Drop the wall_ms columns: the only ones allowed to differ.
+    std::istringstream in(slurp(p));
+    std::string line, out;
+    std::vector<bool> keep;
+    bool header = true;
+    while (std::getline(in, line)) {
+      std::stringstream ss(line);
+      std::string cell;
+      std::size_t i = 0;
+      while (std::getline(ss, cell, ',')) {
+        if (header) keep.push_back(cell.rfind("wall_ms", 0) != 0);
+        if (keep[i++]) out += cell + ',';
+      }
+      header = false;
+      out += '\n';
+    }
+    return out;
+  };
+  EXPECT_EQ(strip(path("clean") / "runs.csv"), strip(path("cut") / "runs.csv"));
+  EXPECT_EQ(strip(path("clean") / "summary.csv"), strip(path("cut") / "summary.csv"));
+  // merge of the one directory reproduces it too.
+  ASSERT_EQ(stwo("merge cut --out merged").status, 0);
+  EXPECT_EQ(strip(path("clean") / "summary.csv"), strip(path("merged") / "summary.csv"));
+}
+
+TEST_F(Cli, FigureScriptDrawsEveryPanelFromASmallSweep) {
+  ASSERT_EQ(stwo("sweep --vary uavs=4,8 --seeds 2 --out rep/uavs").status, 0);
+  ASSERT_EQ(stwo("sweep --vary rate_mbps=500,1500 --uavs 6 --seeds 2 --out rep/rate").status, 0);
+  ASSERT_EQ(stwo("sweep --vary agg_core_gbps=50,100 --uavs 6 --seeds 2 --out rep/capacity").status, 0);
+  ASSERT_EQ(stwo("sweep --vary uavs=10 --seeds 2 --out rep/ablation").status, 0);
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = "'" + python + "' '" STWO_TOOLS_DIR "/report.py' '" + path("rep").string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const char* fig : {"fig2a", "fig2b", "fig2c", "fig2d", "fig3a", "fig3b", "fig4a", "fig4b"}) {
+    const std::string png = slurp(path("rep") / (std::string(fig) + ".png"));
+    ASSERT_GT(png.size(), 1000u) << fig;
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << fig;
+    const std::string svg = slurp(path("rep") / (std::string(fig) + ".svg"));
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << fig;
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << fig;
+  }
+  const std::string report = slurp(path("rep") / "REPORT.md");
+  EXPECT_NE(report.find("## Table II: ours beside the paper"), std::string::npos);
+  EXPECT_NE(report.find("`fig4b.png` / `fig4b.svg`"), std::string::npos);
+}
+
 }  // namespace
