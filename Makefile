@@ -3,7 +3,7 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build run test bench clean format
+.PHONY: all deps configure build run test bench reproduce clean format
 
 all: build
 
@@ -31,6 +31,11 @@ test: deps
 bench: deps
 	$(MAKE) build
 	./$(BUILD)/bench/stwo_bench --benchmark_counters_tabular=true
+
+# The paper's whole evaluation: Table II, Figures 2-4 and REPORT.md in out/reproduce.
+reproduce: deps
+	$(MAKE) build
+	./$(BUILD)/stwo reproduce --out out/reproduce
 
 format:
 	clang-format -i src/*/*.hpp src/*/*.cpp tests/*.cpp bench/*.cpp

@@ -163,8 +163,9 @@ TEST_F(Cli, BadStartsAndGoals) {
   expect_refused(bad, "is inside a building");
   bad = s;
   bad["radio"]["rsrp_min_dbm"] = -80.0;  // far corners of the map fall below the floor
-  bad["uavs"][3]["start"] = json::array({0, 990});
-  expect_refused(bad, "uavs[3] (id 3).start (0, 990) is in a coverage hole");
+  bad["uavs"] = json::array({s["uavs"][3]});
+  bad["uavs"][0]["start"] = json::array({0, 990});
+  expect_refused(bad, "uavs[0] (id 3).start (0, 990) is in a coverage hole");
   bad = s;
   bad["motion"]["horizon"] = 20;
   expect_refused(bad, "more than motion.horizon = 20");

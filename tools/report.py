@@ -153,13 +153,13 @@ def report(out, data, figs):
     s200, r1500, c50 = "Scalability (N = 200)", "Traffic rate (1500 Mbps)", "Backhaul capacity (50 Gbps)"
     claim("PeakLoad reduction vs Vanilla, N = 200", 56.4, s200, "vanilla", 0)
     claim("PeakLoad reduction vs Signal-Aware, N = 200", 52.3, s200, "signal", 0)
-    claim("Congestion reduction vs Vanilla, N = 200", reduction(15.92, 5.82), s200, "vanilla", 1)
+    claim("Congestion reduction vs Vanilla, N = 200 (from Table II)", reduction(15.92, 5.82), s200, "vanilla", 1)
     claim("Congestion reduction vs Signal-Aware, N = 200", 72.6, s200, "signal", 1)
     claim("PeakLoad reduction vs Vanilla, 1500 Mbps", 53.6, r1500, "vanilla", 0)
     claim("PeakLoad reduction vs Signal-Aware, 1500 Mbps", 48.7, r1500, "signal", 0)
     claim("Peak AGG-Core reduction vs Vanilla, 50 Gbps", 35.7, c50, "vanilla", 5)
     claim("Peak AGG-Core reduction vs Signal-Aware, 50 Gbps", 43.8, c50, "signal", 5)
-    claim("Congestion reduction vs Signal-Aware, 50 Gbps", reduction(16.67, 1.14), c50, "signal", 1)
+    claim("Congestion reduction vs Signal-Aware, 50 Gbps (from Table II)", reduction(16.67, 1.14), c50, "signal", 1)
 
     v200, s_200, t200 = (measured.get((s200, m)) for m in ("vanilla", "signal", "stwo"))
     lines += ["", "## Where we differ, and why", ""]
@@ -183,7 +183,11 @@ def report(out, data, figs):
         "Second, the −88 dBm attach floor of our default bounds how far from its strongest BS a UAV "
         "may be served, which keeps STWO's AvgRSRP close to Vanilla's; the paper's Optical-only "
         "AvgRSRP suggests a floor too but does not state it. STWO's own parameters are the paper's "
-        "(Table I) and were not tuned to its STWO numbers.",
+        "(Table I) and were not tuned to its STWO numbers. Only the baselines' PeakLoad, AvgLen and "
+        "AvgRSRP at N = 200 were calibrated (tools/calibrate.py); their congestion and hotspot "
+        "ratios come out higher than the paper's because those shares depend on how long the "
+        "load stays above the threshold within the window t = 0..T_end, that is on the unknown "
+        "start distribution and departure times, which we did not fit.",
         "",
         "## Figures", ""]
     for f in figs:

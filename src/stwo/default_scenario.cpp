@@ -15,12 +15,15 @@ Scenario default_scenario() {
       {"B2", 550, 450, 700, 560, 120},
       {"B3", 650, 700, 760, 800, 90},
   };
+  // Positions and heights calibrated by tools/calibrate.py (seed 1, 200
+  // iterations) so that Vanilla and Signal-Aware match the paper's Table II at
+  // N = 200 (mean of seeds 1-3); see README "The default scenario".
   s.base_stations = {
-      {"BS1", 150, 150, 25, {"BS1-AGG1", "AGG1-CORE"}},
-      {"BS2", 450, 100, 30, {"BS2-AGG1", "AGG1-CORE"}},
-      {"BS3", 200, 550, 30, {"BS3-AGG2", "AGG2-CORE"}},
-      {"BS4", 600, 650, 25, {"BS4-AGG2", "AGG2-CORE"}},
-      {"BS5", 850, 850, 30, {"BS5-AGG3", "AGG3-CORE"}},
+      {"BS1", 140, 260, 40, {"BS1-AGG1", "AGG1-CORE"}},
+      {"BS2", 410, 140, 40, {"BS2-AGG1", "AGG1-CORE"}},
+      {"BS3", 240, 420, 55, {"BS3-AGG2", "AGG2-CORE"}},
+      {"BS4", 530, 650, 35, {"BS4-AGG2", "AGG2-CORE"}},
+      {"BS5", 810, 890, 60, {"BS5-AGG3", "AGG3-CORE"}},
   };
   s.links = {
       {"BS1-AGG1", "bs_agg", 50, 0}, {"BS2-AGG1", "bs_agg", 50, 0},
