@@ -18,6 +18,13 @@
 
 namespace stwo::test {
 
+// "BS" + 3 -> "BS3" (appending avoids a GCC 12 -Wrestrict false positive).
+inline std::string label(const char* prefix, long long n) {
+  std::string s(prefix);
+  s += std::to_string(n);
+  return s;
+}
+
 struct RandomOptions {
   bool allow_wait = false;
   bool departures = false;
@@ -32,27 +39,27 @@ inline Scenario random_scenario(std::uint64_t seed, const RandomOptions& o) {
   SplitMix64 rng(seed * 7919 + 17);
   for (int attempt = 0;; ++attempt) {
     Scenario s;
-    s.name = "random-" + std::to_string(seed);
+    s.name = label("random-", static_cast<long long>(seed));
     s.grid = {static_cast<int>(rng.uniform_int(5, 10)), static_cast<int>(rng.uniform_int(5, 10)), 10.0};
     const double sx = (s.grid.width - 1) * 10.0, sy = (s.grid.height - 1) * 10.0;
     const int nb = static_cast<int>(rng.uniform_int(0, 3));
     for (int b = 0; b < nb; ++b) {
       const double x0 = std::round(rng.uniform01() * sx), y0 = std::round(rng.uniform01() * sy);
-      s.buildings.push_back({"B" + std::to_string(b), x0, y0, x0 + std::round(rng.uniform01() * 25),
+      s.buildings.push_back({label("B", static_cast<long long>(b)), x0, y0, x0 + std::round(rng.uniform01() * 25),
                              y0 + std::round(rng.uniform01() * 25), 40.0 + 120.0 * rng.uniform01()});
     }
     const int n_bs = static_cast<int>(rng.uniform_int(2, 4));
     const int n_agg = static_cast<int>(rng.uniform_int(1, 2));
     for (int a = 0; a < n_agg; ++a)
-      s.links.push_back({"AGG" + std::to_string(a), "agg_core", 2.0 + rng.uniform_int(0, 3),
+      s.links.push_back({label("AGG", static_cast<long long>(a)), "agg_core", 2.0 + rng.uniform_int(0, 3),
                          o.background ? std::round(rng.uniform01() * 10) / 10 : 0.0});
     for (int b = 0; b < n_bs; ++b) {
-      const std::string name = "BS" + std::to_string(b);
+      const std::string name = label("BS", static_cast<long long>(b));
       s.links.push_back({name + "-AGG", "bs_agg", 1.0 + rng.uniform_int(0, 2),
                          o.background ? std::round(rng.uniform01() * 5) / 10 : 0.0});
       s.base_stations.push_back({name, std::round(rng.uniform01() * sx), std::round(rng.uniform01() * sy),
                                  20.0 + std::round(rng.uniform01() * 20),
-                                 {name + "-AGG", "AGG" + std::to_string(b % n_agg)}});
+                                 {name + "-AGG", label("AGG", static_cast<long long>(b % n_agg))}});
     }
     if (o.attach_floor) s.radio.rsrp_min_dbm = -78.0 - std::round(rng.uniform01() * 25);
     if (o.random_weights) {

@@ -4,17 +4,6 @@
 
 namespace stwo {
 
-namespace {
-// The move from a to b, or -1 when it is not one legal step.
-int move_between(const World& w, int a, int b, bool allow_wait) {
-  if (a == b) return allow_wait ? kWait : -1;
-  const int di = w.node_i(b) - w.node_i(a), dj = w.node_j(b) - w.node_j(a);
-  for (int m = 0; m < kMoveCount; ++m)
-    if (kMoveDi[m] == di && kMoveDj[m] == dj) return (w.move_mask(a) & (1u << m)) ? m : -1;
-  return -1;
-}
-}  // namespace
-
 Evaluation evaluate_plans(const World& world, Method method, const std::vector<UavPlan>& uavs) {
   const auto& scenario = world.scenario();
   Evaluation ev;
@@ -59,8 +48,8 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
           problem("step " + std::to_string(s) + ": serving BS " + std::to_string(u.serving[s]) +
                   " is not the method's choice " + std::to_string(srv.bs));
         if (s == 0) continue;
-        const int m = move_between(world, u.nodes[s - 1], u.nodes[s], scenario.motion.allow_wait);
-        if (m < 0) {
+        const int m = world.move_between(u.nodes[s - 1], u.nodes[s]);
+        if (m < 0 || (m == kWait && !scenario.motion.allow_wait)) {
           problem("step " + std::to_string(s) + " is not a legal move");
           continue;
         }

@@ -150,9 +150,9 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     if constexpr (kLoadAware<Policy>) {
       const int goal = nodes[k].goal;
       auto slot = tables.find(goal);
-      const double need = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(load)) *
-                          static_cast<double>(tables.size() + (slot == tables.end()));
-      if (uses_tables && need > budget && !over_budget.count(goal)) {
+      const double table_bytes = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(load)) *
+                                 static_cast<double>(tables.size() + (slot == tables.end()));
+      if (uses_tables && table_bytes > budget && !over_budget.count(goal)) {
         over_budget.insert(goal);
         if (slot != tables.end()) tables.erase(slot);
         slot = tables.end();
@@ -181,11 +181,8 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     p.rate_mbps = spec.rate_mbps;
     p.departure = spec.departure;
     p.arrival = spec.departure + static_cast<int>(r.nodes.size()) - 1;
-    for (std::size_t s = 1; s < r.nodes.size(); ++s) {
-      const int di = std::abs(world.node_i(r.nodes[s]) - world.node_i(r.nodes[s - 1]));
-      const int dj = std::abs(world.node_j(r.nodes[s]) - world.node_j(r.nodes[s - 1]));
-      p.length_m += (di && dj) ? world.move_length(4) : (di || dj) ? world.resolution() : 0.0;
-    }
+    for (std::size_t s = 1; s < r.nodes.size(); ++s)
+      p.length_m += world.move_length(world.move_between(r.nodes[s - 1], r.nodes[s]));
     p.cost = r.cost;
     p.expansions = r.expansions;
     p.nodes = std::move(r.nodes);

@@ -181,9 +181,11 @@ int World::snap(Point2 p) const {
   return node(static_cast<int>(fi), static_cast<int>(fj));
 }
 
-int World::link_index(const std::string& name) const {
-  for (int l = 0; l < link_count(); ++l)
-    if (scenario_.links[l].name == name) return l;
+int World::move_between(int a, int b) const {
+  if (a == b) return kWait;
+  const int di = node_i(b) - node_i(a), dj = node_j(b) - node_j(a);
+  for (int m = 0; m < kMoveCount; ++m)
+    if (kMoveDi[m] == di && kMoveDj[m] == dj) return (move_mask(a) & (1u << m)) ? m : -1;
   return -1;
 }
 

@@ -47,12 +47,13 @@ class World {
   // passable, and for diagonals both orthogonal neighbours passable.
   std::uint8_t move_mask(int n) const { return move_mask_[n]; }
   int move_target(int n, int move) const { return n + move_offset_[move]; }
+  // The move from a to b: kWait when a == b, -1 when b is not a legal neighbour.
+  int move_between(int a, int b) const;
   double move_length(int move) const { return move_length_[move]; }
 
   int bs_count() const { return bs_count_; }
   int link_count() const { return static_cast<int>(scenario_.links.size()); }
   const std::vector<int>& backhaul(int bs) const { return backhaul_[bs]; }
-  int link_index(const std::string& name) const;
 
   double rsrp(int n, int bs) const { return rsrp_[static_cast<std::size_t>(n) * bs_count_ + bs]; }
   double csig(int n, int bs) const {
