@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "csv_testing.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -300,25 +302,7 @@ TEST_F(Cli, KilledSweepResumesToTheSameFiles) {
   (void)std::system(kill.c_str());
   const CliRun again = stwo(sweep + " --out cut");
   ASSERT_EQ(again.status, 0) << again.err;
-  auto strip = [&](const fs::path& p) {
-    // Drop the wall_ms columns: the only ones allowed to differ.
-    std::istringstream in(slurp(p));
-    std::string line, out;
-    std::vector<bool> keep;
-    bool header = true;
-    while (std::getline(in, line)) {
-      std::stringstream ss(line);
-      std::string cell;
-      std::size_t i = 0;
-      while (std::getline(ss, cell, ',')) {
-        if (header) keep.push_back(cell.rfind("wall_ms", 0) != 0);
-        if (keep[i++]) out += cell + ',';
-      }
-      header = false;
-      out += '\n';
-    }
-    return out;
-  };
+  auto strip = [&](const fs::path& p) { return stwo::test::without_timing(slurp(p)); };
   EXPECT_EQ(strip(path("clean") / "runs.csv"), strip(path("cut") / "runs.csv"));
   EXPECT_EQ(strip(path("clean") / "summary.csv"), strip(path("cut") / "summary.csv"));
   // merge of the one directory reproduces it too.

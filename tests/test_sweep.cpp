@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "csv_testing.hpp"
 #include "stwo/default_scenario.hpp"
 #include "stwo/files.hpp"
 #include "stwo/sweep.hpp"
@@ -16,27 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The CSV text without its timing columns (wall_ms and its statistics).
-std::string without_timing(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  std::vector<bool> keep;
-  bool header = true;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    std::size_t i = 0;
-    std::string kept;
-    while (std::getline(ss, cell, ',')) {
-      if (header) keep.push_back(cell.rfind("wall_ms", 0) != 0);
-      if (i < keep.size() && keep[i]) kept += cell + ',';
-      ++i;
-    }
-    header = false;
-    out += kept + '\n';
-  }
-  return out;
-}
+using stwo::test::without_timing;
 
 class Sweep : public ::testing::Test {
  protected:
