@@ -276,6 +276,27 @@ TEST_F(Cli, DefaultScenarioShowsThePapersClaimsAtN200) {
     EXPECT_LE(v("vanilla", "avg_length_m"), v(other, "avg_length_m")) << other;
 }
 
+TEST_F(Cli, GenerateWritesADeterministicPlannableCity) {
+  const std::string args = "generate --width 60 --height 50 --buildings 5 --bs 7 --aggs 3 --uavs 12 --seed 4";
+  ASSERT_EQ(stwo(args + " --out a.json").status, 0);
+  ASSERT_EQ(stwo(args + " --out b.json").status, 0);
+  EXPECT_EQ(slurp(path("a.json")), slurp(path("b.json")));
+  const json a = json::parse(slurp(path("a.json")));
+  EXPECT_EQ(a["grid"]["width"], 60);
+  EXPECT_EQ(a["grid"]["height"], 50);
+  EXPECT_EQ(a["buildings"].size(), 5u);
+  EXPECT_EQ(a["base_stations"].size(), 7u);
+  EXPECT_EQ(a["uavs"].size(), 12u);
+  EXPECT_EQ(a["links"].size(), 10u);  // 7 BS-AGG + 3 AGG-Core
+  const CliRun r = stwo("compare --scenario a.json --format csv");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 5);
+  const CliRun bad = stwo("generate --bs 0 --out c.json");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("--bs must be positive"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(path("c.json")));
+}
+
 TEST_F(Cli, BadVaryIsRefusedBeforeAnyRun) {
   const std::pair<const char*, const char*> cases[] = {
       {"--vary speed=1,2", "unknown parameter \"speed\""},
