@@ -113,9 +113,26 @@ std::vector<Method> parse_methods(const std::vector<std::string>& names, const s
   return out;
 }
 
-PlanResult plan_with_progress(const World& world, Method method, const std::string& source) {
+// Search settings of plan and compare (they change effort, never results).
+struct SearchArgs {
+  double table_memory_mb = PlanOptions{}.table_memory_mb;
+  bool no_tables = false;
+};
+
+void add_search_options(CLI::App& cmd, SearchArgs& a) {
+  cmd.add_option("--table-memory-mb", a.table_memory_mb,
+                 "Memory for the exact cost-to-go tables; past it the plain heuristic serves")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_flag("--no-tables", a.no_tables, "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
+}
+
+PlanResult plan_with_progress(const World& world, Method method, const std::string& source,
+                              const SearchArgs& search) {
   Progress progress("stwo: " + method_name(method));
   PlanOptions options;
+  options.table_memory_mb = search.table_memory_mb;
+  options.use_tables = !search.no_tables;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
   try {
     return plan(world, method, options);
@@ -139,12 +156,12 @@ int cmd_scenario(const ScenarioOptions& so, const std::string& out) {
   return 0;
 }
 
-int cmd_plan(const ScenarioOptions& so, const std::string& method_text, const std::string& out,
-             bool no_timing) {
+int cmd_plan(const ScenarioOptions& so, const SearchArgs& search, const std::string& method_text,
+             const std::string& out, bool no_timing) {
   const Method method = parse_methods({method_text}, "--method").front();
   const Scenario s = load_scenario(so);
   const World world(s);
-  const PlanResult r = plan_with_progress(world, method, source_name(so));
+  const PlanResult r = plan_with_progress(world, method, source_name(so), search);
   const Metrics m = compute_metrics(world, r.uavs);
   write_file_atomic(out, result_to_json(world, r, m, !no_timing).dump() + "\n");
   std::cerr << "stwo plan: " << method_name(method) << ", " << r.uavs.size() << " UAVs in "
@@ -153,8 +170,8 @@ int cmd_plan(const ScenarioOptions& so, const std::string& method_text, const st
   return 0;
 }
 
-int cmd_compare(const ScenarioOptions& so, const std::vector<std::string>& method_names,
-                const std::string& format) {
+int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
+                const std::vector<std::string>& method_names, const std::string& format) {
   const auto methods = parse_methods(method_names, "--methods");
   const Scenario s = load_scenario(so);
   const World world(s);
@@ -165,7 +182,7 @@ int cmd_compare(const ScenarioOptions& so, const std::vector<std::string>& metho
   };
   std::vector<Row> rows;
   for (Method m : methods) {
-    PlanResult r = plan_with_progress(world, m, source_name(so));
+    PlanResult r = plan_with_progress(world, m, source_name(so), search);
     Metrics metrics = compute_metrics(world, r.uavs);
     rows.push_back({m, std::move(metrics), std::move(r)});
   }
@@ -401,12 +418,15 @@ int run(int argc, char** argv) {
   plan_cmd->add_option("--method", method, "vanilla | signal | optical | stwo")->required();
   plan_cmd->add_option("--out", out, "Output result JSON")->required();
   plan_cmd->add_flag("--no-timing", no_timing, "Leave stats.wall_ms out (byte-identical reruns)");
+  SearchArgs search;
+  add_search_options(*plan_cmd, search);
 
   auto* compare = app.add_subcommand("compare", "Run several methods on one scenario, one row each");
   add_scenario_options(*compare, so);
   compare->add_option("--methods", methods, "Comma-separated methods (default: all four)")->delimiter(',');
   compare->add_option("--format", format, "table | json | csv")
       ->check(CLI::IsMember({"table", "json", "csv"}));
+  add_search_options(*compare, search);
 
   auto* check = app.add_subcommand("check", "Re-evaluate a result file: legal paths, serving BSs, costs, metrics");
   check->add_option("result", result_file, "Result JSON written by `stwo plan`")->required();
@@ -462,8 +482,8 @@ int run(int argc, char** argv) {
   }
   try {
     if (scenario->parsed()) return cmd_scenario(so, out);
-    if (plan_cmd->parsed()) return cmd_plan(so, method, out, no_timing);
-    if (compare->parsed()) return cmd_compare(so, methods, format);
+    if (plan_cmd->parsed()) return cmd_plan(so, search, method, out, no_timing);
+    if (compare->parsed()) return cmd_compare(so, search, methods, format);
     if (check->parsed()) return cmd_check(result_file);
     if (generate->parsed()) return cmd_generate(city, out);
     if (sweep->parsed()) return cmd_sweep(so, sweep_args, out);

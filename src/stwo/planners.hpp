@@ -141,7 +141,7 @@ struct PlanOptions {
   // thousands without on the paper's scenario).
   bool use_tables = true;
   // Memory the tables may take together; past it a goal falls back to the plain bound.
-  double table_memory_mb = 2048;
+  double table_memory_mb = 3072;
 };
 
 // Plans every UAV of the world's scenario with `method`. Sequential methods see
