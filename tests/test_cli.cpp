@@ -292,7 +292,7 @@ TEST_F(Cli, GenerateWritesADeterministicPlannableCity) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 5);
   const CliRun bad = stwo("generate --bs 0 --out c.json");
-  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--bs must be positive"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(path("c.json")));
 }
@@ -304,7 +304,8 @@ TEST_F(Cli, BadVaryIsRefusedBeforeAnyRun) {
       {"--vary rate_mbps=fast", "\"fast\" is not a number"},
       {"--vary uavs=10,12.5", "uavs takes positive integers"},
       {"--vary uavs=10 --shard 3/2", "--shard 3/2"},
-      {"--vary uavs=10 --methods stwo,astar", "unknown method \"astar\""}};
+      {"--vary uavs=10 --methods stwo,astar", "unknown method \"astar\""},
+      {"--vary uavs=10 --vary uavs=20", "--vary uavs is given twice"}};
   for (const auto& [args, needle] : cases) {
     const CliRun r = stwo(std::string("sweep ") + args + " --out sw");
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
@@ -327,8 +328,34 @@ TEST_F(Cli, KilledSweepResumesToTheSameFiles) {
   EXPECT_EQ(strip(path("clean") / "runs.csv"), strip(path("cut") / "runs.csv"));
   EXPECT_EQ(strip(path("clean") / "summary.csv"), strip(path("cut") / "summary.csv"));
   // merge of the one directory reproduces it too.
-  ASSERT_EQ(stwo("merge cut --out merged").status, 0);
+  const CliRun merged = stwo("merge cut --out merged");
+  ASSERT_EQ(merged.status, 0);
+  EXPECT_EQ(merged.err.find("warning"), std::string::npos) << merged.err;
   EXPECT_EQ(strip(path("clean") / "summary.csv"), strip(path("merged") / "summary.csv"));
+}
+
+TEST_F(Cli, SweepKeepsAScenariosOwnUavsUnlessSeedsVary) {
+  // A hand-made scenario: 3 UAVs, one at 5000 Mbps.
+  ASSERT_EQ(stwo("scenario --uavs 3 --out s.json").status, 0);
+  json s = json::parse(slurp(path("s.json")));
+  s["uavs"][1]["rate_mbps"] = 5000;
+  write("s.json", s.dump());
+  ASSERT_EQ(stwo("sweep --scenario s.json --vary gamma=900,1800 --methods vanilla --out own").status, 0);
+  const CliRun c = stwo("compare --scenario s.json --methods vanilla --format json");
+  const json j = json::parse(c.out);
+  const std::string runs = slurp(path("own") / "runs.csv");
+  EXPECT_NE(runs.find(json(j["results"][0]["metrics"]["peak_load"].get<double>()).dump()), std::string::npos)
+      << "the sweep should plan the file's own 3 UAVs: " << runs;
+  // --seed S with --seeds K draws seeds S..S+K-1.
+  ASSERT_EQ(stwo("sweep --vary uavs=5 --seed 7 --seeds 2 --methods vanilla --out seeded").status, 0);
+  const std::string seeded = slurp(path("seeded") / "runs.csv");
+  EXPECT_NE(seeded.find(",5,7,vanilla,"), std::string::npos) << seeded;
+  EXPECT_NE(seeded.find(",5,8,vanilla,"), std::string::npos) << seeded;
+  // Merging an incomplete set of shards warns.
+  ASSERT_EQ(stwo("sweep --vary uavs=5,6 --methods vanilla --shard 1/2 --out sh1").status, 0);
+  const CliRun m = stwo("merge sh1 --out part");
+  EXPECT_EQ(m.status, 0);
+  EXPECT_NE(m.err.find("warning: the merged sweep lacks 1 job (1)"), std::string::npos) << m.err;
 }
 
 TEST_F(Cli, FigureScriptDrawsEveryPanelFromASmallSweep) {

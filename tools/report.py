@@ -42,7 +42,8 @@ def load_summary(path):
 
 
 def series(rows, param, method, metric, scale=1.0):
-    pts = sorted((float(r[param]), float(r[metric + "_mean"]) * scale, float(r[metric + "_ci95"]) * scale)
+    # The CI is empty with one seed: no band then.
+    pts = sorted((float(r[param]), float(r[metric + "_mean"]) * scale, float(r[metric + "_ci95"] or 0) * scale)
                  for r in rows if r["method"] == method)
     return [p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts]
 
@@ -88,7 +89,8 @@ def figures(out, data):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
         n = rows[0]["n"]
-        ax.set_title(f"{name[3:]}: mean of {n} seeds, 95 % CI band", fontsize=9)
+        seeds = "1 seed" if str(n) == "1" else f"{n} seeds, 95 % CI band"
+        ax.set_title(f"Fig. {name[3:]}: mean of {seeds}", fontsize=9)
         fig.tight_layout()
         for ext in ("png", "svg"):
             fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=130)

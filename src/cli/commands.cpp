@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -141,6 +142,11 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   }
 }
 
+// "3 jobs", "1 job".
+std::string count(long long n, const std::string& one, const std::string& many = "") {
+  return std::to_string(n) + " " + (n == 1 ? one : many.empty() ? one + "s" : many);
+}
+
 std::string fixed(double v, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
@@ -198,7 +204,7 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
   } else if (format == "csv") {
     std::cout << "method,peak_load,congestion_ratio,hotspot_ratio,peak_load_bs_agg,peak_load_agg_core,"
                  "avg_rsrp_dbm,avg_length_m,makespan,handovers,min_rsrp_dbm,below_target_ratio,"
-                 "wall_ms,expansions\n";
+                 "mean_flight_steps,wall_ms,expansions\n";
     for (const auto& row : rows) {
       const auto& m = row.metrics;
       auto kind = [&](const char* k) {
@@ -210,7 +216,7 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
                 << kind("bs_agg") << ',' << kind("agg_core") << ',' << json(m.avg_rsrp_dbm).dump()
                 << ',' << json(m.avg_length_m).dump() << ',' << m.makespan << ',' << m.handovers
                 << ',' << json(m.min_rsrp_dbm).dump() << ',' << json(m.below_target_ratio).dump()
-                << ',' << fixed(row.result.wall_ms, 3) << ',' << row.result.expansions << "\n";
+                << ',' << json(m.mean_flight_steps).dump() << ',' << fixed(row.result.wall_ms, 3) << ',' << row.result.expansions << "\n";
     }
   } else {
     std::cout << s.name << ": " << s.uavs.size() << " UAVs, grid " << s.grid.width << " x "
@@ -272,7 +278,13 @@ int cmd_check(const std::string& file) {
                          ", recomputed " + value.dump());
   }
   if (!problems.empty()) {
-    for (const auto& p : problems) std::cerr << "stwo: check: " << file << ": " << p << "\n";
+    constexpr std::size_t kShown = 20;
+    for (std::size_t i = 0; i < problems.size() && i < kShown; ++i)
+      std::cerr << "stwo: check: " << file << ": " << problems[i] << "\n";
+    if (problems.size() > kShown)
+      std::cerr << "stwo: check: " << file << ": ... and " << problems.size() - kShown << " more\n";
+    std::cerr << "stwo: check: " << file << ": " << count(static_cast<long long>(problems.size()), "problem")
+              << " found\n";
     return 1;
   }
   std::cout << file << ": ok (" << r.uavs.size() << " UAVs, method " << method_name(r.method)
@@ -294,8 +306,11 @@ int default_threads(int requested) {
   return hw == 0 ? 1 : static_cast<int>(hw);
 }
 
-SweepSpec sweep_spec(const SweepArgs& a) {
+SweepSpec sweep_spec(const SweepArgs& a, const ScenarioOptions& so) {
   SweepSpec spec;
+  // UAVs come from the generator when seeds or the UAV count vary, or a seed
+  // is asked for; otherwise every job keeps the scenario's own UAV list.
+  spec.first_seed = so.seed ? static_cast<int>(*so.seed) : 1;
   for (const auto& v : a.vary) {
     try {
       spec.vary.push_back(parse_vary(v));
@@ -306,6 +321,13 @@ SweepSpec sweep_spec(const SweepArgs& a) {
   if (a.seeds < 1) throw UsageError("--seeds must be >= 1, got " + std::to_string(a.seeds));
   spec.seeds = a.seeds;
   spec.methods = parse_methods(a.methods, "--methods");
+  const bool varies_uavs = std::any_of(spec.vary.begin(), spec.vary.end(),
+                                       [](const SweepParam& p) { return p.name == "uavs"; });
+  spec.regenerate = a.seeds > 1 || varies_uavs || so.seed.has_value() || so.uavs.has_value();
+  for (std::size_t i = 0; i < spec.vary.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.vary[i].name == spec.vary[j].name)
+        throw UsageError("--vary " + spec.vary[i].name + " is given twice; list all its values in one --vary");
   return spec;
 }
 
@@ -318,7 +340,7 @@ int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
   const SweepOutcome o = run_sweep(base, spec, dir, options);
   progress.finish();
-  std::cerr << "stwo: " << label << ": " << o.jobs_run << " jobs run, " << o.jobs_skipped
+  std::cerr << "stwo: " << label << ": " << count(o.jobs_run, "job") << " run, " << o.jobs_skipped
             << " already done, " << o.jobs_total << " in this shard; wrote " << dir
             << "/runs.csv and summary.csv\n";
   return 0;
@@ -326,7 +348,7 @@ int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string
 
 int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& out) {
   if (a.vary.empty()) throw UsageError("--vary: give at least one PARAM=v1,v2,...");
-  const SweepSpec spec = sweep_spec(a);
+  const SweepSpec spec = sweep_spec(a, so);
   Shard shard;
   try {
     shard = parse_shard(a.shard);
@@ -339,15 +361,23 @@ int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& 
 
 int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
   merge_sweeps(dirs, out);
-  std::cerr << "stwo: merged " << dirs.size() << " sweep directories into " << out << "\n";
+  std::cerr << "stwo: merged " << count(static_cast<long long>(dirs.size()), "sweep directory", "sweep directories")
+            << " into " << out << "\n";
+  const std::vector<int> missing = missing_jobs(out);
+  if (!missing.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 10; ++i) list += (i ? ", " : "") + std::to_string(missing[i]);
+    std::cerr << "stwo: warning: the merged sweep lacks " << count(static_cast<long long>(missing.size()), "job")
+              << " (" << list << (missing.size() > 10 ? ", ..." : "")
+              << "): a shard is missing or unfinished; runs.csv and summary.csv cover the rest\n";
+  }
   return 0;
 }
 
 // The paper's evaluation: four sweeps, then figures and REPORT.md (tools/report.py).
-int cmd_reproduce(const ScenarioOptions& so, int seeds, int threads, const std::string& out,
-                  bool no_figures) {
+int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figures) {
   if (seeds < 1) throw UsageError("--seeds must be >= 1");
-  const Scenario base = load_scenario(so);
+  const Scenario base = load_scenario(ScenarioOptions{});  // the paper's default, as REPORT.md says
   struct Part {
     const char* dir;
     const char* vary;
@@ -389,7 +419,12 @@ int cmd_reproduce(const ScenarioOptions& so, int seeds, int threads, const std::
 }
 
 int cmd_generate(const CityOptions& o, const std::string& out) {
-  const Scenario s = generate_city(o);
+  Scenario s;
+  try {
+    s = generate_city(o);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());  // every generate input is an option
+  }
   write_file_atomic(out, scenario_to_json(s).dump(2) + "\n");
   std::cerr << "stwo: wrote " << out << " (" << s.grid.width << " x " << s.grid.height << " grid, "
             << s.base_stations.size() << " BSs, " << s.uavs.size() << " UAVs)\n";
@@ -402,6 +437,9 @@ int run(int argc, char** argv) {
   CLI::App app{"stwo: backhaul-aware multi-UAV path planning (STWO and its baselines)"};
   app.set_version_flag("--version", std::string("stwo ") + STWO_VERSION);
   app.require_subcommand(1);
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("stwo: error: ") + e.what() + " (see --help)\n";
+  });
 
   ScenarioOptions so;
   std::string out, method = "stwo", format = "table", result_file;
@@ -456,7 +494,9 @@ int run(int argc, char** argv) {
       ->required();
   sweep->add_option("--seeds", sweep_args.seeds, "Seeds 1..K of the UAV generator")->capture_default_str();
   sweep->add_option("--methods", sweep_args.methods, "Comma-separated methods (default: all four)")->delimiter(',');
-  sweep->add_option("--threads", sweep_args.threads, "Worker threads (default: all cores)");
+  sweep->add_option("--threads", sweep_args.threads, "Worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   sweep->add_option("--shard", sweep_args.shard, "Run only shard i of n (i/n), e.g. for a job array")->capture_default_str();
   sweep->add_option("--out", out, "Sweep directory (a rerun resumes it)")->required();
 
@@ -467,10 +507,12 @@ int run(int argc, char** argv) {
 
   int seeds = 10, threads = 0;
   bool no_figures = false;
-  auto* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's evaluation: sweeps, Table II, Figures 2-4, REPORT.md");
-  add_scenario_options(*reproduce, so);
+  auto* reproduce = app.add_subcommand(
+      "reproduce", "Reproduce the paper's evaluation on the default scenario: sweeps, Table II, Figures 2-4, REPORT.md");
   reproduce->add_option("--seeds", seeds, "Seeds per point")->capture_default_str();
-  reproduce->add_option("--threads", threads, "Worker threads (default: all cores)");
+  reproduce->add_option("--threads", threads, "Worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   reproduce->add_flag("--no-figures", no_figures, "Write the CSVs only");
   reproduce->add_option("--out", out, "Output directory")->required();
 
@@ -488,7 +530,7 @@ int run(int argc, char** argv) {
     if (generate->parsed()) return cmd_generate(city, out);
     if (sweep->parsed()) return cmd_sweep(so, sweep_args, out);
     if (merge->parsed()) return cmd_merge(merge_dirs, out);
-    if (reproduce->parsed()) return cmd_reproduce(so, seeds, threads, out, no_figures);
+    if (reproduce->parsed()) return cmd_reproduce(seeds, threads, out, no_figures);
   } catch (const UsageError& e) {
     std::cerr << "stwo: error: " << e.what() << "\n";
     return 2;

@@ -61,11 +61,17 @@ void resolve_uavs(Scenario& scenario) {
 }
 
 Scenario generate_city(const CityOptions& o) {
-  if (o.width <= 1 || o.height <= 1) throw InputError("generate: the grid needs at least 2 x 2 nodes");
+  if (o.width <= 1 || o.height <= 1) throw InputError("generate: --width and --height must be at least 2");
   if (o.base_stations <= 0) throw InputError("generate: --bs must be positive");
   if (o.aggregation_nodes <= 0) throw InputError("generate: --aggs must be positive");
   if (o.buildings < 0) throw InputError("generate: --buildings must be >= 0");
-  if (o.uavs < 0) throw InputError("generate: --uavs must be >= 0");
+  if (o.uavs <= 0) throw InputError("generate: --uavs must be positive");
+  if (!(o.resolution_m > 0)) throw InputError("generate: --resolution-m must be positive");
+  if (!(o.rate_mbps > 0)) throw InputError("generate: --rate-mbps must be positive");
+  if (!(o.bs_agg_gbps > 0)) throw InputError("generate: --bs-agg-gbps must be positive");
+  if (!(o.agg_core_gbps > 0)) throw InputError("generate: --agg-core-gbps must be positive");
+  if (!(o.building_min_height_m >= 0) || o.building_min_height_m > o.building_max_height_m)
+    throw InputError("generate: needs 0 <= --min-height-m <= --max-height-m");
   SplitMix64 rng(o.seed);
   Scenario s;
   s.name = label("city-", o.width) + label("x", o.height) + label("-seed", static_cast<long long>(o.seed));

@@ -59,6 +59,8 @@ json spec_json(const Scenario& base, const SweepSpec& spec) {
           {"scenario", scenario_to_json(base)},
           {"vary", vary},
           {"seeds", spec.seeds},
+          {"first_seed", spec.first_seed},
+          {"regenerate_uavs", spec.regenerate},
           {"methods", methods}};
 }
 
@@ -159,8 +161,9 @@ void write_tables(const std::string& dir, const json& def) {
       std::vector<double> xs;
       for (const Row* r : g) xs.push_back(std::strtod(r->cells[np + 2 + c].c_str(), nullptr));
       const SampleStats st = sample_stats(xs);
-      sum << ',' << format_number(st.mean) << ',' << format_number(st.sd) << ','
-          << format_number(st.ci95);
+      // With one sample the spread is undefined: left empty rather than 0.
+      sum << ',' << format_number(st.mean) << ',' << (st.n > 1 ? format_number(st.sd) : "") << ','
+          << (st.n > 1 ? format_number(st.ci95) : "");
     }
     sum << '\n';
   }
@@ -268,7 +271,7 @@ std::vector<SweepJob> sweep_jobs(const SweepSpec& spec) {
   for (;;) {
     std::vector<double> point;
     for (std::size_t i = 0; i < spec.vary.size(); ++i) point.push_back(spec.vary[i].values[idx[i]]);
-    for (int seed = 1; seed <= spec.seeds; ++seed)
+    for (int seed = spec.first_seed; seed < spec.first_seed + spec.seeds; ++seed)
       jobs.push_back({static_cast<int>(jobs.size()), point, seed});
     // Odometer: the last parameter varies fastest.
     int i = static_cast<int>(spec.vary.size()) - 1;
@@ -280,7 +283,7 @@ std::vector<SweepJob> sweep_jobs(const SweepSpec& spec) {
 
 Scenario job_scenario(const Scenario& base, const SweepSpec& spec, const SweepJob& job) {
   Scenario s = base;
-  const bool generated = s.uav_generator.has_value();
+  const bool generated = spec.regenerate && s.uav_generator.has_value();
   if (generated) s.uav_generator->seed = static_cast<std::uint64_t>(job.seed);
   for (std::size_t i = 0; i < spec.vary.size(); ++i) apply_sweep_param(s, spec.vary[i].name, job.point[i]);
   if (generated) {
@@ -308,10 +311,17 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
                        const SweepOptions& options) {
   if (spec.seeds < 1) fail("--seeds must be >= 1");
   if (spec.methods.empty()) fail("--methods: give at least one method");
-  if (!base.uav_generator) {
+  for (std::size_t i = 0; i < spec.vary.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.vary[i].name == spec.vary[j].name)
+        fail("--vary " + spec.vary[i].name + " is given twice; list all its values in one --vary");
+  const bool varies_uavs = std::any_of(spec.vary.begin(), spec.vary.end(),
+                                       [](const SweepParam& p) { return p.name == "uavs"; });
+  if (!spec.regenerate && (spec.seeds > 1 || varies_uavs))
+    fail("--seeds > 1 and --vary uavs draw the UAVs from the generator");
+  if (spec.regenerate && !base.uav_generator) {
     if (spec.seeds > 1) fail("--seeds > 1 needs a uav_generator in the scenario");
-    for (const auto& p : spec.vary)
-      if (p.name == "uavs") fail("--vary uavs needs a uav_generator in the scenario");
+    if (varies_uavs) fail("--vary uavs needs a uav_generator in the scenario");
   }
   const json def = spec_json(base, spec);
   std::error_code ec;
@@ -390,6 +400,18 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
 
 void write_sweep_tables(const std::string& dir) {
   write_tables(dir, read_json((fs::path(dir) / "sweep.json").string()));
+}
+
+std::vector<int> missing_jobs(const std::string& dir) {
+  const json def = read_json((fs::path(dir) / "sweep.json").string());
+  SweepSpec spec;
+  for (const auto& p : def.at("vary")) spec.vary.push_back({p.at("name"), p.at("values").get<std::vector<double>>()});
+  spec.seeds = def.at("seeds").get<int>();
+  spec.first_seed = def.value("first_seed", 1);
+  std::vector<int> missing;
+  for (const auto& job : sweep_jobs(spec))
+    if (!fs::exists(job_file(dir, job.index))) missing.push_back(job.index);
+  return missing;
 }
 
 void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out) {

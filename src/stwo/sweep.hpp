@@ -30,8 +30,12 @@ SweepParam parse_vary(const std::string& text);
 void apply_sweep_param(Scenario& s, const std::string& name, double value);
 
 struct SweepSpec {
-  std::vector<SweepParam> vary;  // the first varies slowest
-  int seeds = 1;                 // seeds 1..seeds
+  std::vector<SweepParam> vary;  // the first varies slowest; each name at most once
+  int seeds = 1;                 // K seeds: first_seed .. first_seed + K - 1
+  int first_seed = 1;
+  // Draw each job's UAVs from the scenario's uav_generator with the job's seed.
+  // False: every job keeps the scenario's own UAV list (one seed only).
+  bool regenerate = true;
   std::vector<Method> methods;
 };
 
@@ -75,6 +79,10 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
 // Joins the job files of several sweep directories of one sweep into `out`
 // and writes its runs.csv and summary.csv.
 void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out);
+
+// Jobs of the sweep in DIR that have no result file (e.g. after merging an
+// incomplete set of shards).
+std::vector<int> missing_jobs(const std::string& dir);
 
 // Re-reads DIR/jobs and (re)writes DIR/runs.csv and DIR/summary.csv.
 void write_sweep_tables(const std::string& dir);
