@@ -4,6 +4,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <memory>
 #include <sstream>
 
@@ -49,6 +50,18 @@ std::string where(const UavSpec& u, std::size_t k) {
   std::ostringstream s;
   s << "uavs[" << k << "] (id " << u.id << ")";
   return s.str();
+}
+
+// Calls f with the cost policy of `method`: the one place that maps methods to policies.
+template <class F>
+decltype(auto) with_policy(Method method, const World& world, const LoadState& load, F&& f) {
+  switch (method) {
+    case Method::Vanilla: return f(VanillaPolicy(world));
+    case Method::Signal: return f(SignalPolicy(world));
+    case Method::Optical: return f(OpticalPolicy(world, load));
+    case Method::Stwo: return f(StwoPolicy(world, load));
+  }
+  throw std::logic_error("unknown method");
 }
 
 template <class Policy>
@@ -205,14 +218,9 @@ PlanResult plan(const World& world, Method method, const PlanOptions& options) {
   PlanResult out;
   out.method = method;
   LoadState load(world, time_steps_needed(world));
-  switch (method) {
-    case Method::Vanilla: plan_all(world, VanillaPolicy(world), load, false, out, options); break;
-    case Method::Signal: plan_all(world, SignalPolicy(world), load, false, out, options); break;
-    case Method::Optical:
-      plan_all(world, OpticalPolicy(world, load), load, true, out, options);
-      break;
-    case Method::Stwo: plan_all(world, StwoPolicy(world, load), load, true, out, options); break;
-  }
+  with_policy(method, world, load, [&](const auto& policy) {
+    plan_all(world, policy, load, uses_load_feedback(method), out, options);
+  });
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
@@ -221,13 +229,9 @@ PlanResult plan(const World& world, Method method, const PlanOptions& options) {
 HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,
                                bool with_table) {
   const int steps = load.time_steps();
-  switch (method) {
-    case Method::Vanilla: return parts_for(world, VanillaPolicy(world), steps, goal, with_table);
-    case Method::Signal: return parts_for(world, SignalPolicy(world), steps, goal, with_table);
-    case Method::Optical: return parts_for(world, OpticalPolicy(world, load), steps, goal, with_table);
-    case Method::Stwo: return parts_for(world, StwoPolicy(world, load), steps, goal, with_table);
-  }
-  return {};
+  return with_policy(method, world, load, [&](const auto& policy) {
+    return parts_for(world, policy, steps, goal, with_table);
+  });
 }
 
 namespace {
@@ -247,23 +251,13 @@ SearchResult plan_one_with(const World& world, const Policy& policy, const LoadS
 
 SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
                       bool use_table) {
-  switch (method) {
-    case Method::Vanilla: return plan_one_with(world, VanillaPolicy(world), load, index, use_table);
-    case Method::Signal: return plan_one_with(world, SignalPolicy(world), load, index, use_table);
-    case Method::Optical: return plan_one_with(world, OpticalPolicy(world, load), load, index, use_table);
-    case Method::Stwo: return plan_one_with(world, StwoPolicy(world, load), load, index, use_table);
-  }
-  return {};
+  return with_policy(method, world, load, [&](const auto& policy) {
+    return plan_one_with(world, policy, load, index, use_table);
+  });
 }
 
 Serving serve_for(Method method, const World& world, const LoadState& load, int node, int t) {
-  switch (method) {
-    case Method::Vanilla: return VanillaPolicy(world).serve(node, t);
-    case Method::Signal: return SignalPolicy(world).serve(node, t);
-    case Method::Optical: return OpticalPolicy(world, load).serve(node, t);
-    case Method::Stwo: return StwoPolicy(world, load).serve(node, t);
-  }
-  return {};
+  return with_policy(method, world, load, [&](const auto& policy) { return policy.serve(node, t); });
 }
 
 }  // namespace stwo
