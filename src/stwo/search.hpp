@@ -64,8 +64,10 @@ class StateTable {
 // h(start)): along an optimal path g + h is the same number up to rounding
 // noise of the two sums, and without the quantum that noise, not g, would
 // break the ties and the search would wander across plateaus of equally good
-// states. The goal is popped with f <= C* + quantum (1e-11 relative), far
-// below what the rounding of the sums themselves allows one to claim.
+// states. Entries for one state within one bucket could then close it with a
+// g up to a quantum too high, so a closed state whose g improves is reopened
+// (see the search); the goal is then popped with f <= C* + quantum (1e-11
+// relative), far below what the rounding of the sums themselves allows.
 class OpenList {
  public:
   struct Item {
@@ -201,7 +203,10 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       const double g = item.g + (alpha * world.move_length(m) + s.cost);
       const std::uint64_t state = layer + static_cast<std::uint64_t>(next);
       auto& e = arena.table.at(state);
-      if (e.stamp == stamp && (e.closed || e.g <= g)) continue;
+      // A closed state is reopened if a better g turns up. With a consistent
+      // heuristic that happens only through the quantised ties of OpenList, and it
+      // keeps the result within one quantum of the optimum.
+      if (e.stamp == stamp && e.g <= g) continue;
       e = {g, stamp, static_cast<std::uint8_t>(m), 0};
       arena.open.push({key(g + heuristic(next, tau + 1)), g, state});
     }
