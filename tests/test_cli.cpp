@@ -314,6 +314,13 @@ TEST_F(Cli, BadVaryIsRefusedBeforeAnyRun) {
   }
 }
 
+TEST_F(Cli, SweepWithAnUnplannablePointWritesNothing) {
+  const CliRun r = stwo("sweep --vary horizon=400,5 --out sw");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("job 1 (horizon=5, seed 1): uavs[0] (id 0): its goal needs at least"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("sw")));
+}
+
 TEST_F(Cli, KilledSweepResumesToTheSameFiles) {
   const std::string sweep = "sweep --vary uavs=30,60 --seeds 4 --methods vanilla,stwo --threads 2";
   ASSERT_EQ(stwo(sweep + " --out clean").status, 0);

@@ -94,7 +94,7 @@ Scenario load_scenario(const ScenarioOptions& o) {
     resolve_uavs(s);
     if (o.rate_mbps)
       for (auto& u : s.uavs) u.rate_mbps = *o.rate_mbps;
-    validate_uavs(World(s));
+    check_plannable(World(s));
   } catch (const InputError& e) {
     throw InputError(source_name(o) + ": " + e.what());
   }

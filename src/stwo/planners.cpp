@@ -80,6 +80,18 @@ std::vector<double> bs_major_terms(const World& world, const Policy& policy) {
   return terms;
 }
 
+void require_reachable(const StaticCostToGo& to_goal, const UavNodes& nodes, int horizon,
+                       const UavSpec& spec, std::size_t k) {
+  const int need = to_goal.steps[nodes.start];
+  if (need == kUnreachable)
+    throw InputError(where(spec, k) +
+                     ": no flyable path joins its start and goal (buildings or coverage holes "
+                     "cut them apart)");
+  if (need > horizon)
+    throw InputError(where(spec, k) + ": its goal needs at least " + std::to_string(need) +
+                     " steps, more than motion.horizon = " + std::to_string(horizon));
+}
+
 template <class Policy>
 std::vector<double> static_lower_bounds(const World& world, const Policy& policy) {
   std::vector<double> s(world.node_count());
@@ -148,14 +160,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
                                                          scenario.cost.alpha))
                .first;
     const StaticCostToGo& h = it->second;
-    const int need = h.steps[nodes[k].start];
-    if (need == kUnreachable)
-      throw InputError(where(spec, k) +
-                       ": no flyable path joins its start and goal (buildings or coverage holes "
-                       "cut them apart)");
-    if (need > horizon)
-      throw InputError(where(spec, k) + ": its goal needs at least " + std::to_string(need) +
-                       " steps, more than motion.horizon = " + std::to_string(horizon));
+    require_reachable(h, nodes[k], horizon, spec, k);
 
     const SearchQuery query{nodes[k].start, nodes[k].goal, spec.departure, horizon,
                             scenario.motion.allow_wait};
@@ -224,6 +229,18 @@ PlanResult plan(const World& world, Method method, const PlanOptions& options) {
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+void check_plannable(const World& world) {
+  const auto nodes = validate_uavs(world);
+  const std::vector<double> zero(world.node_count(), 0.0);
+  std::map<int, StaticCostToGo> to_goal;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    auto it = to_goal.find(nodes[k].goal);
+    if (it == to_goal.end())
+      it = to_goal.emplace(nodes[k].goal, static_cost_to_go(world, nodes[k].goal, zero, 0.0)).first;
+    require_reachable(it->second, nodes[k], world.scenario().horizon(), world.scenario().uavs[k], k);
+  }
 }
 
 HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,

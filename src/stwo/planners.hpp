@@ -150,6 +150,10 @@ struct PlanOptions {
 // within the horizon.
 PlanResult plan(const World& world, Method method, const PlanOptions& options = {});
 
+// The checks plan() makes before searching: valid UAVs (validate_uavs) whose
+// goals can be reached within the horizon. Throws InputError naming the UAV.
+void check_plannable(const World& world);
+
 // Steps the load arrays must cover: latest departure + horizon + 1.
 int time_steps_needed(const World& world);
 

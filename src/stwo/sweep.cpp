@@ -324,6 +324,19 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
     if (varies_uavs) fail("--vary uavs needs a uav_generator in the scenario");
   }
   const json def = spec_json(base, spec);
+  const std::vector<SweepJob> all = sweep_jobs(spec);
+  // Check one scenario per point before anything is written or run (seeds only
+  // move UAV starts, which the generator keeps valid).
+  const std::vector<double>* last_point = nullptr;
+  for (const auto& job : all) {
+    if (last_point && job.point == *last_point) continue;
+    last_point = &job.point;
+    try {
+      check_plannable(World(job_scenario(base, spec, job)));
+    } catch (const InputError& e) {
+      fail(describe_job(spec, job) + ": " + e.what());
+    }
+  }
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "jobs", ec);
   if (ec) fail(dir + ": cannot create the sweep directory (" + ec.message() + ")");
@@ -335,7 +348,6 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
     write_file_atomic(def_path, def.dump(2) + "\n");
   }
 
-  const std::vector<SweepJob> all = sweep_jobs(spec);
   std::vector<const SweepJob*> pending;
   SweepOutcome outcome;
   for (const auto& job : all) {
@@ -347,19 +359,6 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
     }
     pending.push_back(&job);
   }
-  // Check one scenario per point before any run starts (seeds only move UAV
-  // starts, which the generator keeps valid).
-  std::vector<double> last_point;
-  for (const SweepJob* job : pending) {
-    if (job->point == last_point) continue;
-    last_point = job->point;
-    try {
-      validate_uavs(World(job_scenario(base, spec, *job)));
-    } catch (const InputError& e) {
-      fail(describe_job(spec, *job) + ": " + e.what());
-    }
-  }
-
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::mutex mutex;
