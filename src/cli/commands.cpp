@@ -136,7 +136,13 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   options.use_tables = !search.no_tables;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
   try {
-    return plan(world, method, options);
+    PlanResult r = plan(world, method, options);
+    progress.finish();
+    if (r.table_fallback)
+      std::cerr << "stwo: note: " << method_name(method)
+                << ": the exact cost-to-go tables outgrew --table-memory-mb; the plain heuristic "
+                   "served instead (same optimality, much slower)\n";
+    return r;
   } catch (const InputError& e) {
     throw InputError(source + ": " + e.what());
   }

@@ -89,8 +89,6 @@ class CostToGoTable {
     return t >= t_flat_ ? flat_[cell] : layers_[static_cast<std::size_t>(t) * cells_ + cell];
   }
 
-  std::size_t memory_bytes() const { return (layers_.capacity() + flat_.capacity()) * sizeof(double); }
-
  private:
   std::size_t padded(int node) const {
     return static_cast<std::size_t>(node / width_ + 1) * stride_ + static_cast<std::size_t>(node % width_ + 1);

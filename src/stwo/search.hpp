@@ -45,11 +45,6 @@ class StateTable {
     if (!page) page.reset(new Entry[kPageSize]());  // zeroed: stamp 0 is never current
     return page[state & (kPageSize - 1)];
   }
-  std::size_t allocated_pages() const {
-    std::size_t n = 0;
-    for (const auto& p : pages_) n += p != nullptr;
-    return n;
-  }
 
  private:
   static constexpr int kPageBits = 8;  // 256 states, 4 KiB: a path touches few

@@ -397,10 +397,6 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
   return outcome;
 }
 
-void write_sweep_tables(const std::string& dir) {
-  write_tables(dir, read_json((fs::path(dir) / "sweep.json").string()));
-}
-
 std::vector<int> missing_jobs(const std::string& dir) {
   const json def = read_json((fs::path(dir) / "sweep.json").string());
   SweepSpec spec;

@@ -84,9 +84,6 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out);
 // incomplete set of shards).
 std::vector<int> missing_jobs(const std::string& dir);
 
-// Re-reads DIR/jobs and (re)writes DIR/runs.csv and DIR/summary.csv.
-void write_sweep_tables(const std::string& dir);
-
 // Statistics of a sample: mean, sample standard deviation and the half-width
 // of the 95 % confidence interval of the mean (Student's t).
 struct SampleStats {
