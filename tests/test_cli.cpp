@@ -213,6 +213,24 @@ TEST_F(Cli, PlanWritesACheckableResultAndRerunsAreByteIdentical) {
   c["stats"].erase("wall_ms");
   EXPECT_EQ(c, a);
 
+  // Malformed plans are refused, not crashed on.
+  for (const auto& [field, value] : {std::pair<const char*, json>{"serving_bs", json::array({70000})},
+                                     std::pair<const char*, json>{"length_m", json(1.0)}}) {
+    json bad = a;
+    if (std::string(field) == "serving_bs") bad["uavs"][2]["serving_bs"][0] = value[0];
+    else bad["uavs"][2][field] = value;
+    write("bad.json", bad.dump());
+    const CliRun c = stwo("check bad.json");
+    EXPECT_EQ(c.status, 1) << field << ": " << c.err;
+    EXPECT_NE(c.err.find("uavs[2]"), std::string::npos) << field << ": " << c.err;
+  }
+  json off = a;
+  off["uavs"][0]["path"][0] = json::array({150, 0});  // i beyond the 100-node width
+  write("off.json", off.dump());
+  const CliRun o = stwo("check off.json");
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find("uavs[0].path[0]: node (150, 0) is outside the grid"), std::string::npos) << o.err;
+
   // A tampered cost is caught.
   json t = a;
   t["uavs"][4]["cost"] = t["uavs"][4]["cost"].get<double>() + 1.0;

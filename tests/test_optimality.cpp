@@ -138,6 +138,27 @@ void expect_plain_search_agrees(const Scenario& s, Method method) {
   }
 }
 
+TEST(Extremes, HugeWeightsKeepTheSearchExact) {
+  // Costs 1e12 times the heuristic's start value once overflowed the open
+  // list's integer key; the key is now a double number of quanta.
+  for (double beta : {1e6, 1e12, 1e18}) {
+    Scenario s;
+    s.grid = {3, 3, 200.0};
+    s.base_stations = {{"A", 200, 0, 25, {"L"}}};
+    s.links = {{"L", "bs_agg", 10, 0}};
+    s.uavs = {{0, {0, 0}, {200, 0}, 1000, 0}};
+    s.cost.beta = beta;
+    const World world(s);
+    const Reference ref(s);
+    for (Method m : kAllMethods) {
+      const PlanResult r = plan(world, m);
+      EXPECT_TRUE(near(r.uavs[0].cost, ref.brute_force_cost(m, {}, s.uavs[0])))
+          << method_name(m) << " beta " << beta << ": " << r.uavs[0].cost;
+      EXPECT_EQ(r.uavs[0].nodes.size(), 2u) << method_name(m) << " beta " << beta;
+    }
+  }
+}
+
 TEST(MidSize, TablesAgreeWithThePlainSearchOnAGeneratedCity) {
   CityOptions o;
   o.width = o.height = 40;

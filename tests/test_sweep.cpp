@@ -121,7 +121,8 @@ TEST(SweepStats, HandComputed) {
   EXPECT_EQ(one.sd, 0);
   EXPECT_EQ(one.ci95, 0);
   EXPECT_NEAR(student_t975(9), 2.262, 1e-12);
-  EXPECT_NEAR(student_t975(1000), 1.96, 1e-12);
+  EXPECT_NEAR(student_t975(40), 2.021, 1e-3);
+  EXPECT_NEAR(student_t975(1000), 1.962, 1e-3);
 }
 
 TEST_F(Sweep, SummaryRowsAreTheStatisticsOfTheRuns) {

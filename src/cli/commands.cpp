@@ -268,20 +268,41 @@ int cmd_check(const std::string& file) {
   }
   const Evaluation ev = evaluate_plans(*world, r.method, r.uavs);
   std::vector<std::string> problems = ev.problems;
-  for (std::size_t k = 0; k < r.uavs.size() && k < ev.costs.size(); ++k) {
-    const double tol = 1e-9 * std::max(1.0, std::fabs(ev.costs[k]));
-    if (std::fabs(ev.costs[k] - r.uavs[k].cost) > tol)
-      problems.push_back("uavs[" + std::to_string(k) + "]: reported cost " + json(r.uavs[k].cost).dump() +
-                         " but the path costs " + json(ev.costs[k]).dump());
-  }
-  const json recomputed = metrics_to_json(ev.metrics);
-  for (const auto& [key, value] : recomputed.items()) {
-    if (!r.reported_metrics.contains(key)) continue;
-    if (r.reported_metrics[key] != value &&
-        !(value.is_number() && r.reported_metrics[key].is_number() &&
-          std::fabs(value.get<double>() - r.reported_metrics[key].get<double>()) <= 1e-9))
-      problems.push_back("metrics." + key + ": reported " + r.reported_metrics[key].dump() +
-                         ", recomputed " + value.dump());
+  auto close = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); };
+  if (problems.empty()) {
+    for (std::size_t k = 0; k < r.uavs.size(); ++k) {
+      const std::string who = "uavs[" + std::to_string(k) + "]";
+      const UavPlan& u = r.uavs[k];
+      if (!close(ev.costs[k], u.cost))
+        problems.push_back(who + ": reported cost " + json(u.cost).dump() + " but the path costs " +
+                           json(ev.costs[k]).dump());
+      if (!close(ev.lengths_m[k], u.length_m))
+        problems.push_back(who + ": reported length_m " + json(u.length_m).dump() + " but the path is " +
+                           json(ev.lengths_m[k]).dump() + " m");
+      const auto& rsrp = r.reported_rsrp[k];
+      bool rsrp_ok = rsrp.size() == u.nodes.size();
+      for (std::size_t s = 0; rsrp_ok && s < rsrp.size(); ++s)
+        rsrp_ok = close(rsrp[s], world->rsrp(u.nodes[s], u.serving[s]));
+      if (!rsrp_ok) problems.push_back(who + ": rsrp_dbm differs from Eq. (3) along the path");
+    }
+    const auto loads = link_loads_gbps(*world, r.uavs);
+    bool loads_ok = loads.size() == r.reported_link_loads.size();
+    for (std::size_t l = 0; loads_ok && l < loads.size(); ++l) {
+      loads_ok = loads[l].size() == r.reported_link_loads[l].size();
+      for (std::size_t t = 0; loads_ok && t < loads[l].size(); ++t) loads_ok = close(loads[l][t], r.reported_link_loads[l][t]);
+    }
+    if (!loads_ok) problems.push_back("links: load_gbps differs from the load of the paths");
+    const json recomputed = metrics_to_json(ev.metrics);
+    for (const auto& [key, value] : recomputed.items()) {
+      if (!r.reported_metrics.contains(key)) {
+        problems.push_back("metrics." + key + ": missing");
+        continue;
+      }
+      const json& got = r.reported_metrics[key];
+      const bool same = got == value || (value.is_number() && got.is_number() &&
+                                         close(got.get<double>(), value.get<double>()));
+      if (!same) problems.push_back("metrics." + key + ": reported " + got.dump() + ", recomputed " + value.dump());
+    }
   }
   if (!problems.empty()) {
     constexpr std::size_t kShown = 20;
@@ -316,6 +337,8 @@ SweepSpec sweep_spec(const SweepArgs& a, const ScenarioOptions& so) {
   SweepSpec spec;
   // UAVs come from the generator when seeds or the UAV count vary, or a seed
   // is asked for; otherwise every job keeps the scenario's own UAV list.
+  if (so.seed && *so.seed > 1'000'000'000)
+    throw UsageError("--seed: sweeps take seeds up to 1000000000, got " + std::to_string(*so.seed));
   spec.first_seed = so.seed ? static_cast<int>(*so.seed) : 1;
   for (const auto& v : a.vary) {
     try {
@@ -545,6 +568,9 @@ int run(int argc, char** argv) {
     return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "stwo: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {  // file-system and other unexpected failures
+    std::cerr << "stwo: error: " << e.what() << "\n";
     return 1;
   }
   return 2;

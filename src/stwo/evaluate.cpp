@@ -21,26 +21,33 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
                           std::to_string(scenario.uavs.size()));
     return ev;
   }
+  bool all_shaped = true;
   for (std::size_t k = 0; k < uavs.size(); ++k) {
     const UavPlan& u = uavs[k];
     const auto& spec = scenario.uavs[k];
     const std::string who = "uavs[" + std::to_string(k) + "] (id " + std::to_string(u.id) + ")";
     auto problem = [&](const std::string& what) { ev.problems.push_back(who + ": " + what); };
     double cost = 0.0, length = 0.0;
-    const bool shaped = !u.nodes.empty() && u.nodes.size() == u.serving.size() &&
-                        u.id == spec.id && u.departure == spec.departure &&
-                        u.arrival == u.departure + static_cast<int>(u.nodes.size()) - 1;
-    if (!shaped) problem("id, departure, arrival, path and serving_bs do not agree with the scenario");
+    bool shaped = !u.nodes.empty() && u.nodes.size() == u.serving.size() && u.id == spec.id &&
+                  u.departure == spec.departure && u.rate_mbps == spec.rate_mbps &&
+                  u.arrival == u.departure + static_cast<int>(u.nodes.size()) - 1;
+    if (!shaped) problem("id, rate, departure, arrival, path and serving_bs do not agree with the scenario");
+    if (shaped && u.arrival - u.departure > scenario.horizon()) {
+      problem("arrives after the horizon");
+      shaped = false;
+    }
+    for (std::size_t s = 0; shaped && s < u.nodes.size(); ++s)
+      if (u.nodes[s] < 0 || u.nodes[s] >= world.node_count() || u.serving[s] < 0 ||
+          u.serving[s] >= world.bs_count()) {
+        problem("step " + std::to_string(s) + ": node or serving BS out of range");
+        shaped = false;
+      }
+    all_shaped = all_shaped && shaped;
     if (shaped) {
       if (u.nodes.front() != nodes[k].start) problem("path does not begin at the start node");
       if (u.nodes.back() != nodes[k].goal) problem("path does not end at the goal node");
-      if (u.arrival - u.departure > scenario.horizon()) problem("arrives after the horizon");
       for (std::size_t s = 0; s < u.nodes.size(); ++s) {
         const int t = u.departure + static_cast<int>(s);
-        if (u.nodes[s] < 0 || u.nodes[s] >= world.node_count()) {
-          problem("path leaves the grid at step " + std::to_string(s));
-          break;
-        }
         if (s + 1 < u.nodes.size() && u.nodes[s] == nodes[k].goal)
           problem("path passes the goal before its arrival (step " + std::to_string(s) + ")");
         const Serving srv = serve_for(method, world, load, u.nodes[s], t);
@@ -61,7 +68,8 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
     ev.lengths_m.push_back(length);
     if (shaped && uses_load_feedback(method)) load.add_traffic(u.departure, u.serving, u.rate_mbps);
   }
-  ev.metrics = compute_metrics(world, uavs);
+  // Metrics only of a plan whose every path is well formed (indices in range).
+  if (all_shaped) ev.metrics = compute_metrics(world, uavs);
   return ev;
 }
 

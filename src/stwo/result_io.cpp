@@ -84,7 +84,7 @@ LoadedResult result_from_json(const json& j) {
   } catch (const InputError& e) {
     throw InputError(std::string("scenario.") + e.what());
   }
-  const int width = r.scenario.grid.width;
+  const int width = r.scenario.grid.width, height = r.scenario.grid.height;
   const json& uavs = need(j, "uavs", "");
   if (!uavs.is_array()) fail("uavs", "expected an array");
   try {
@@ -96,15 +96,29 @@ LoadedResult result_from_json(const json& j) {
       p.rate_mbps = need(u, "rate_mbps", w).get<double>();
       p.departure = need(u, "departure", w).get<int>();
       p.arrival = need(u, "arrival", w).get<int>();
-      for (const auto& node : need(u, "path", w)) p.nodes.push_back(node.at(1).get<int>() * width + node.at(0).get<int>());
+      const json& path = need(u, "path", w);
+      for (std::size_t s = 0; s < path.size(); ++s) {
+        const int i = path[s].at(0).get<int>(), j = path[s].at(1).get<int>();
+        if (i < 0 || j < 0 || i >= width || j >= height)
+          fail(w + "path[" + std::to_string(s) + "]", "node (" + std::to_string(i) + ", " + std::to_string(j) +
+                                                          ") is outside the grid");
+        p.nodes.push_back(j * width + i);
+      }
       p.serving = need(u, "serving_bs", w).get<std::vector<int>>();
       p.length_m = need(u, "length_m", w).get<double>();
       p.cost = need(u, "cost", w).get<double>();
       p.expansions = u.value("expansions", std::int64_t{0});
+      r.reported_rsrp.push_back(need(u, "rsrp_dbm", w).get<std::vector<double>>());
       r.uavs.push_back(std::move(p));
     }
   } catch (const json::exception& e) {
     fail("uavs", std::string("wrong type (") + e.what() + ")");
+  }
+  try {
+    for (const auto& link : need(j, "links", ""))
+      r.reported_link_loads.push_back(need(link, "load_gbps", "links[].").get<std::vector<double>>());
+  } catch (const json::exception& e) {
+    fail("links", std::string("wrong type (") + e.what() + ")");
   }
   r.reported_metrics = need(j, "metrics", "");
   return r;

@@ -23,6 +23,8 @@ struct LoadedResult {
   Scenario scenario;
   Method method = Method::Stwo;
   std::vector<UavPlan> uavs;
+  std::vector<std::vector<double>> reported_rsrp;        // per UAV, per step
+  std::vector<std::vector<double>> reported_link_loads;  // per link, per step (Gbps)
   nlohmann::json reported_metrics;
 };
 

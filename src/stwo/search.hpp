@@ -66,7 +66,7 @@ class StateTable {
 class OpenList {
  public:
   struct Item {
-    std::int64_t key;
+    double key;  // an integral number of quanta (a double: no overflow, +inf sorts last)
     double g;
     std::uint64_t state;
   };
@@ -160,7 +160,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
   // never carries an optimal path's f across a bucket boundary.
   const double f_start = heuristic(q.start, 0);
   const double quantum = 1e-11 * std::max(1.0, f_start);
-  auto key = [&](double f) { return std::llround((f - f_start) / quantum); };
+  auto key = [&](double f) { return std::nearbyint((f - f_start) / quantum); };
 
   arena.table.reset(n_nodes * static_cast<std::uint64_t>(q.horizon + 1));
   arena.open.clear();

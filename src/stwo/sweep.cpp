@@ -325,8 +325,10 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
   }
   const json def = spec_json(base, spec);
   const std::vector<SweepJob> all = sweep_jobs(spec);
-  // Check one scenario per point before anything is written or run (seeds only
-  // move UAV starts, which the generator keeps valid).
+  // Check one scenario per point (its first seed) before anything is written
+  // or run. Other seeds only move the UAV starts, which the generator keeps
+  // valid; a start too far for the horizon still fails at its own job, and the
+  // jobs finished by then stay (a rerun resumes).
   const std::vector<double>* last_point = nullptr;
   for (const auto& job : all) {
     if (last_point && job.point == *last_point) continue;
@@ -397,12 +399,25 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
   return outcome;
 }
 
+// The parts of a sweep.json that enumerate its jobs; throws InputError naming
+// the file when it is not one this program wrote.
+static SweepSpec spec_from_file(const std::string& path) {
+  const json def = read_json(path);
+  try {
+    if (def.at("schema") != "stwo.sweep/1") throw InputError(path + ": not a stwo sweep definition");
+    SweepSpec spec;
+    for (const auto& p : def.at("vary"))
+      spec.vary.push_back({p.at("name").get<std::string>(), p.at("values").get<std::vector<double>>()});
+    spec.seeds = def.at("seeds").get<int>();
+    spec.first_seed = def.at("first_seed").get<int>();
+    return spec;
+  } catch (const json::exception& e) {
+    throw InputError(path + ": not a stwo sweep definition (" + e.what() + ")");
+  }
+}
+
 std::vector<int> missing_jobs(const std::string& dir) {
-  const json def = read_json((fs::path(dir) / "sweep.json").string());
-  SweepSpec spec;
-  for (const auto& p : def.at("vary")) spec.vary.push_back({p.at("name"), p.at("values").get<std::vector<double>>()});
-  spec.seeds = def.at("seeds").get<int>();
-  spec.first_seed = def.value("first_seed", 1);
+  const SweepSpec spec = spec_from_file((fs::path(dir) / "sweep.json").string());
   std::vector<int> missing;
   for (const auto& job : sweep_jobs(spec))
     if (!fs::exists(job_file(dir, job.index))) missing.push_back(job.index);
@@ -415,6 +430,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out) 
   for (const auto& d : dirs) {
     const std::string path = (fs::path(d) / "sweep.json").string();
     if (!fs::exists(path)) fail(d + ": not a sweep directory (no sweep.json)");
+    spec_from_file(path);  // refuse anything but a sweep definition before writing
     const json j = read_json(path);
     if (def.is_null()) def = j;
     else if (j != def) fail(d + ": holds a different sweep than " + dirs.front());
@@ -446,9 +462,9 @@ double student_t975(int df) {
                              2.052,  2.048,  2.045, 2.042};
   if (df <= 0) return 0.0;
   if (df <= 30) return t[df];
-  if (df <= 60) return 2.042 - (2.042 - 2.000) * (df - 30) / 30.0;
-  if (df <= 120) return 2.000 - (2.000 - 1.980) * (df - 60) / 60.0;
-  return 1.960;
+  // Cornish-Fisher expansion around the normal quantile: within 1e-3 for df > 30.
+  const double z = 1.959963984540054, n = df;
+  return z + (z * z * z + z) / (4 * n) + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / (96 * n * n);
 }
 
 SampleStats sample_stats(const std::vector<double>& xs) {

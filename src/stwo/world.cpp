@@ -76,6 +76,8 @@ void validate_static(const Scenario& s) {
   require_finite(s.metrics.congestion_threshold, "metrics.congestion_threshold");
   require_finite(s.metrics.hotspot_threshold, "metrics.hotspot_threshold");
   if (s.horizon() <= 0) fail("motion.horizon must be positive, got " + std::to_string(s.horizon()));
+  if (s.horizon() > kMaxSteps)
+    fail("motion.horizon must be at most " + std::to_string(kMaxSteps) + ", got " + std::to_string(s.horizon()));
 }
 
 }  // namespace
@@ -200,7 +202,8 @@ std::vector<UavNodes> validate_uavs(const World& world) {
     if (!ids.insert(u.id).second) fail(who + ": id " + std::to_string(u.id) + " is used twice");
     if (!(u.rate_mbps > 0.0) || !std::isfinite(u.rate_mbps))
       fail(who + ".rate_mbps must be a positive number, got " + num(u.rate_mbps));
-    if (u.departure < 0) fail(who + ".departure must be >= 0, got " + std::to_string(u.departure));
+    if (u.departure < 0 || u.departure > kMaxSteps)
+      fail(who + ".departure must be in 0.." + std::to_string(kMaxSteps) + ", got " + std::to_string(u.departure));
     auto check = [&](Point2 p, const char* what) {
       const std::string where = who + "." + what + " (" + num(p.x) + ", " + num(p.y) + ")";
       const int n = world.snap(p);

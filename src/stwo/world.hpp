@@ -15,6 +15,9 @@
 namespace stwo {
 
 // Moves 0..7 go to the 8 neighbours; kWait stays in place.
+// Departures and horizons are bounded so that time indices stay small ints.
+inline constexpr int kMaxSteps = 1'000'000;
+
 inline constexpr int kMoveCount = 8;
 inline constexpr int kWait = 8;
 inline constexpr std::array<int, 9> kMoveDi = {1, -1, 0, 0, 1, 1, -1, -1, 0};
