@@ -28,12 +28,12 @@ StaticCostToGo static_cost_to_go(const World& world, int goal, const std::vector
     auto [h, q] = open.top();
     open.pop();
     if (h > out.cost[q]) continue;
-    const double enter_q = node_cost[q] + h;
     const std::uint8_t mask = world.move_mask(q);
     for (int m = 0; m < kMoveCount; ++m) {
       if (!(mask & (1u << m))) continue;
       const int p = world.move_target(q, m);
-      const double c = alpha * world.move_length(m) + enter_q;
+      // Summed as the search sums: (alpha*len + node cost) + cost to go.
+      const double c = (alpha * world.move_length(m) + node_cost[q]) + h;
       if (c < out.cost[p]) {
         out.cost[p] = c;
         open.push({c, p});
