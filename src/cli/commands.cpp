@@ -63,8 +63,9 @@ std::string source_name(const ScenarioOptions& o) {
   return o.file.empty() ? std::string("default scenario") : o.file;
 }
 
-// Loads the scenario, applies the overrides and resolves the UAVs.
-Scenario load_scenario(const ScenarioOptions& o) {
+// Loads the scenario, applies the overrides, resolves the UAVs and compiles
+// it, checking that every UAV can be planned. The World holds the scenario.
+std::unique_ptr<World> load_world(const ScenarioOptions& o) {
   Scenario s = o.file.empty() ? default_scenario() : load_scenario_file(o.file);
   if (o.uavs && *o.uavs <= 0) throw UsageError("--uavs must be positive, got " + std::to_string(*o.uavs));
   if (o.seed && *o.seed < 0) throw UsageError("--seed must be >= 0");
@@ -94,11 +95,12 @@ Scenario load_scenario(const ScenarioOptions& o) {
     resolve_uavs(s);
     if (o.rate_mbps)
       for (auto& u : s.uavs) u.rate_mbps = *o.rate_mbps;
-    check_plannable(World(s));
+    auto world = std::make_unique<World>(s);
+    check_plannable(*world);
+    return world;
   } catch (const InputError& e) {
     throw InputError(source_name(o) + ": " + e.what());
   }
-  return s;
 }
 
 std::vector<Method> parse_methods(const std::vector<std::string>& names, const std::string& option) {
@@ -162,7 +164,8 @@ std::string fixed(double v, int digits) {
 // --- commands ---------------------------------------------------------------
 
 int cmd_scenario(const ScenarioOptions& so, const std::string& out) {
-  const Scenario s = load_scenario(so);
+  const auto world = load_world(so);
+  const Scenario& s = world->scenario();
   write_file_atomic(out, scenario_to_json(s).dump(2) + "\n");
   std::cerr << "stwo: wrote " << out << " (" << s.uavs.size() << " UAVs)\n";
   return 0;
@@ -171,8 +174,8 @@ int cmd_scenario(const ScenarioOptions& so, const std::string& out) {
 int cmd_plan(const ScenarioOptions& so, const SearchArgs& search, const std::string& method_text,
              const std::string& out, bool no_timing) {
   const Method method = parse_methods({method_text}, "--method").front();
-  const Scenario s = load_scenario(so);
-  const World world(s);
+  const auto loaded = load_world(so);
+  const World& world = *loaded;
   const PlanResult r = plan_with_progress(world, method, source_name(so), search);
   const Metrics m = compute_metrics(world, r.uavs);
   write_file_atomic(out, result_to_json(world, r, m, !no_timing).dump() + "\n");
@@ -185,8 +188,9 @@ int cmd_plan(const ScenarioOptions& so, const SearchArgs& search, const std::str
 int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
                 const std::vector<std::string>& method_names, const std::string& format) {
   const auto methods = parse_methods(method_names, "--methods");
-  const Scenario s = load_scenario(so);
-  const World world(s);
+  const auto loaded = load_world(so);
+  const World& world = *loaded;
+  const Scenario& s = world.scenario();
   struct Row {
     Method method;
     Metrics metrics;
@@ -384,7 +388,7 @@ int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& 
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
-  const Scenario base = load_scenario(so);
+  const Scenario base = load_world(so)->scenario();
   return run_one_sweep(base, spec, out, default_threads(a.threads), shard, "sweep");
 }
 
@@ -406,7 +410,7 @@ int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
 // The paper's evaluation: four sweeps, then figures and REPORT.md (tools/report.py).
 int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figures) {
   if (seeds < 1) throw UsageError("--seeds must be >= 1");
-  const Scenario base = load_scenario(ScenarioOptions{});  // the paper's default, as REPORT.md says
+  const Scenario base = load_world(ScenarioOptions{})->scenario();  // the paper's default, as REPORT.md says
   struct Part {
     const char* dir;
     const char* vary;
