@@ -44,6 +44,31 @@ def evaluate(binary, scenario, workdir):
     return sums, ""
 
 
+def claims_penalty(binary, scenario, workdir, target_gap):
+    """0 when the foundation's claims hold on seeds 1-3 with STWO's AvgRSRP at most
+    `target_gap` dB below Vanilla's; grows with the shortfall otherwise."""
+    path = os.path.join(workdir, "claims.json")
+    with open(path, "w") as f:
+        json.dump(scenario, f)
+    penalty = 0.0
+    for seed in SEEDS:
+        out = subprocess.run([binary, "compare", "--scenario", path, "--uavs", "200", "--seed", str(seed),
+                              "--format", "json"], capture_output=True, text=True)
+        if out.returncode != 0:
+            return 1e9
+        m = {r["method"]: r["metrics"] for r in json.loads(out.stdout)["results"]}
+        best_peak = min(m["vanilla"]["peak_load"], m["signal"]["peak_load"])
+        best_cong = min(m["vanilla"]["congestion_ratio"], m["signal"]["congestion_ratio"])
+        hard = (m["stwo"]["peak_load"] <= 0.6 * best_peak and m["stwo"]["congestion_ratio"] <= 0.5 * best_cong
+                and m["signal"]["avg_rsrp_dbm"] > m["vanilla"]["avg_rsrp_dbm"]
+                and all(m["vanilla"]["avg_length_m"] <= m[k]["avg_length_m"] for k in m))
+        if not hard:
+            penalty += 100.0
+        gap = m["vanilla"]["avg_rsrp_dbm"] - m["stwo"]["avg_rsrp_dbm"]
+        penalty += 10.0 * max(0.0, gap - target_gap)
+    return penalty
+
+
 def score(sums):
     """Sum over the six targets of the error in units of its tolerance (<= 1 each: within)."""
     total, worst = 0.0, 0.0
@@ -74,6 +99,9 @@ def main():
     ap.add_argument("--stwo", default="build/stwo")
     ap.add_argument("--iterations", type=int, default=150)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--rsrp-margin", type=float, default=None,
+                    help="also require STWO's AvgRSRP within this many dB of Vanilla's on seeds 1-3 "
+                         "(the foundation allows 1 dB); runs STWO on every candidate, ~10x slower")
     args = ap.parse_args()
     rng = random.Random(args.seed)
     with tempfile.TemporaryDirectory() as work:
@@ -85,7 +113,12 @@ def main():
         sums, err = evaluate(args.stwo, best, work)
         if sums is None:
             sys.exit(err)
-        best_score = score(sums)
+        def total(candidate, sc):
+            if args.rsrp_margin is None:
+                return sc
+            return (sc[0] + claims_penalty(args.stwo, candidate, work, args.rsrp_margin), sc[1])
+
+        best_score = total(best, score(sums))
         print(f"start: score {best_score[0]:.3f} worst {best_score[1]:.2f} {sums}", flush=True)
         for it in range(args.iterations):
             cand = mutate(rng, best)
@@ -93,6 +126,8 @@ def main():
             if s is None:
                 continue
             sc = score(s)
+            if sc[1] <= 1.0 or sc[0] < best_score[0]:
+                sc = total(cand, sc)
             if sc[0] < best_score[0]:
                 best, best_score, sums = cand, sc, s
                 print(f"{it}: score {sc[0]:.3f} worst {sc[1]:.2f} "

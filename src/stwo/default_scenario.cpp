@@ -16,14 +16,15 @@ Scenario default_scenario() {
       {"B3", 650, 700, 760, 800, 90},
   };
   // Positions and heights calibrated by tools/calibrate.py (seed 1, 200
-  // iterations) so that Vanilla and Signal-Aware match the paper's Table II at
-  // N = 200 (mean of seeds 1-3); see README "The default scenario".
+  // iterations, then 120 with --rsrp-margin 0.6) so that Vanilla and
+  // Signal-Aware match the paper's Table II at N = 200 (mean of seeds 1-3) and
+  // the foundation's claims hold with room; see README "The default scenario".
   s.base_stations = {
-      {"BS1", 140, 260, 40, {"BS1-AGG1", "AGG1-CORE"}},
-      {"BS2", 410, 140, 40, {"BS2-AGG1", "AGG1-CORE"}},
-      {"BS3", 240, 420, 55, {"BS3-AGG2", "AGG2-CORE"}},
-      {"BS4", 530, 650, 35, {"BS4-AGG2", "AGG2-CORE"}},
-      {"BS5", 810, 890, 60, {"BS5-AGG3", "AGG3-CORE"}},
+      {"BS1", 240, 260, 60, {"BS1-AGG1", "AGG1-CORE"}},
+      {"BS2", 410, 160, 45, {"BS2-AGG1", "AGG1-CORE"}},
+      {"BS3", 260, 400, 60, {"BS3-AGG2", "AGG2-CORE"}},
+      {"BS4", 500, 600, 30, {"BS4-AGG2", "AGG2-CORE"}},
+      {"BS5", 830, 890, 60, {"BS5-AGG3", "AGG3-CORE"}},
   };
   s.links = {
       {"BS1-AGG1", "bs_agg", 50, 0}, {"BS2-AGG1", "bs_agg", 50, 0},
