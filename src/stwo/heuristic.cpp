@@ -110,36 +110,15 @@ CostToGoTable::CostToGoTable(const World& world, int goal, const std::vector<dou
   a_.assign(3 * stride_, inf);
   d_.assign(3 * stride_, inf);
 
-  // Flat part: static Dijkstra under background load only.
-  std::vector<double> w(cells_, inf);
-  {
-    const std::vector<double>& bg = load.background_c_opt();
-    for (int b = 0; b < bs_count_; ++b) {
-      const double oc = gamma_ * bg[b];
-      const double* term = &terms_[static_cast<std::size_t>(b) * cells_];
-      for (std::size_t c = 0; c < cells_; ++c) w[c] = std::min(w[c], term[c] + oc);
-    }
+  // Flat part: the static cost to go under background load only.
+  std::vector<double> w_background(n, inf);
+  const std::vector<double>& bg = load.background_c_opt();
+  for (int b = 0; b < bs_count_; ++b) {
+    const double oc = gamma_ * bg[b];
+    for (int p = 0; p < n; ++p)
+      w_background[p] = std::min(w_background[p], terms[static_cast<std::size_t>(b) * n + p] + oc);
   }
-  std::vector<double> h(n, inf);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  h[goal] = 0.0;
-  open.push({0.0, goal});
-  while (!open.empty()) {
-    auto [hq, q] = open.top();
-    open.pop();
-    if (hq > h[q]) continue;
-    const std::uint8_t mask = world.move_mask(q);
-    for (int m = 0; m < kMoveCount; ++m) {
-      if (!(mask & (1u << m))) continue;
-      const int p = world.move_target(q, m);
-      const double c = (alpha * world.move_length(m) + w[padded(q)]) + hq;
-      if (c < h[p]) {
-        h[p] = c;
-        open.push({c, p});
-      }
-    }
-  }
+  const std::vector<double> h = static_cost_to_go(world, goal, w_background, alpha).cost;
   flat_.assign(cells_, inf);
   for (int p = 0; p < n; ++p) flat_[padded(p)] = h[p];
   update(load, std::numeric_limits<int>::max());
