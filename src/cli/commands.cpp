@@ -80,21 +80,17 @@ std::unique_ptr<World> load_world(const ScenarioOptions& o) {
     const bool regenerate = o.uavs || o.seed;
     if (regenerate && !s.uav_generator)
       throw InputError("uav_generator: --uavs and --seed need a uav_generator in the scenario");
-    if (s.uav_generator) {
-      if (o.uavs) s.uav_generator->count = *o.uavs;
-      if (o.seed) s.uav_generator->seed = static_cast<std::uint64_t>(*o.seed);
-      if (o.rate_mbps) s.uav_generator->rate_mbps = *o.rate_mbps;
-    }
-    if (o.horizon) s.motion.horizon = *o.horizon;
+    // The same setters as sweep parameters, so an override and a --vary of
+    // one name change a scenario the same way.
+    if (o.uavs) apply_sweep_param(s, "uavs", *o.uavs);
+    if (o.seed) s.uav_generator->seed = static_cast<std::uint64_t>(*o.seed);
+    if (o.horizon) apply_sweep_param(s, "horizon", *o.horizon);
+    if (o.agg_core_gbps) apply_sweep_param(s, "agg_core_gbps", *o.agg_core_gbps);
+    if (o.bs_agg_gbps) apply_sweep_param(s, "bs_agg_gbps", *o.bs_agg_gbps);
     if (o.allow_wait) s.motion.allow_wait = true;
-    for (auto& l : s.links) {
-      if (o.agg_core_gbps && l.kind == "agg_core") l.capacity_gbps = *o.agg_core_gbps;
-      if (o.bs_agg_gbps && l.kind == "bs_agg") l.capacity_gbps = *o.bs_agg_gbps;
-    }
     if (regenerate) regenerate_uavs(s);
     resolve_uavs(s);
-    if (o.rate_mbps)
-      for (auto& u : s.uavs) u.rate_mbps = *o.rate_mbps;
+    if (o.rate_mbps) apply_sweep_param(s, "rate_mbps", *o.rate_mbps);  // generator and every UAV
     auto world = std::make_unique<World>(s);
     check_plannable(*world);
     return world;
