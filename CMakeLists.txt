@@ -31,24 +31,34 @@ if(STWO_NATIVE)
 endif()
 
 add_library(stwo_core
-  src/stwo/radio.cpp
-  src/stwo/optical.cpp
-  src/stwo/world.cpp
-  src/stwo/heuristic.cpp
-  src/stwo/planners.cpp
-  src/stwo/metrics.cpp
-  src/stwo/scenario_io.cpp
-  src/stwo/result_io.cpp
-  src/stwo/default_scenario.cpp
-  src/stwo/generator.cpp
-  src/stwo/evaluate.cpp
-  src/stwo/files.cpp
-  src/stwo/sweep.cpp)
+  src/stwo/model/radio.cpp
+  src/stwo/model/optical.cpp
+  src/stwo/model/world.cpp
+  src/stwo/model/default_scenario.cpp
+  src/stwo/model/generator.cpp
+  src/stwo/search/heuristic.cpp
+  src/stwo/search/planners.cpp
+  src/stwo/eval/metrics.cpp
+  src/stwo/eval/evaluate.cpp
+  src/stwo/io/files.cpp
+  src/stwo/io/scenario_io.cpp
+  src/stwo/io/result_io.cpp
+  src/stwo/sweep/sweep.cpp)
 target_include_directories(stwo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
 
-add_library(stwo_cli_lib src/cli/commands.cpp src/cli/progress.cpp)
+add_library(stwo_cli_lib
+  src/cli/app.cpp
+  src/cli/common.cpp
+  src/cli/progress.cpp
+  src/cli/cmd_scenario.cpp
+  src/cli/cmd_plan.cpp
+  src/cli/cmd_compare.cpp
+  src/cli/cmd_check.cpp
+  src/cli/cmd_generate.cpp
+  src/cli/cmd_sweep.cpp
+  src/cli/cmd_reproduce.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
 # `stwo reproduce` runs the figure and report script from the source tree
 # (override with the STWO_TOOLS_DIR environment variable).

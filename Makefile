@@ -38,7 +38,7 @@ reproduce: deps
 	./$(BUILD)/stwo reproduce --out out/reproduce
 
 format:
-	clang-format -i src/*/*.hpp src/*/*.cpp tests/*.cpp bench/*.cpp
+	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
 	rm -rf $(BUILD)

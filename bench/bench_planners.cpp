@@ -28,10 +28,10 @@
 #include <exception>
 #include <string>
 
-#include "stwo/default_scenario.hpp"
-#include "stwo/generator.hpp"
-#include "stwo/planners.hpp"
-#include "stwo/world.hpp"
+#include "stwo/model/default_scenario.hpp"
+#include "stwo/model/generator.hpp"
+#include "stwo/search/planners.hpp"
+#include "stwo/model/world.hpp"
 
 namespace {
 

@@ -10,11 +10,11 @@
 #include <queue>
 #include <vector>
 
-#include "stwo/optical.hpp"
-#include "stwo/planners.hpp"
-#include "stwo/radio.hpp"
-#include "stwo/rng.hpp"
-#include "stwo/world.hpp"
+#include "stwo/model/optical.hpp"
+#include "stwo/search/planners.hpp"
+#include "stwo/model/radio.hpp"
+#include "stwo/model/rng.hpp"
+#include "stwo/model/world.hpp"
 
 namespace stwo::test {
 

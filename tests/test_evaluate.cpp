@@ -2,8 +2,8 @@
 // tampered plans.
 #include <gtest/gtest.h>
 
-#include "stwo/evaluate.hpp"
-#include "stwo/metrics.hpp"
+#include "stwo/eval/evaluate.hpp"
+#include "stwo/eval/metrics.hpp"
 
 using namespace stwo;
 

@@ -2,10 +2,10 @@
 // recomputed from a result file equal to the reported ones.
 #include <gtest/gtest.h>
 
-#include "stwo/default_scenario.hpp"
-#include "stwo/evaluate.hpp"
-#include "stwo/result_io.hpp"
-#include "stwo/scenario_io.hpp"
+#include "stwo/model/default_scenario.hpp"
+#include "stwo/eval/evaluate.hpp"
+#include "stwo/io/result_io.hpp"
+#include "stwo/io/scenario_io.hpp"
 
 using namespace stwo;
 using nlohmann::json;

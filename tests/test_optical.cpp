@@ -1,8 +1,8 @@
 // Eqs. (2), (5), (6) and the time-indexed load of Alg. 1.
 #include <gtest/gtest.h>
 
-#include "stwo/optical.hpp"
-#include "stwo/world.hpp"
+#include "stwo/model/optical.hpp"
+#include "stwo/model/world.hpp"
 
 using namespace stwo;
 

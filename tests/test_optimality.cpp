@@ -4,9 +4,9 @@
 // load and an attach floor; and the heuristic settings only change effort.
 #include <gtest/gtest.h>
 
-#include "stwo/default_scenario.hpp"
-#include "stwo/evaluate.hpp"
-#include "stwo/generator.hpp"
+#include "stwo/model/default_scenario.hpp"
+#include "stwo/eval/evaluate.hpp"
+#include "stwo/model/generator.hpp"
 #include "support.hpp"
 
 using namespace stwo;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "stwo/radio.hpp"
+#include "stwo/model/radio.hpp"
 
 using namespace stwo;
 

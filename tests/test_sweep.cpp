@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "csv_testing.hpp"
-#include "stwo/default_scenario.hpp"
-#include "stwo/files.hpp"
-#include "stwo/sweep.hpp"
+#include "stwo/model/default_scenario.hpp"
+#include "stwo/io/files.hpp"
+#include "stwo/sweep/sweep.hpp"
 
 using namespace stwo;
 namespace fs = std::filesystem;

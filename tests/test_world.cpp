@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "stwo/planners.hpp"
-#include "stwo/world.hpp"
+#include "stwo/search/planners.hpp"
+#include "stwo/model/world.hpp"
 
 using namespace stwo;
 

@@ -1,0 +1,123 @@
+// `stwo sweep` and `stwo merge`: resumable parameter sweeps and their shards.
+#include <algorithm>
+#include <iostream>
+#include "progress.hpp"
+#include "stwo/sweep/sweep.hpp"
+
+#include "common.hpp"
+
+namespace stwo::cli {
+namespace {
+
+using nlohmann::json;
+
+struct SweepArgs {
+  std::vector<std::string> vary;
+  int seeds = 1;
+  std::vector<std::string> methods = {"vanilla", "signal", "optical", "stwo"};
+  int threads = 0;
+  std::string shard = "1/1";
+};
+
+SweepSpec sweep_spec(const SweepArgs& a, const ScenarioOptions& so) {
+  SweepSpec spec;
+  // UAVs come from the generator when seeds or the UAV count vary, or a seed
+  // is asked for; otherwise every job keeps the scenario's own UAV list.
+  if (so.seed && *so.seed > 1'000'000'000)
+    throw UsageError("--seed: sweeps take seeds up to 1000000000, got " + std::to_string(*so.seed));
+  spec.first_seed = so.seed ? static_cast<int>(*so.seed) : 1;
+  for (const auto& v : a.vary) {
+    try {
+      spec.vary.push_back(parse_vary(v));
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  if (a.seeds < 1) throw UsageError("--seeds must be >= 1, got " + std::to_string(a.seeds));
+  spec.seeds = a.seeds;
+  spec.methods = parse_methods(a.methods, "--methods");
+  const bool varies_uavs = std::any_of(spec.vary.begin(), spec.vary.end(),
+                                       [](const SweepParam& p) { return p.name == "uavs"; });
+  spec.regenerate = a.seeds > 1 || varies_uavs || so.seed.has_value() || so.uavs.has_value();
+  for (std::size_t i = 0; i < spec.vary.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.vary[i].name == spec.vary[j].name)
+        throw UsageError("--vary " + spec.vary[i].name + " is given twice; list all its values in one --vary");
+  return spec;
+}
+
+int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& out) {
+  if (a.vary.empty()) throw UsageError("--vary: give at least one PARAM=v1,v2,...");
+  const SweepSpec spec = sweep_spec(a, so);
+  Shard shard;
+  try {
+    shard = parse_shard(a.shard);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+  const Scenario base = load_world(so)->scenario();
+  return run_one_sweep(base, spec, out, default_threads(a.threads), shard, "sweep");
+}
+
+int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
+  merge_sweeps(dirs, out);
+  std::cerr << "stwo: merged " << count(static_cast<long long>(dirs.size()), "sweep directory", "sweep directories")
+            << " into " << out << "\n";
+  const std::vector<int> missing = missing_jobs(out);
+  if (!missing.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 10; ++i) list += (i ? ", " : "") + std::to_string(missing[i]);
+    std::cerr << "stwo: warning: the merged sweep lacks " << count(static_cast<long long>(missing.size()), "job")
+              << " (" << list << (missing.size() > 10 ? ", ..." : "")
+              << "): a shard is missing or unfinished; runs.csv and summary.csv cover the rest\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, Action& action) {
+  auto so = std::make_shared<ScenarioOptions>();
+  auto a = std::make_shared<SweepArgs>();
+  auto out = std::make_shared<std::string>();
+  auto* sweep = app.add_subcommand("sweep", "Run a parameter sweep: values x seeds x methods, resumable");
+  add_scenario_options(*sweep, *so);
+  sweep->add_option("--vary", a->vary,
+                    "PARAM=v1,v2,... (repeatable; uavs, rate_mbps, agg_core_gbps, bs_agg_gbps, alpha, "
+                    "beta, gamma, theta, k, rsrp_min_dbm, horizon)")
+      ->required();
+  sweep->add_option("--seeds", a->seeds, "Seeds 1..K of the UAV generator")->capture_default_str();
+  sweep->add_option("--methods", a->methods, "Comma-separated methods (default: all four)")->delimiter(',');
+  sweep->add_option("--threads", a->threads, "Worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
+  sweep->add_option("--shard", a->shard, "Run only shard i of n (i/n), e.g. for a job array")->capture_default_str();
+  sweep->add_option("--out", *out, "Sweep directory (a rerun resumes it)")->required();
+  sweep->callback([&action, so, a, out] { action = [so, a, out] { return cmd_sweep(*so, *a, *out); }; });
+}
+
+void add_merge_command(CLI::App& app, Action& action) {
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  auto* merge = app.add_subcommand("merge", "Join the shards of one sweep into one directory");
+  merge->add_option("dirs", *dirs, "Sweep directories (shards)")->required();
+  merge->add_option("--out", *out, "Merged sweep directory")->required();
+  merge->callback([&action, dirs, out] { action = [dirs, out] { return cmd_merge(*dirs, *out); }; });
+}
+
+int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir, int threads,
+                  Shard shard, const std::string& label) {
+  Progress progress("stwo: " + label, "jobs");
+  SweepOptions options;
+  options.threads = threads;
+  options.shard = shard;
+  options.on_progress = [&](int done, int total) { progress.update(done, total); };
+  const SweepOutcome o = run_sweep(base, spec, dir, options);
+  progress.finish();
+  std::cerr << "stwo: " << label << ": " << count(o.jobs_run, "job") << " run, " << o.jobs_skipped
+            << " already done, " << o.jobs_total << " in this shard; wrote " << dir
+            << "/runs.csv and summary.csv\n";
+  return 0;
+}
+
+}  // namespace stwo::cli

@@ -1,0 +1,76 @@
+#include "stwo/eval/evaluate.hpp"
+
+#include <cstdlib>
+
+namespace stwo {
+
+Evaluation evaluate_plans(const World& world, Method method, const std::vector<UavPlan>& uavs) {
+  const auto& scenario = world.scenario();
+  Evaluation ev;
+  LoadState load(world, time_steps_needed(world));
+  const double alpha = scenario.cost.alpha;
+  std::vector<UavNodes> nodes;
+  try {
+    nodes = validate_uavs(world);
+  } catch (const InputError& e) {
+    ev.problems.push_back(e.what());
+    return ev;
+  }
+  if (uavs.size() != scenario.uavs.size()) {
+    ev.problems.push_back("the plan has " + std::to_string(uavs.size()) + " UAVs, the scenario " +
+                          std::to_string(scenario.uavs.size()));
+    return ev;
+  }
+  bool all_shaped = true;
+  for (std::size_t k = 0; k < uavs.size(); ++k) {
+    const UavPlan& u = uavs[k];
+    const auto& spec = scenario.uavs[k];
+    const std::string who = "uavs[" + std::to_string(k) + "] (id " + std::to_string(u.id) + ")";
+    auto problem = [&](const std::string& what) { ev.problems.push_back(who + ": " + what); };
+    double cost = 0.0, length = 0.0;
+    bool shaped = !u.nodes.empty() && u.nodes.size() == u.serving.size() && u.id == spec.id &&
+                  u.departure == spec.departure && u.rate_mbps == spec.rate_mbps &&
+                  u.arrival == u.departure + static_cast<int>(u.nodes.size()) - 1;
+    if (!shaped) problem("id, rate, departure, arrival, path and serving_bs do not agree with the scenario");
+    if (shaped && u.arrival - u.departure > scenario.horizon()) {
+      problem("arrives after the horizon");
+      shaped = false;
+    }
+    for (std::size_t s = 0; shaped && s < u.nodes.size(); ++s)
+      if (u.nodes[s] < 0 || u.nodes[s] >= world.node_count() || u.serving[s] < 0 ||
+          u.serving[s] >= world.bs_count()) {
+        problem("step " + std::to_string(s) + ": node or serving BS out of range");
+        shaped = false;
+      }
+    all_shaped = all_shaped && shaped;
+    if (shaped) {
+      if (u.nodes.front() != nodes[k].start) problem("path does not begin at the start node");
+      if (u.nodes.back() != nodes[k].goal) problem("path does not end at the goal node");
+      for (std::size_t s = 0; s < u.nodes.size(); ++s) {
+        const int t = u.departure + static_cast<int>(s);
+        if (s + 1 < u.nodes.size() && u.nodes[s] == nodes[k].goal)
+          problem("path passes the goal before its arrival (step " + std::to_string(s) + ")");
+        const Serving srv = serve_for(method, world, load, u.nodes[s], t);
+        if (srv.bs != u.serving[s])
+          problem("step " + std::to_string(s) + ": serving BS " + std::to_string(u.serving[s]) +
+                  " is not the method's choice " + std::to_string(srv.bs));
+        if (s == 0) continue;
+        const int m = world.move_between(u.nodes[s - 1], u.nodes[s]);
+        if (m < 0 || (m == kWait && !scenario.motion.allow_wait)) {
+          problem("step " + std::to_string(s) + " is not a legal move");
+          continue;
+        }
+        length += world.move_length(m);
+        cost += alpha * world.move_length(m) + srv.cost;
+      }
+    }
+    ev.costs.push_back(cost);
+    ev.lengths_m.push_back(length);
+    if (shaped && uses_load_feedback(method)) load.add_traffic(u.departure, u.serving, u.rate_mbps);
+  }
+  // Metrics only of a plan whose every path is well formed (indices in range).
+  if (all_shaped) ev.metrics = compute_metrics(world, uavs);
+  return ev;
+}
+
+}  // namespace stwo

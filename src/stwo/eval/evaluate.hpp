@@ -1,0 +1,23 @@
+// Independent re-evaluation of a plan: legality of every path, the serving-BS
+// rule, each UAV's cost under the load it saw, and the metrics. Used by
+// `stwo check` and by the tests.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "stwo/eval/metrics.hpp"
+#include "stwo/search/planners.hpp"
+
+namespace stwo {
+
+struct Evaluation {
+  std::vector<double> costs;          // recomputed cost per UAV
+  std::vector<double> lengths_m;      // recomputed length per UAV
+  Metrics metrics;                    // recomputed metrics
+  std::vector<std::string> problems;  // empty when every path is legal and rule-abiding
+};
+
+Evaluation evaluate_plans(const World& world, Method method, const std::vector<UavPlan>& uavs);
+
+}  // namespace stwo

@@ -1,0 +1,139 @@
+#include "stwo/model/generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "stwo/model/rng.hpp"
+#include "stwo/model/world.hpp"
+
+namespace stwo {
+
+namespace {
+// "BS" + 3 -> "BS3" (appending avoids a GCC 12 -Wrestrict false positive).
+std::string label(const char* prefix, long long n) {
+  std::string s(prefix);
+  s += std::to_string(n);
+  return s;
+}
+}  // namespace
+
+void regenerate_uavs(Scenario& scenario) {
+  if (!scenario.uav_generator)
+    throw InputError("uav_generator: the scenario has no UAV generator to draw UAVs from");
+  const UavGenerator& g = *scenario.uav_generator;
+  scenario.uavs.clear();
+  const World world(scenario);
+  const double res = world.resolution();
+  const int goal = world.snap(g.goal);
+  if (goal < 0) throw InputError("uav_generator.goal is outside the grid");
+  const long long i0 = std::max(0LL, static_cast<long long>(std::ceil(g.region[0] / res)));
+  const long long j0 = std::max(0LL, static_cast<long long>(std::ceil(g.region[1] / res)));
+  const long long i1 = std::min<long long>(world.width() - 1, static_cast<long long>(std::floor(g.region[2] / res)));
+  const long long j1 = std::min<long long>(world.height() - 1, static_cast<long long>(std::floor(g.region[3] / res)));
+  if (i0 > i1 || j0 > j1) throw InputError("uav_generator.start_region holds no grid node");
+  long long usable = 0;
+  for (long long j = j0; j <= j1; ++j)
+    for (long long i = i0; i <= i1; ++i) {
+      const int n = world.node(static_cast<int>(i), static_cast<int>(j));
+      usable += world.passable(n) && n != goal;
+    }
+  if (g.count > 0 && usable == 0)
+    throw InputError("uav_generator.start_region has no flyable node (all in buildings or coverage holes)");
+  SplitMix64 rng(g.seed);
+  for (int k = 0; k < g.count; ++k) {
+    int n;
+    do {
+      n = world.node(static_cast<int>(rng.uniform_int(i0, i1)), static_cast<int>(rng.uniform_int(j0, j1)));
+    } while (!world.passable(n) || n == goal);
+    UavSpec u;
+    u.id = k;
+    u.start = {world.node_i(n) * res, world.node_j(n) * res};
+    u.goal = g.goal;
+    u.rate_mbps = g.rate_mbps;
+    u.departure = 0;
+    scenario.uavs.push_back(u);
+  }
+}
+
+void resolve_uavs(Scenario& scenario) {
+  if (scenario.uavs.empty() && scenario.uav_generator) regenerate_uavs(scenario);
+}
+
+Scenario generate_city(const CityOptions& o) {
+  if (o.width <= 1 || o.height <= 1) throw InputError("generate: --width and --height must be at least 2");
+  if (o.base_stations <= 0) throw InputError("generate: --bs must be positive");
+  if (o.aggregation_nodes <= 0) throw InputError("generate: --aggs must be positive");
+  if (o.buildings < 0) throw InputError("generate: --buildings must be >= 0");
+  if (o.uavs <= 0) throw InputError("generate: --uavs must be positive");
+  if (!(o.resolution_m > 0)) throw InputError("generate: --resolution-m must be positive");
+  if (!(o.rate_mbps > 0)) throw InputError("generate: --rate-mbps must be positive");
+  if (!(o.bs_agg_gbps > 0)) throw InputError("generate: --bs-agg-gbps must be positive");
+  if (!(o.agg_core_gbps > 0)) throw InputError("generate: --agg-core-gbps must be positive");
+  if (!(o.building_min_height_m >= 0) || o.building_min_height_m > o.building_max_height_m)
+    throw InputError("generate: needs 0 <= --min-height-m <= --max-height-m");
+  SplitMix64 rng(o.seed);
+  Scenario s;
+  s.name = label("city-", o.width) + label("x", o.height) + label("-seed", static_cast<long long>(o.seed));
+  s.grid = {o.width, o.height, o.resolution_m};
+  const double size_x = (o.width - 1) * o.resolution_m, size_y = (o.height - 1) * o.resolution_m;
+  const double goal_x = std::round(0.9 * (o.width - 1)) * o.resolution_m;
+  const double goal_y = std::round(0.9 * (o.height - 1)) * o.resolution_m;
+
+  // Buildings: footprints 3-12 % of the side, kept off the goal.
+  for (int b = 0; b < o.buildings; ++b) {
+    Building box;
+    box.name = label("B", b + 1);
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const double w = (0.03 + 0.09 * rng.uniform01()) * size_x;
+      const double h = (0.03 + 0.09 * rng.uniform01()) * size_y;
+      box.x0 = std::round(rng.uniform01() * (size_x - w));
+      box.y0 = std::round(rng.uniform01() * (size_y - h));
+      box.x1 = std::round(box.x0 + w);
+      box.y1 = std::round(box.y0 + h);
+      const double margin = 3 * o.resolution_m;
+      if (goal_x < box.x0 - margin || goal_x > box.x1 + margin || goal_y < box.y0 - margin ||
+          goal_y > box.y1 + margin)
+        break;
+    }
+    box.height_m = std::round(o.building_min_height_m +
+                              (o.building_max_height_m - o.building_min_height_m) * rng.uniform01());
+    s.buildings.push_back(box);
+  }
+
+  // Optical links: one AGG-Core link per AGG, one BS-AGG link per BS.
+  for (int a = 0; a < o.aggregation_nodes; ++a)
+    s.links.push_back({label("AGG", a + 1) + "-CORE", "agg_core", o.agg_core_gbps, 0.0});
+
+  // BSs on a jittered lattice; each homed on the nearest AGG slot.
+  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(o.base_stations))));
+  const int rows = (o.base_stations + cols - 1) / cols;
+  for (int b = 0; b < o.base_stations; ++b) {
+    const int c = b % cols, r = b / cols;
+    BaseStation bs;
+    bs.name = label("BS", b + 1);
+    bs.x = std::round(((c + 0.25 + 0.5 * rng.uniform01()) / cols) * size_x);
+    bs.y = std::round(((r + 0.25 + 0.5 * rng.uniform01()) / rows) * size_y);
+    bs.height_m = std::round(20.0 + 20.0 * rng.uniform01());
+    const int agg = (b * o.aggregation_nodes) / o.base_stations;
+    const std::string bs_link = bs.name + "-AGG" + std::to_string(agg + 1);
+    s.links.push_back({bs_link, "bs_agg", o.bs_agg_gbps, 0.0});
+    bs.backhaul = {bs_link, label("AGG", agg + 1) + "-CORE"};
+    s.base_stations.push_back(bs);
+  }
+
+  UavGenerator g;
+  g.count = o.uavs;
+  g.seed = o.seed;
+  g.region[0] = 0;
+  g.region[1] = 0;
+  g.region[2] = 0.6 * size_x;
+  g.region[3] = 0.6 * size_y;
+  g.goal = {goal_x, goal_y};
+  g.rate_mbps = o.rate_mbps;
+  s.uav_generator = g;
+  regenerate_uavs(s);
+  return s;
+}
+
+}  // namespace stwo

@@ -1,0 +1,35 @@
+// Scenario generation: UAVs from a scenario's uav_generator (SPEC §5) and, for
+// benchmarks and large studies, whole synthetic cities.
+#pragma once
+
+#include <cstdint>
+
+#include "stwo/model/scenario.hpp"
+
+namespace stwo {
+
+// Fills scenario.uavs from scenario.uav_generator when the list is empty.
+void resolve_uavs(Scenario& scenario);
+
+struct CityOptions {
+  int width = 100;
+  int height = 100;
+  double resolution_m = 10.0;
+  int buildings = 10;
+  double building_min_height_m = 30.0;
+  double building_max_height_m = 200.0;
+  int base_stations = 5;
+  int aggregation_nodes = 3;
+  int uavs = 100;
+  double rate_mbps = 1000.0;
+  double bs_agg_gbps = 50.0;
+  double agg_core_gbps = 100.0;
+  std::uint64_t seed = 1;
+};
+
+// A random city: buildings, BSs on a jittered lattice each homed on an AGG,
+// UAVs starting in the lower-left 60 % and flying to a common goal near the
+// upper-right corner (the layout of the paper's experiment, scaled).
+Scenario generate_city(const CityOptions& options);
+
+}  // namespace stwo

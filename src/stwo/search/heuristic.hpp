@@ -1,0 +1,115 @@
+// Lower bounds on the cost to go, used as the A* heuristic h(n) of Eq. (9).
+//
+// Why h is consistent. Every step into (p', t+1) costs
+//   alpha*C_dist + [static node part at p'] + [time part at t+1]
+// and each method's step cost is bounded below by
+//   alpha*C_dist + s(p') + m(t+1),
+// with s(p) = beta*min_b C_sig(p, b) (0 for the distance-only and optical-only
+// methods) and m(t) = gamma*min_b C_opt(b, t) (0 for the load-blind methods):
+// min_b (x_b + y_b) >= min_b x_b + min_b y_b. We use
+//   h(p, t) = H(p) + M(t + d(p)) - M(t),   M(t) = sum_{tau=1..t} m(tau),
+// where H is the exact static cost to go (backward Dijkstra with entry cost
+// alpha*C_dist + s) and d(p) the fewest steps to the goal (BFS).
+// Consistency, h(p,t) <= c((p,t),(p',t+1)) + h(p',t+1):
+//   H(p) <= alpha*C_dist + s(p') + H(p')          (H is a shortest-path distance)
+//   M(t+d(p)) - M(t) <= m(t+1) + M(t+1+d(p')) - M(t+1)
+//                     = M(t+1+d(p')) - M(t)         (d(p) <= d(p')+1, m >= 0)
+// and h = 0 at the goal. A wait step is the case p' = p. States with
+// t + d(p) beyond the horizon cannot reach the goal in time and are pruned.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "stwo/model/world.hpp"
+
+namespace stwo {
+
+inline constexpr int kUnreachable = std::numeric_limits<int>::max() / 4;
+
+struct StaticCostToGo {
+  int goal = -1;
+  std::vector<double> cost;  // H(p); +inf where the goal cannot be reached
+  std::vector<int> steps;    // d(p); kUnreachable where the goal cannot be reached
+};
+
+// Backward Dijkstra from the goal over the legal moves, entering node q costs
+// alpha * C_dist + node_cost[q]; and BFS for the fewest steps.
+StaticCostToGo static_cost_to_go(const World& world, int goal, const std::vector<double>& node_cost,
+                                 double alpha);
+
+// M(t) for t = 0..T-1 from the per-step lower bound m(t), m(0) unused.
+std::vector<double> prefix_sums(const std::vector<double>& per_step);
+
+}  // namespace stwo
+
+namespace stwo {
+
+class LoadState;
+
+// The exact cost to go J(p, t) of the load-aware node cost
+//   w(p, t) = min over eligible b of (term(b, p) + gamma * C_opt(b, t)),
+// by a backward dynamic programme over time layers (no deadline):
+//   J(goal, t) = 0,  J(p, t) = min_m [(alpha*len_m + w(q, t+1)) + J(q, t+1)],
+// and for t >= t_flat, where only background load remains, J(p, t) = H_flat(p)
+// (a static Dijkstra). The sums are formed exactly as the search forms its
+// step costs, so J(p,t) <= c + J(p',t+1) holds in floating point too.
+//
+// Why a table may be reused. Sequential planning only ever adds load, so C_opt
+// and w never decrease; a table built under an earlier load state stays a
+// lower bound of every later cost to go and stays consistent:
+//   J_old(p,t) <= c_old + J_old(p',t+1) <= c_new + J_old(p',t+1).
+// The search takes max(h, J_old), itself consistent. And since w changed only
+// at the steps the new UAVs flew, layers at or after their last arrival are
+// unchanged: update() recomputes only the layers below it.
+//
+// Layout: layers of a padded (width+2) x (height+2) grid whose border and
+// impassable cells hold +inf, so each layer is a few branch-free passes.
+class CostToGoTable {
+ public:
+  // terms: term(b, p) BS-major over plain node indices, +inf where b is not
+  // eligible at p or p is impassable.
+  CostToGoTable(const World& world, int goal, const std::vector<double>& terms, double gamma,
+                const LoadState& load, std::size_t max_layers_reserved);
+
+  // Bytes the layers take for `layers` time steps on this world's grid.
+  static double bytes_for(const World& world, int layers);
+  // Layers the table holds after an update under `load`.
+  static int layers_for(const LoadState& load);
+
+  int goal() const { return goal_; }
+  int t_flat() const { return t_flat_; }
+
+  // Brings the table to `load` after UAVs whose steps all lie before
+  // `changed_until` added traffic (pass a large value for a full rebuild).
+  void update(const LoadState& load, int changed_until);
+
+  double at(int node, int t) const {
+    const std::size_t cell = cell_of_[node];
+    return t >= t_flat_ ? flat_[cell] : layers_[static_cast<std::size_t>(t) * cells_ + cell];
+  }
+
+ private:
+  std::size_t padded(int node) const {
+    return static_cast<std::size_t>(node / width_ + 1) * stride_ + static_cast<std::size_t>(node % width_ + 1);
+  }
+  void layer(const LoadState& load, int t, const double* j_next, double* j_out) const;
+  static constexpr int kMaxBsInline = 64;
+
+  int goal_;
+  int width_, height_;
+  std::size_t stride_, cells_;
+  int t_flat_ = 0;
+  int bs_count_;
+  double gamma_;
+  bool allow_wait_;
+  double alen_straight_, alen_diagonal_;
+  std::vector<double> terms_;         // [b][cell]
+  std::vector<double> diag_penalty_;  // [4][cell]: 0 or +inf (no corner cutting)
+  std::vector<double> flat_;          // H_flat per cell
+  std::vector<double> layers_;        // [t][cell], t < t_flat_
+  std::vector<std::uint32_t> cell_of_;  // node -> padded cell
+  mutable std::vector<double> w_, a_, d_;  // three-row rolling buffers
+};
+
+}  // namespace stwo

@@ -1,0 +1,280 @@
+#include "stwo/search/planners.hpp"
+
+#include <chrono>
+#include <limits>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <memory>
+#include <sstream>
+
+namespace stwo {
+
+std::string method_name(Method m) {
+  switch (m) {
+    case Method::Vanilla: return "vanilla";
+    case Method::Signal: return "signal";
+    case Method::Optical: return "optical";
+    case Method::Stwo: return "stwo";
+  }
+  return "?";
+}
+
+std::string method_label(Method m) {
+  switch (m) {
+    case Method::Vanilla: return "Vanilla A*";
+    case Method::Signal: return "Signal-Aware A*";
+    case Method::Optical: return "Sequential Optical-only A*";
+    case Method::Stwo: return "STWO";
+  }
+  return "?";
+}
+
+std::optional<Method> parse_method(const std::string& name) {
+  for (Method m : kAllMethods)
+    if (method_name(m) == name) return m;
+  return std::nullopt;
+}
+
+bool uses_load_feedback(Method m) { return m == Method::Optical || m == Method::Stwo; }
+
+int time_steps_needed(const World& world) {
+  int latest = 0;
+  for (const auto& u : world.scenario().uavs) latest = std::max(latest, u.departure);
+  return latest + world.scenario().horizon() + 1;
+}
+
+namespace {
+
+std::string where(const UavSpec& u, std::size_t k) {
+  std::ostringstream s;
+  s << "uavs[" << k << "] (id " << u.id << ")";
+  return s.str();
+}
+
+// Calls f with the cost policy of `method`: the one place that maps methods to policies.
+template <class F>
+decltype(auto) with_policy(Method method, const World& world, const LoadState& load, F&& f) {
+  switch (method) {
+    case Method::Vanilla: return f(VanillaPolicy(world));
+    case Method::Signal: return f(SignalPolicy(world));
+    case Method::Optical: return f(OpticalPolicy(world, load));
+    case Method::Stwo: return f(StwoPolicy(world, load));
+  }
+  throw std::logic_error("unknown method");
+}
+
+template <class Policy>
+constexpr bool kLoadAware = requires(const Policy& p) { p.load(); };
+
+// term(b, p) in BS-major order, +inf where b is not eligible at p or p is
+// impassable, so one layer of w is a few passes of adds and mins.
+template <class Policy>
+std::vector<double> bs_major_terms(const World& world, const Policy& policy) {
+  const int n = world.node_count(), nb = world.bs_count();
+  std::vector<double> terms(static_cast<std::size_t>(n) * nb, std::numeric_limits<double>::infinity());
+  for (int p = 0; p < n; ++p) {
+    if (!world.passable(p)) continue;
+    for (int b : world.eligible(p)) terms[static_cast<std::size_t>(b) * n + p] = policy.bs_term(p, b);
+  }
+  return terms;
+}
+
+void require_reachable(const StaticCostToGo& to_goal, const UavNodes& nodes, int horizon,
+                       const UavSpec& spec, std::size_t k) {
+  const int need = to_goal.steps[nodes.start];
+  if (need == kUnreachable)
+    throw InputError(where(spec, k) +
+                     ": no flyable path joins its start and goal (buildings or coverage holes "
+                     "cut them apart)");
+  if (need > horizon)
+    throw InputError(where(spec, k) + ": its goal needs at least " + std::to_string(need) +
+                     " steps, more than motion.horizon = " + std::to_string(horizon));
+}
+
+template <class Policy>
+std::vector<double> static_lower_bounds(const World& world, const Policy& policy) {
+  std::vector<double> s(world.node_count());
+  for (int n = 0; n < world.node_count(); ++n) s[n] = policy.static_lower_bound(n);
+  return s;
+}
+
+template <class Policy>
+std::vector<double> time_prefix(const Policy& policy, int steps) {
+  std::vector<double> per_step(steps);
+  for (int t = 0; t < steps; ++t) per_step[t] = policy.time_lower_bound(t);
+  return prefix_sums(per_step);
+}
+
+template <class Policy>
+HeuristicParts parts_for(const World& world, const Policy& policy, int steps, int goal,
+                         bool with_table) {
+  HeuristicParts parts;
+  parts.to_go = static_cost_to_go(world, goal, static_lower_bounds(world, policy),
+                                  world.scenario().cost.alpha);
+  parts.time_prefix = time_prefix(policy, steps);
+  if constexpr (kLoadAware<Policy>)
+    if (with_table)
+      parts.table.emplace(world, goal, bs_major_terms(world, policy), policy.gamma(), policy.load(),
+                          static_cast<std::size_t>(steps));
+  return parts;
+}
+
+template <class Policy>
+void plan_all(const World& world, const Policy& policy, LoadState& load, bool sequential,
+              PlanResult& out, const PlanOptions& options) {
+  const auto& scenario = world.scenario();
+  const auto nodes = validate_uavs(world);
+  const int horizon = scenario.horizon();
+
+  const std::vector<double> static_part = static_lower_bounds(world, policy);
+  std::vector<double> prefix = time_prefix(policy, load.time_steps());
+
+  std::map<int, StaticCostToGo> cost_to_go;  // one backward Dijkstra per distinct goal
+  SearchArena arena;
+  // Exact cost-to-go tables, for load-aware policies only (see heuristic.hpp).
+  // One table per distinct goal, at most kMaxTables of them, within the
+  // memory budget; a goal whose table would outgrow it falls back to the
+  // plain bound (still exact, only slower).
+  constexpr std::size_t kMaxTables = 8;
+  const double budget = options.table_memory_mb * 1024.0 * 1024.0;
+  const bool uses_tables = sequential && options.use_tables;
+  const auto reserve_layers = static_cast<std::size_t>(
+      std::max(1.0, budget / std::max(1.0, CostToGoTable::bytes_for(world, 1)) / kMaxTables));
+  std::set<int> over_budget;  // goals that fell back to the plain bound
+  std::vector<double> terms;
+  if constexpr (kLoadAware<Policy>)
+    if (uses_tables) terms = bs_major_terms(world, policy);
+  struct TableSlot {
+    std::unique_ptr<CostToGoTable> table;
+    int changed_until = 0;  // traffic added since the last update lies before this step
+  };
+  std::map<int, TableSlot> tables;
+  const int total = static_cast<int>(scenario.uavs.size());
+  for (int k = 0; k < total; ++k) {
+    const auto& spec = scenario.uavs[k];
+    auto it = cost_to_go.find(nodes[k].goal);
+    if (it == cost_to_go.end())
+      it = cost_to_go
+               .emplace(nodes[k].goal, static_cost_to_go(world, nodes[k].goal, static_part,
+                                                         scenario.cost.alpha))
+               .first;
+    const StaticCostToGo& h = it->second;
+    require_reachable(h, nodes[k], horizon, spec, k);
+
+    const SearchQuery query{nodes[k].start, nodes[k].goal, spec.departure, horizon,
+                            scenario.motion.allow_wait};
+    const CostToGoTable* table = nullptr;
+    if constexpr (kLoadAware<Policy>) {
+      const int goal = nodes[k].goal;
+      auto slot = tables.find(goal);
+      const double table_bytes = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(load)) *
+                                 static_cast<double>(tables.size() + (slot == tables.end()));
+      if (uses_tables && table_bytes > budget && !over_budget.count(goal)) {
+        over_budget.insert(goal);
+        if (slot != tables.end()) tables.erase(slot);
+        slot = tables.end();
+        out.table_fallback = true;
+      }
+      if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
+        slot = tables.emplace(goal, TableSlot{}).first;
+        slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, policy.gamma(),
+                                                             load, reserve_layers);
+        ++out.table_builds;
+      } else if (slot != tables.end() && slot->second.changed_until > 0) {
+        slot->second.table->update(load, slot->second.changed_until);
+        slot->second.changed_until = 0;
+        ++out.table_updates;
+      }
+      if (slot != tables.end()) table = slot->second.table.get();
+    }
+    const Heuristic heuristic{&h, &prefix, table};
+    SearchResult r = space_time_astar(world, policy, heuristic, query, arena);
+    if (!r.found)
+      throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
+                       std::to_string(horizon));
+
+    UavPlan p;
+    p.id = spec.id;
+    p.rate_mbps = spec.rate_mbps;
+    p.departure = spec.departure;
+    p.arrival = spec.departure + static_cast<int>(r.nodes.size()) - 1;
+    for (std::size_t s = 1; s < r.nodes.size(); ++s)
+      p.length_m += world.move_length(world.move_between(r.nodes[s - 1], r.nodes[s]));
+    p.cost = r.cost;
+    p.expansions = r.expansions;
+    p.nodes = std::move(r.nodes);
+    p.serving = std::move(r.serving);
+    out.expansions += p.expansions;
+    if (sequential) {
+      load.add_traffic(p.departure, p.serving, p.rate_mbps);  // Alg. 1, line 15
+      for (auto& [goal, slot] : tables) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
+      prefix = time_prefix(policy, load.time_steps());
+    }
+    out.uavs.push_back(std::move(p));
+    if (options.on_progress) options.on_progress(k + 1, total);
+  }
+}
+
+}  // namespace
+
+PlanResult plan(const World& world, Method method, const PlanOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult out;
+  out.method = method;
+  LoadState load(world, time_steps_needed(world));
+  with_policy(method, world, load, [&](const auto& policy) {
+    plan_all(world, policy, load, uses_load_feedback(method), out, options);
+  });
+  out.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+void check_plannable(const World& world) {
+  const auto nodes = validate_uavs(world);
+  const std::vector<double> zero(world.node_count(), 0.0);
+  std::map<int, StaticCostToGo> to_goal;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    auto it = to_goal.find(nodes[k].goal);
+    if (it == to_goal.end())
+      it = to_goal.emplace(nodes[k].goal, static_cost_to_go(world, nodes[k].goal, zero, 0.0)).first;
+    require_reachable(it->second, nodes[k], world.scenario().horizon(), world.scenario().uavs[k], k);
+  }
+}
+
+HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,
+                               bool with_table) {
+  const int steps = load.time_steps();
+  return with_policy(method, world, load, [&](const auto& policy) {
+    return parts_for(world, policy, steps, goal, with_table);
+  });
+}
+
+namespace {
+template <class Policy>
+SearchResult plan_one_with(const World& world, const Policy& policy, const LoadState& load,
+                           int index, bool use_table) {
+  const auto nodes = validate_uavs(world);
+  const auto& spec = world.scenario().uavs.at(index);
+  const HeuristicParts parts = parts_for(world, policy, load.time_steps(), nodes[index].goal, use_table);
+  SearchArena arena;
+  return space_time_astar(world, policy, parts.view(),
+                          SearchQuery{nodes[index].start, nodes[index].goal, spec.departure,
+                                      world.scenario().horizon(), world.scenario().motion.allow_wait},
+                          arena);
+}
+}  // namespace
+
+SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
+                      bool use_table) {
+  return with_policy(method, world, load, [&](const auto& policy) {
+    return plan_one_with(world, policy, load, index, use_table);
+  });
+}
+
+Serving serve_for(Method method, const World& world, const LoadState& load, int node, int t) {
+  return with_policy(method, world, load, [&](const auto& policy) { return policy.serve(node, t); });
+}
+
+}  // namespace stwo

@@ -1,0 +1,181 @@
+// The four methods of SPEC §3 as cost policies over one space-time search,
+// and the multi-UAV driver of Alg. 1 (sequential load feedback).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stwo/model/optical.hpp"
+#include "stwo/search/search.hpp"
+#include "stwo/model/world.hpp"
+
+namespace stwo {
+
+enum class Method { Vanilla, Signal, Optical, Stwo };
+
+inline constexpr Method kAllMethods[] = {Method::Vanilla, Method::Signal, Method::Optical,
+                                         Method::Stwo};
+
+std::string method_name(Method m);     // command-line name: vanilla, signal, optical, stwo
+std::string method_label(Method m);    // paper name: "Vanilla A*", ...
+std::optional<Method> parse_method(const std::string& name);
+bool uses_load_feedback(Method m);
+
+// Serving-BS rules and node costs of SPEC §3's table. All scan the eligible BSs
+// in RSRP order with a strict "<", which applies the tie rule (higher RSRP,
+// then lower index).
+class VanillaPolicy {
+ public:
+  explicit VanillaPolicy(const World& w) : world_(w) {}
+  Serving serve(int node, int /*t*/) const { return {world_.best_rsrp_bs(node), 0.0}; }
+  double static_lower_bound(int) const { return 0.0; }
+  double time_lower_bound(int) const { return 0.0; }
+
+ private:
+  const World& world_;
+};
+
+class SignalPolicy {
+ public:
+  explicit SignalPolicy(const World& w) : world_(w), beta_(w.scenario().cost.beta) {}
+  Serving serve(int node, int /*t*/) const {
+    const int b = world_.best_rsrp_bs(node);
+    return {b, beta_ * world_.csig(node, b)};
+  }
+  double static_lower_bound(int node) const { return beta_ * world_.min_csig(node); }
+  double time_lower_bound(int) const { return 0.0; }
+
+ private:
+  const World& world_;
+  double beta_;
+};
+
+// Load-aware policies also describe their node cost as
+//   w(p, t) = min over eligible b of (bs_term(p, b) + gamma * C_opt(b, t)),
+// so that whole time layers of w can be filled in one vectorisable pass for
+// the exact cost-to-go tables (heuristic.hpp). The values are bit-identical to serve().
+class OpticalPolicy {
+ public:
+  OpticalPolicy(const World& w, const LoadState& load)
+      : world_(w), load_(load), gamma_(w.scenario().cost.gamma) {}
+  Serving serve(int node, int t) const {
+    const double* copt = load_.c_opt_row(t);
+    int best = -1;
+    double best_c = 0.0;
+    for (int b : world_.eligible(node))
+      if (best < 0 || copt[b] < best_c) best = b, best_c = copt[b];
+    return {best, gamma_ * best_c};
+  }
+  double static_lower_bound(int) const { return 0.0; }
+  double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
+  double bs_term(int /*node*/, int /*bs*/) const { return 0.0; }
+  const LoadState& load() const { return load_; }
+  double gamma() const { return gamma_; }
+
+ private:
+  const World& world_;
+  const LoadState& load_;
+  double gamma_;
+};
+
+class StwoPolicy {
+ public:
+  StwoPolicy(const World& w, const LoadState& load)
+      : world_(w), load_(load), beta_(w.scenario().cost.beta), gamma_(w.scenario().cost.gamma) {}
+  // Eq. (8): b* = argmin_b beta*C_sig(p, b) + gamma*C_opt(b, t); its value is
+  // the node part of Eq. (7).
+  Serving serve(int node, int t) const {
+    const double* copt = load_.c_opt_row(t);
+    int best = -1;
+    double best_c = 0.0;
+    for (int b : world_.eligible(node)) {
+      const double c = beta_ * world_.csig(node, b) + gamma_ * copt[b];
+      if (best < 0 || c < best_c) best = b, best_c = c;
+    }
+    return {best, best_c};
+  }
+  double static_lower_bound(int node) const { return beta_ * world_.min_csig(node); }
+  double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
+  double bs_term(int node, int bs) const { return beta_ * world_.csig(node, bs); }
+  const LoadState& load() const { return load_; }
+  double gamma() const { return gamma_; }
+
+ private:
+  const World& world_;
+  const LoadState& load_;
+  double beta_, gamma_;
+};
+
+struct UavPlan {
+  int id = 0;
+  double rate_mbps = 0;
+  int departure = 0;
+  int arrival = 0;
+  std::vector<int> nodes;
+  std::vector<int> serving;
+  double length_m = 0;
+  double cost = 0;
+  std::int64_t expansions = 0;
+};
+
+struct PlanResult {
+  Method method = Method::Stwo;
+  std::vector<UavPlan> uavs;
+  std::int64_t expansions = 0;
+  int table_builds = 0;   // exact cost-to-go tables built
+  int table_updates = 0;  // incremental table updates
+  bool table_fallback = false;  // some goal outgrew the table memory budget
+  double wall_ms = 0;
+};
+
+struct PlanOptions {
+  // Called after each UAV with (planned, total); for progress display.
+  std::function<void(int, int)> on_progress;
+  // Load-aware methods keep an exact cost-to-go table per goal
+  // (heuristic.hpp), brought up to date before each UAV; false uses the plain
+  // bound alone. Either way every path is optimal: this only trades table
+  // work against search effort (about 1 expansion per path step with tables,
+  // thousands without on the paper's scenario).
+  bool use_tables = true;
+  // Memory the tables may take together; past it a goal falls back to the plain bound.
+  double table_memory_mb = 3072;
+};
+
+// Plans every UAV of the world's scenario with `method`. Sequential methods see
+// the background plus the UAVs planned before (Alg. 1); the others plan each
+// UAV alone. Throws InputError naming the UAV when a goal cannot be reached
+// within the horizon.
+PlanResult plan(const World& world, Method method, const PlanOptions& options = {});
+
+// The checks plan() makes before searching: valid UAVs (validate_uavs) whose
+// goals can be reached within the horizon. Throws InputError naming the UAV.
+void check_plannable(const World& world);
+
+// Steps the load arrays must cover: latest departure + horizon + 1.
+int time_steps_needed(const World& world);
+
+// The heuristic a search of `method` uses under `load` (exposed for tests and
+// tools): the static-plus-time bound and, for the load-aware methods when
+// asked, the exact cost-to-go table.
+struct HeuristicParts {
+  StaticCostToGo to_go;
+  std::vector<double> time_prefix;
+  std::optional<CostToGoTable> table;
+  Heuristic view() const { return {&to_go, &time_prefix, table ? &*table : nullptr}; }
+};
+HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,
+                               bool with_table);
+
+// The search a plan runs for UAV `index` alone under `load` (tests and tools):
+// with use_table false, the plain bound only.
+SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
+                      bool use_table);
+
+// The node part of the step cost for `method` at (node, t) under `load`,
+// through the same policy objects the search uses.
+Serving serve_for(Method method, const World& world, const LoadState& load, int node, int t);
+
+}  // namespace stwo

@@ -1,0 +1,229 @@
+// One space-time A* over states (node, t) (Eq. 1), parameterised by a cost
+// policy that supplies each state's serving BS and node cost; the four
+// planners are four policies (planners.hpp). Dense paged state tables with
+// generation stamps are reused across UAVs, so no per-UAV clearing and no hash
+// maps in the inner loop.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "stwo/search/heuristic.hpp"
+#include "stwo/model/world.hpp"
+
+namespace stwo {
+
+// The node part of a step cost (everything but alpha*C_dist) and who serves.
+struct Serving {
+  int bs = -1;
+  double cost = 0.0;
+};
+
+// g, parent move and closed flag per state id = tau * node_count + node,
+// stored in lazily allocated pages so that only touched regions cost memory.
+class StateTable {
+ public:
+  struct Entry {
+    double g;
+    std::uint32_t stamp;  // valid for the current search iff == stamp_
+    std::uint8_t move;    // move that reached this state
+    std::uint8_t closed;
+  };
+
+  void reset(std::uint64_t state_count) {
+    const std::size_t pages = static_cast<std::size_t>((state_count >> kPageBits) + 1);
+    if (pages_.size() < pages) pages_.resize(pages);
+    ++stamp_;
+  }
+  std::uint32_t stamp() const { return stamp_; }
+  Entry& at(std::uint64_t state) {
+    auto& page = pages_[state >> kPageBits];
+    if (!page) page.reset(new Entry[kPageSize]());  // zeroed: stamp 0 is never current
+    return page[state & (kPageSize - 1)];
+  }
+
+ private:
+  static constexpr int kPageBits = 8;  // 256 states, 4 KiB: a path touches few
+  static constexpr std::uint64_t kPageSize = 1ull << kPageBits;
+  std::vector<std::unique_ptr<Entry[]>> pages_;
+  std::uint32_t stamp_ = 0;
+};
+
+// Binary min-heap on f, ties to larger g (deeper first), then smaller state id,
+// so the search order, and hence the returned path, is deterministic. f is
+// ordered by an integer key, f quantised to a quantum set per search (1e-11 of
+// h(start)): along an optimal path g + h is the same number up to rounding
+// noise of the two sums, and without the quantum that noise, not g, would
+// break the ties and the search would wander across plateaus of equally good
+// states. Entries for one state within one bucket could then close it with a
+// g up to a quantum too high, so a closed state whose g improves is reopened
+// (see the search); the goal is then popped with f <= C* + quantum (1e-11
+// relative), far below what the rounding of the sums themselves allows.
+class OpenList {
+ public:
+  struct Item {
+    double key;  // an integral number of quanta (a double: no overflow, +inf sorts last)
+    double g;
+    std::uint64_t state;
+  };
+  void clear() { heap_.clear(); }
+  bool empty() const { return heap_.empty(); }
+  void push(const Item& item) {
+    heap_.push_back(item);
+    std::size_t i = heap_.size() - 1;
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 2;
+      if (!before(heap_[i], heap_[parent])) break;
+      std::swap(heap_[i], heap_[parent]);
+      i = parent;
+    }
+  }
+  Item pop() {
+    const Item top = heap_.front();
+    heap_.front() = heap_.back();
+    heap_.pop_back();
+    std::size_t i = 0;
+    const std::size_t n = heap_.size();
+    for (;;) {
+      const std::size_t l = 2 * i + 1, r = l + 1;
+      std::size_t best = i;
+      if (l < n && before(heap_[l], heap_[best])) best = l;
+      if (r < n && before(heap_[r], heap_[best])) best = r;
+      if (best == i) break;
+      std::swap(heap_[i], heap_[best]);
+      i = best;
+    }
+    return top;
+  }
+
+ private:
+  static bool before(const Item& a, const Item& b) {
+    if (a.key != b.key) return a.key < b.key;
+    if (a.g != b.g) return a.g > b.g;
+    return a.state < b.state;
+  }
+  std::vector<Item> heap_;
+};
+
+struct SearchArena {
+  StateTable table;
+  OpenList open;
+};
+
+struct SearchQuery {
+  int start = -1;
+  int goal = -1;
+  int departure = 0;
+  int horizon = 0;
+  bool allow_wait = false;
+};
+
+struct SearchResult {
+  bool found = false;
+  std::vector<int> nodes;    // one per step, departure .. arrival
+  std::vector<int> serving;  // serving BS per step
+  double cost = 0.0;
+  std::int64_t expansions = 0;
+};
+
+// h(p, t) of heuristic.hpp: the static-plus-time bound, raised to the exact
+// cost-to-go table where one is given (max of consistent bounds is consistent).
+struct Heuristic {
+  const StaticCostToGo* to_go = nullptr;
+  const std::vector<double>* time_prefix = nullptr;  // M(t), absolute time
+  const CostToGoTable* table = nullptr;
+
+  int steps(int node) const { return to_go->steps[node]; }
+  double operator()(int node, int t) const {
+    const double simple =
+        to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
+    return table ? std::max(simple, table->at(node, t)) : simple;
+  }
+};
+
+// Exact A*: with a consistent heuristic the first goal state popped is a
+// minimum-cost path (Alg. 1, lines 3-14). The heuristic's M(t) must cover
+// departure + horizon.
+template <class Policy>
+SearchResult space_time_astar(const World& world, const Policy& policy, const Heuristic& h,
+                              const SearchQuery& q, SearchArena& arena) {
+  SearchResult result;
+  const std::uint64_t n_nodes = static_cast<std::uint64_t>(world.node_count());
+  const double alpha = world.scenario().cost.alpha;
+  if (h.steps(q.start) > q.horizon) return result;
+  auto heuristic = [&](int node, int tau) { return h(node, q.departure + tau); };
+  // f(start) sits mid-bucket, so the rounding noise of an exact heuristic
+  // never carries an optimal path's f across a bucket boundary.
+  const double f_start = heuristic(q.start, 0);
+  const double quantum = 1e-11 * std::max(1.0, f_start);
+  auto key = [&](double f) { return std::nearbyint((f - f_start) / quantum); };
+
+  arena.table.reset(n_nodes * static_cast<std::uint64_t>(q.horizon + 1));
+  arena.open.clear();
+  const std::uint32_t stamp = arena.table.stamp();
+  {
+    auto& e = arena.table.at(static_cast<std::uint64_t>(q.start));
+    e = {0.0, stamp, static_cast<std::uint8_t>(kWait), 0};
+    arena.open.push({key(heuristic(q.start, 0)), 0.0, static_cast<std::uint64_t>(q.start)});
+  }
+  const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
+  std::uint64_t goal_state = 0;
+  while (!arena.open.empty()) {
+    const auto item = arena.open.pop();
+    auto& cur = arena.table.at(item.state);
+    if (cur.closed || item.g > cur.g) continue;  // stale heap entry
+    cur.closed = 1;
+    const int node = static_cast<int>(item.state % n_nodes);
+    const int tau = static_cast<int>(item.state / n_nodes);
+    if (node == q.goal) {
+      result.found = true;
+      result.cost = item.g;
+      goal_state = item.state;
+      break;
+    }
+    ++result.expansions;
+    if (tau >= q.horizon) continue;
+    const int t_next = q.departure + tau + 1;
+    const std::uint8_t mask = world.move_mask(node);
+    const std::uint64_t layer = static_cast<std::uint64_t>(tau + 1) * n_nodes;
+    for (int m = 0; m <= last_move; ++m) {
+      if (m < kMoveCount && !(mask & (1u << m))) continue;
+      const int next = world.move_target(node, m);
+      if (tau + 1 + h.steps(next) > q.horizon) continue;  // cannot arrive in time
+      const Serving s = policy.serve(next, t_next);
+      const double g = item.g + (alpha * world.move_length(m) + s.cost);
+      const std::uint64_t state = layer + static_cast<std::uint64_t>(next);
+      auto& e = arena.table.at(state);
+      // A closed state is reopened if a better g turns up. With a consistent
+      // heuristic that happens only through the quantised ties of OpenList, and it
+      // keeps the result within one quantum of the optimum.
+      if (e.stamp == stamp && e.g <= g) continue;
+      e = {g, stamp, static_cast<std::uint8_t>(m), 0};
+      arena.open.push({key(g + heuristic(next, tau + 1)), g, state});
+    }
+  }
+  if (!result.found) return result;
+
+  // Walk the parent moves back to the start, then name the serving BSs.
+  const int arrival_tau = static_cast<int>(goal_state / n_nodes);
+  result.nodes.resize(arrival_tau + 1);
+  std::uint64_t state = goal_state;
+  for (int tau = arrival_tau; tau >= 0; --tau) {
+    const int node = static_cast<int>(state % n_nodes);
+    result.nodes[tau] = node;
+    if (tau == 0) break;
+    const int move = arena.table.at(state).move;
+    state = static_cast<std::uint64_t>(tau - 1) * n_nodes +
+            static_cast<std::uint64_t>(node - (world.move_target(node, move) - node));
+  }
+  result.serving.resize(result.nodes.size());
+  for (std::size_t tau = 0; tau < result.nodes.size(); ++tau)
+    result.serving[tau] = policy.serve(result.nodes[tau], q.departure + static_cast<int>(tau)).bs;
+  return result;
+}
+
+}  // namespace stwo
