@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, where installed, makes rebuilds of several checkouts cheap.
+find_program(STWO_CCACHE ccache)
+if(STWO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${STWO_CCACHE})
+endif()
+
 option(STWO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STWO_BUILD_BENCH "Build the Google Benchmark suite" ON)
 
