@@ -49,7 +49,10 @@ add_library(stwo_core
   src/stwo/io/files.cpp
   src/stwo/io/scenario_io.cpp
   src/stwo/io/result_io.cpp
-  src/stwo/sweep/sweep.cpp)
+  src/stwo/sweep/sweep.cpp
+  src/stwo/sweep/sweep_files.cpp
+  src/stwo/sweep/sweep_params.cpp
+  src/stwo/sweep/sweep_stats.cpp)
 target_include_directories(stwo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
@@ -87,3 +90,9 @@ if(STWO_BUILD_BENCH)
     message(STATUS "Google Benchmark not found: bench/ is skipped")
   endif()
 endif()
+
+# `make install` layout: bin/stwo and share/stwo/tools, where an installed
+# `stwo reproduce` finds report.py (README: STWO_TOOLS_DIR).
+include(GNUInstallDirs)
+install(TARGETS stwo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stwo/tools FILES_MATCHING PATTERN "*.py")

@@ -378,7 +378,7 @@ TEST_F(Cli, SweepKeepsAScenariosOwnUavsUnlessSeedsVary) {
   EXPECT_NE(seeded.find(",5,8,vanilla,"), std::string::npos) << seeded;
   // Merging an incomplete set of shards warns.
   ASSERT_EQ(stwo("sweep --vary uavs=5,6 --methods vanilla --shard 1/2 --out sh1").status, 0);
-  const CliRun m = stwo("merge sh1 --out part");
+  const CliRun m = stwo("merge sh1 --out part --allow-missing");
   EXPECT_EQ(m.status, 0);
   EXPECT_NE(m.err.find("warning: the merged sweep lacks 1 job (1)"), std::string::npos) << m.err;
 }

@@ -56,7 +56,10 @@ def row_at(rows, param, value, method):
 
 
 def figures(out, data):
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError:
+        sys.exit("report.py: the figures need matplotlib for %s (Debian: python3-matplotlib)" % sys.executable)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 

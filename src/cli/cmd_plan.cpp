@@ -14,6 +14,7 @@ using nlohmann::json;
 int cmd_plan(const ScenarioOptions& so, const SearchArgs& search, const std::string& method_text,
              const std::string& out, bool no_timing) {
   const Method method = parse_methods({method_text}, "--method").front();
+  refuse_same_file(out, so.file, "--scenario file");
   const auto loaded = load_world(so);
   const World& world = *loaded;
   const PlanResult r = plan_with_progress(world, method, source_name(so), search);

@@ -1,9 +1,14 @@
 // `stwo reproduce`: the paper's evaluation (Table II, Figures 2-4, REPORT.md).
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <sys/wait.h>
 #include "stwo/sweep/sweep.hpp"
 
 #include "common.hpp"
@@ -12,6 +17,63 @@ namespace stwo::cli {
 namespace {
 
 using nlohmann::json;
+namespace fs = std::filesystem;
+
+// Where tools/report.py is, by the rule the README states: $STWO_TOOLS_DIR;
+// else <binary's dir>/../share/stwo/tools (an installed stwo); else the
+// source tree this binary was built from.
+std::string find_tools_dir() {
+  if (const char* env = std::getenv("STWO_TOOLS_DIR"); env && *env) {
+    if (!fs::exists(fs::path(env) / "report.py"))
+      throw InputError(std::string("reproduce: STWO_TOOLS_DIR=") + env + " has no report.py");
+    return env;
+  }
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  std::vector<fs::path> candidates;
+  if (!ec) candidates.push_back(self.parent_path() / ".." / "share" / "stwo" / "tools");
+  candidates.push_back(STWO_TOOLS_DIR);
+  std::string tried;
+  for (const auto& dir : candidates) {
+    if (fs::exists(dir / "report.py", ec)) return fs::weakly_canonical(dir, ec).string();
+    tried += (tried.empty() ? "" : ", ") + dir.string();
+  }
+  throw InputError("reproduce: cannot find tools/report.py (looked in " + tried +
+                   "); set STWO_TOOLS_DIR to the directory that holds it");
+}
+
+// Runs PYTHON TOOLS/report.py OUT without a shell (paths pass as they are)
+// and turns anything but exit status 0 into an InputError saying why.
+void run_report_builder(const std::string& tools, const std::string& out) {
+  // Debian's matplotlib belongs to /usr/bin/python3, which a python3 earlier
+  // on PATH (pyenv, conda) may shadow; STWO_PYTHON overrides.
+  const char* py_env = std::getenv("STWO_PYTHON");
+  const std::string python = py_env && *py_env                   ? py_env
+                             : fs::exists("/usr/bin/python3") ? "/usr/bin/python3"
+                                                              : "python3";
+  const std::string script = (fs::path(tools) / "report.py").string();
+  std::vector<std::string> args = {python, script, out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string what = "reproduce: " + python + " " + script;
+  const std::string csvs = "; the CSVs are in " + out + " (--no-figures skips this step)";
+  pid_t pid = 0;
+  const int spawn_error = ::posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
+  if (spawn_error != 0)
+    throw InputError(what + ": cannot run " + python + " (" +
+                     (spawn_error == ENOENT ? std::string("not found; set STWO_PYTHON") : std::strerror(spawn_error)) +
+                     ")" + csvs);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw InputError(what + ": lost the process (" + std::strerror(errno) + ")" + csvs);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  if (WIFSIGNALED(status))
+    throw InputError(what + ": killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+                     ::strsignal(WTERMSIG(status)) + ")" + csvs);
+  throw InputError(what + ": exited with status " + std::to_string(WEXITSTATUS(status)) +
+                   " (its own messages are above)" + csvs);
+}
 
 // The paper's evaluation: four sweeps, then figures and REPORT.md (tools/report.py).
 int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figures) {
@@ -38,21 +100,7 @@ int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figure
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "stwo: reproduce: sweeps took " << fixed(secs, 1) << " s\n";
   if (no_figures) return 0;
-  const char* env = std::getenv("STWO_TOOLS_DIR");
-  const std::string tools = env ? env : STWO_TOOLS_DIR;
-  // Debian's matplotlib belongs to /usr/bin/python3, which a python3 earlier
-  // on PATH (pyenv, conda) may shadow; STWO_PYTHON overrides.
-  const char* py_env = std::getenv("STWO_PYTHON");
-  const std::string python = py_env                                   ? py_env
-                             : std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3"
-                                                                          : "python3";
-  const std::string cmd = "'" + python + "' '" + tools + "/report.py' '" + out + "'";
-  const int raw = std::system(cmd.c_str());
-  const int rc = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
-  if (rc != 0)
-    throw InputError("reproduce: " + python + " " + tools + "/report.py failed (status " +
-                     std::to_string(rc) + "); the CSVs are in " + out +
-                     ". Figures need python3 with matplotlib (Debian: python3-matplotlib)");
+  run_report_builder(find_tools_dir(), out);
   std::cerr << "stwo: reproduce: wrote " << out << "/REPORT.md and the figures\n";
   return 0;
 }

@@ -11,6 +11,7 @@ namespace {
 using nlohmann::json;
 
 int cmd_scenario(const ScenarioOptions& so, const std::string& out) {
+  refuse_same_file(out, so.file, "--scenario file");
   const auto world = load_world(so);
   const Scenario& s = world->scenario();
   write_file_atomic(out, scenario_to_json(s).dump(2) + "\n");

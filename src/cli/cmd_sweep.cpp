@@ -1,7 +1,14 @@
 // `stwo sweep` and `stwo merge`: resumable parameter sweeps and their shards.
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include "progress.hpp"
+#include "stwo/io/files.hpp"
 #include "stwo/sweep/sweep.hpp"
 
 #include "common.hpp"
@@ -48,6 +55,8 @@ SweepSpec sweep_spec(const SweepArgs& a, const ScenarioOptions& so) {
 
 int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& out) {
   if (a.vary.empty()) throw UsageError("--vary: give at least one PARAM=v1,v2,...");
+  for (const char* file : {"sweep.json", "runs.csv", "summary.csv"})
+    refuse_same_file(out + "/" + file, so.file, "--scenario file", "--out " + out + ":");
   const SweepSpec spec = sweep_spec(a, so);
   Shard shard;
   try {
@@ -59,11 +68,15 @@ int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& 
   return run_one_sweep(base, spec, out, default_threads(a.threads), shard, "sweep");
 }
 
-int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
-  merge_sweeps(dirs, out);
+void print_warning(const std::string& line) { std::cerr << "stwo: warning: " << line << "\n"; }
+
+int cmd_merge(const std::vector<std::string>& dirs, const std::string& out, bool allow_missing) {
+  MergeOptions options;
+  options.allow_missing = allow_missing;
+  options.on_warning = print_warning;
+  const std::vector<int> missing = merge_sweeps(dirs, out, options).missing;
   std::cerr << "stwo: merged " << count(static_cast<long long>(dirs.size()), "sweep directory", "sweep directories")
             << " into " << out << "\n";
-  const std::vector<int> missing = missing_jobs(out);
   if (!missing.empty()) {
     std::string list;
     for (std::size_t i = 0; i < missing.size() && i < 10; ++i) list += (i ? ", " : "") + std::to_string(missing[i]);
@@ -74,7 +87,56 @@ int cmd_merge(const std::vector<std::string>& dirs, const std::string& out) {
   return 0;
 }
 
+// This process's command line, shell-quoted, to repeat it in a message.
+std::string own_command_line() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::ostringstream raw;
+  raw << in.rdbuf();
+  const std::string args = raw.str();
+  std::string line;
+  for (std::size_t start = 0; start < args.size();) {
+    std::size_t end = args.find('\0', start);
+    if (end == std::string::npos) end = args.size();
+    std::string arg = args.substr(start, end - start), quoted = "'";
+    for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    const bool plain = !arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                             "0123456789-_=.,/:+@%") == std::string::npos;
+    line += (line.empty() ? "" : " ") + (plain ? arg : quoted + "'");
+    start = end + 1;
+  }
+  return line.empty() ? std::string("the same command") : line;
+}
+
+// The SIGINT message, built before the handler may need it (a handler may
+// only write(2) and _exit(2)).
+char g_interrupt_message[8192];
+std::size_t g_interrupt_length = 0;
+struct sigaction g_previous_sigint {};
+
+extern "C" void on_interrupt(int) {
+  ssize_t ignored = ::write(STDERR_FILENO, g_interrupt_message, g_interrupt_length);
+  (void)ignored;
+  ::_exit(130);
+}
+
 }  // namespace
+
+// While a sweep runs, Ctrl-C ends it with exit status 130 and says how to
+// resume; finished job files stay (they are written atomically).
+InterruptNotice::InterruptNotice(const std::string& dir) {
+  const std::string text = "\nstwo: interrupted; the finished jobs are kept in " + dir +
+                           "/jobs. To resume, run the same command again:\n  " + own_command_line() + "\n";
+  g_interrupt_length = std::min(text.size(), sizeof g_interrupt_message);
+  std::memcpy(g_interrupt_message, text.data(), g_interrupt_length);
+  struct sigaction sa {};
+  sa.sa_handler = on_interrupt;
+  sigemptyset(&sa.sa_mask);
+  installed_ = ::sigaction(SIGINT, &sa, &g_previous_sigint) == 0;
+}
+
+InterruptNotice::~InterruptNotice() {
+  if (installed_) ::sigaction(SIGINT, &g_previous_sigint, nullptr);
+}
 
 void add_sweep_command(CLI::App& app, Action& action) {
   auto so = std::make_shared<ScenarioOptions>();
@@ -102,7 +164,11 @@ void add_merge_command(CLI::App& app, Action& action) {
   auto* merge = app.add_subcommand("merge", "Join the shards of one sweep into one directory");
   merge->add_option("dirs", *dirs, "Sweep directories (shards)")->required();
   merge->add_option("--out", *out, "Merged sweep directory")->required();
-  merge->callback([&action, dirs, out] { action = [dirs, out] { return cmd_merge(*dirs, *out); }; });
+  auto allow_missing = std::make_shared<bool>(false);
+  merge->add_flag("--allow-missing", *allow_missing, "Merge what is there when jobs are missing (a warning lists them)");
+  merge->callback([&action, dirs, out, allow_missing] {
+    action = [dirs, out, allow_missing] { return cmd_merge(*dirs, *out, *allow_missing); };
+  });
 }
 
 int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir, int threads,
@@ -112,6 +178,8 @@ int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string
   options.threads = threads;
   options.shard = shard;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
+  options.on_warning = print_warning;
+  const InterruptNotice notice(dir);
   const SweepOutcome o = run_sweep(base, spec, dir, options);
   progress.finish();
   std::cerr << "stwo: " << label << ": " << count(o.jobs_run, "job") << " run, " << o.jobs_skipped

@@ -61,6 +61,18 @@ std::string fixed(double v, int digits);
 // Worker threads: the request, or all cores for 0.
 int default_threads(int requested);
 
+// While alive, SIGINT prints how to resume the sweep in `dir` and exits 130.
+class InterruptNotice {
+ public:
+  explicit InterruptNotice(const std::string& dir);
+  ~InterruptNotice();
+  InterruptNotice(const InterruptNotice&) = delete;
+  InterruptNotice& operator=(const InterruptNotice&) = delete;
+
+ private:
+  bool installed_ = false;
+};
+
 // Runs one sweep with progress and a summary line (sweep, reproduce).
 int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir, int threads,
                   Shard shard, const std::string& label);

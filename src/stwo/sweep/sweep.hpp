@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,8 @@ struct SweepOptions {
   Shard shard;
   // Called after each finished job with (done, total) of this invocation's jobs.
   std::function<void(int, int)> on_progress;
+  // Called with one line per damaged job file found (it is run again).
+  std::function<void(const std::string&)> on_warning;
 };
 
 struct SweepOutcome {
@@ -69,16 +72,44 @@ struct SweepOutcome {
   int jobs_run = 0;
 };
 
-// Runs the sweep into DIR: DIR/sweep.json (the definition), DIR/jobs/ (one
-// file per finished job, written atomically; a rerun skips them), then
+// Runs the sweep into DIR: DIR/sweep.json (the definition, and what marks a
+// directory as a sweep), DIR/jobs/ (one file per finished job, written
+// atomically; a rerun skips the valid ones and reruns damaged ones), then
 // DIR/runs.csv and DIR/summary.csv from every finished job in DIR. Refuses a
-// DIR that holds a different sweep.
+// DIR that holds a different sweep, and a non-empty DIR without sweep.json.
 SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir,
                        const SweepOptions& options);
 
+struct MergeOptions {
+  bool allow_missing = false;  // merge what is there when jobs are missing
+  std::function<void(const std::string&)> on_warning;
+};
+struct MergeOutcome {
+  int jobs_total = 0;
+  std::vector<int> missing;  // jobs no input holds (only with allow_missing)
+};
+
 // Joins the job files of several sweep directories of one sweep into `out`
-// and writes its runs.csv and summary.csv.
-void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out);
+// and writes its runs.csv and summary.csv. Reads and validates every input
+// first and writes nothing when one is bad, when `out` is one of them, when
+// `out` is a non-empty directory that is not a sweep, or (unless
+// allow_missing) when a job is in none of them. A job file of `out` itself
+// counts as an input, after the others. Damaged job files are skipped with a
+// warning.
+MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
+                          const MergeOptions& options = {});
+
+// The rows of one job file (the cells after the job column, one row per
+// method) when `text` is the complete file of `job` in `spec`: one row per
+// method in order, the job's parameters and seed, numeric metrics, a final
+// newline. Otherwise nullopt, with the reason in *why. Never throws on bad text.
+using JobRows = std::vector<std::vector<std::string>>;
+std::optional<JobRows> parse_job_file(const std::string& text, const SweepSpec& spec, const SweepJob& job,
+                                      std::string* why);
+
+// The definition a sweep.json holds (vary, seeds, methods); throws InputError
+// naming `what` when it is not one this program wrote.
+SweepSpec sweep_spec_from_json(const nlohmann::json& def, const std::string& what);
 
 // Jobs of the sweep in DIR that have no result file (e.g. after merging an
 // incomplete set of shards).
