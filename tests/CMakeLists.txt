@@ -9,7 +9,8 @@ add_executable(stwo_tests
   test_heuristic.cpp
   test_evaluate.cpp
   test_io.cpp
-  test_sweep.cpp)
+  test_sweep.cpp
+  test_files.cpp)
 target_link_libraries(stwo_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(stwo_tests DISCOVERY_TIMEOUT 60)
 
@@ -20,3 +21,10 @@ target_compile_definitions(stwo_cli_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stw
                                                    STWO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 add_dependencies(stwo_cli_tests stwo)
 gtest_discover_tests(stwo_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Issue 7 regressions through the real binary (no shell between test and stwo).
+add_executable(stwo_cli_hardening_tests test_cli_hardening.cpp)
+target_link_libraries(stwo_cli_hardening_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(stwo_cli_hardening_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
+add_dependencies(stwo_cli_hardening_tests stwo)
+gtest_discover_tests(stwo_cli_hardening_tests DISCOVERY_TIMEOUT 60)

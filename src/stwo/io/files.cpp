@@ -103,8 +103,12 @@ void refuse_same_file(const std::string& out, const std::string& input, const st
   bool same = fs::exists(out, ec) && fs::exists(input, ec) && fs::equivalent(out, input, ec);
   if (!same) {
     // Not both there yet: compare the paths they would resolve to.
-    const fs::path a = fs::weakly_canonical(out, ec);
-    const fs::path b = ec ? fs::path() : fs::weakly_canonical(input, ec);
+    auto resolved = [&ec](const std::string& p) {
+      fs::path r = fs::weakly_canonical(p, ec).lexically_normal();
+      return r.has_filename() ? r : r.parent_path();  // "dir/" is "dir"
+    };
+    const fs::path a = resolved(out);
+    const fs::path b = ec ? fs::path() : resolved(input);
     same = !ec && a == b;
   }
   if (same)
