@@ -53,6 +53,8 @@ add_library(stwo_core
 target_include_directories(stwo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
+# --shard auto (Slurm job arrays).
+target_sources(stwo_core PRIVATE src/stwo/sweep/shard_env.cpp)
 
 add_library(stwo_cli_lib
   src/cli/app.cpp

@@ -3,6 +3,7 @@
 #include <iostream>
 #include "progress.hpp"
 #include "stwo/sweep/sweep.hpp"
+#include "stwo/sweep/shard_env.hpp"
 
 #include "common.hpp"
 
@@ -51,7 +52,7 @@ int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& 
   const SweepSpec spec = sweep_spec(a, so);
   Shard shard;
   try {
-    shard = parse_shard(a.shard);
+    shard = a.shard == "auto" ? shard_from_environment() : parse_shard(a.shard);
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
@@ -91,7 +92,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
   sweep->add_option("--threads", a->threads, "Worker threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
-  sweep->add_option("--shard", a->shard, "Run only shard i of n (i/n), e.g. for a job array")->capture_default_str();
+  sweep->add_option("--shard", a->shard, "Run only shard i of n (i/n); auto: from the Slurm job array's variables")->capture_default_str();
   sweep->add_option("--out", *out, "Sweep directory (a rerun resumes it)")->required();
   sweep->callback([&action, so, a, out] { action = [so, a, out] { return cmd_sweep(*so, *a, *out); }; });
 }
