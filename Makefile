@@ -42,3 +42,11 @@ format:
 
 clean:
 	rm -rf $(BUILD)
+
+# Live test of the Slurm job-array scripts on a one-node cluster it starts and
+# stops itself (tests/cluster/slurm_sweep.sh; root, about 20 s).
+.PHONY: test-cluster
+test-cluster:
+	@bash scripts/install-deps.sh slurm-wlm munge
+	$(MAKE) build
+	bash tests/cluster/slurm_sweep.sh $(BUILD)/stwo
