@@ -28,3 +28,7 @@ target_link_libraries(stwo_cli_hardening_tests PRIVATE stwo_core GTest::gtest GT
 target_compile_definitions(stwo_cli_hardening_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
 add_dependencies(stwo_cli_hardening_tests stwo)
 gtest_discover_tests(stwo_cli_hardening_tests DISCOVERY_TIMEOUT 60)
+
+# --shard auto (Slurm job arrays): the environment mapping, and through the binary.
+target_sources(stwo_tests PRIVATE test_shard_env.cpp)
+target_sources(stwo_cli_tests PRIVATE test_cli_shard.cpp)
