@@ -42,13 +42,17 @@ add_library(stwo_core
   src/stwo/model/world.cpp
   src/stwo/model/default_scenario.cpp
   src/stwo/model/generator.cpp
+  src/stwo/model/validate.cpp
   src/stwo/search/heuristic.cpp
   src/stwo/search/planners.cpp
+  src/stwo/search/memory_estimate.cpp
   src/stwo/eval/metrics.cpp
   src/stwo/eval/evaluate.cpp
   src/stwo/io/files.cpp
   src/stwo/io/scenario_io.cpp
   src/stwo/io/result_io.cpp
+  src/stwo/io/known_fields.cpp
+  src/stwo/io/json_file.cpp
   src/stwo/sweep/sweep.cpp)
 target_include_directories(stwo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)

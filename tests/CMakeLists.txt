@@ -9,6 +9,7 @@ add_executable(stwo_tests
   test_heuristic.cpp
   test_evaluate.cpp
   test_io.cpp
+  test_validation.cpp
   test_sweep.cpp)
 target_link_libraries(stwo_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(stwo_tests DISCOVERY_TIMEOUT 60)
@@ -20,3 +21,10 @@ target_compile_definitions(stwo_cli_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stw
                                                    STWO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 add_dependencies(stwo_cli_tests stwo)
 gtest_discover_tests(stwo_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Issue 7's validated input through the real binary.
+add_executable(stwo_cli_input_tests test_cli_input.cpp)
+target_link_libraries(stwo_cli_input_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(stwo_cli_input_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
+add_dependencies(stwo_cli_input_tests stwo)
+gtest_discover_tests(stwo_cli_input_tests DISCOVERY_TIMEOUT 60)

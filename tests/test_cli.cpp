@@ -166,6 +166,7 @@ TEST_F(Cli, BadStartsAndGoals) {
   bad = s;
   bad["radio"]["rsrp_min_dbm"] = -80.0;  // far corners of the map fall below the floor
   bad["uavs"] = json::array({s["uavs"][3]});
+  bad["uav_generator"]["count"] = 1;  // else: a warning that the list, not the generator, is planned
   bad["uavs"][0]["start"] = json::array({0, 990});
   expect_refused(bad, "uavs[0] (id 3).start (0, 990) is in a coverage hole");
   bad = s;
@@ -237,7 +238,7 @@ TEST_F(Cli, PlanWritesACheckableResultAndRerunsAreByteIdentical) {
   write("t.json", t.dump());
   r = stwo("check t.json");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("uavs[4]: reported cost"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("uavs[4] (id 4): reported cost"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, ScenarioCommandRoundTrips) {

@@ -145,7 +145,7 @@ TEST(Extremes, HugeWeightsKeepTheSearchExact) {
     Scenario s;
     s.grid = {3, 3, 200.0};
     s.base_stations = {{"A", 200, 0, 25, {"L"}}};
-    s.links = {{"L", "bs_agg", 10, 0}};
+    s.links = {{"L", "bs_core", 10, 0}};
     s.uavs = {{0, {0, 0}, {200, 0}, 1000, 0}};
     s.cost.beta = beta;
     const World world(s);

@@ -73,7 +73,7 @@ TEST(World, WorkedDiagonalStepCost) {
   Scenario s;
   s.grid = {41, 41, 10.0};
   s.base_stations = {{"A", 0, 0, 25, {"L"}}};
-  s.links = {{"L", "bs_agg", 10, 9.0}};
+  s.links = {{"L", "bs_core", 10, 9.0}};
   s.uavs = {{0, {0, 0}, {300, 400}, 1000, 0}};
   const World w(s);
   LoadState load(w, 5);
@@ -90,7 +90,7 @@ TEST(Serving, TiesGoToHigherRsrpThenLowerIndex) {
   Scenario s;
   s.grid = {5, 5, 10.0};
   s.base_stations = {{"A", 40, 0, 25, {"LA"}}, {"B", 0, 40, 25, {"LB"}}};
-  s.links = {{"LA", "bs_agg", 10, 0}, {"LB", "bs_agg", 10, 0}};
+  s.links = {{"LA", "bs_core", 10, 0}, {"LB", "bs_core", 10, 0}};
   s.uavs = {{0, {0, 0}, {40, 40}, 1000, 0}};
   const World w(s);
   LoadState load(w, 4);
@@ -111,7 +111,7 @@ TEST(Serving, OpticalTieOnLoadPrefersHigherRsrp) {
   Scenario s;
   s.grid = {5, 5, 10.0};
   s.base_stations = {{"A", 40, 40, 25, {"LA"}}, {"B", 0, 0, 25, {"LB"}}};
-  s.links = {{"LA", "bs_agg", 10, 2}, {"LB", "bs_agg", 10, 2}};
+  s.links = {{"LA", "bs_core", 10, 2}, {"LB", "bs_core", 10, 2}};
   s.uavs = {{0, {0, 0}, {40, 40}, 1000, 0}};
   const World w(s);
   LoadState load(w, 4);

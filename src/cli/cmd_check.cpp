@@ -5,6 +5,8 @@
 #include "stwo/eval/evaluate.hpp"
 #include "stwo/eval/metrics.hpp"
 #include "stwo/io/files.hpp"
+#include "stwo/io/json_file.hpp"
+#include "stwo/io/known_fields.hpp"
 #include "stwo/io/result_io.hpp"
 
 #include "common.hpp"
@@ -14,13 +16,19 @@ namespace {
 
 using nlohmann::json;
 
-int cmd_check(const std::string& file) {
-  json j;
-  try {
-    j = json::parse(read_text_file(file));
-  } catch (const json::parse_error& e) {
-    throw InputError(file + ": malformed JSON (" + e.what() + ")");
-  }
+std::string link_label(const Scenario& s, std::size_t l) {
+  return "links[" + std::to_string(l) + "] (" + s.links[l].name + ")";
+}
+
+std::string uav_label(const UavPlan& u, std::size_t k) {
+  return "uavs[" + std::to_string(k) + "] (id " + std::to_string(u.id) + ")";
+}
+
+int cmd_check(const std::string& file, bool strict, const std::optional<double>& memory_mb) {
+  const json j = read_json_file(file);
+  std::vector<std::string> warnings;
+  for (const auto& u : unknown_result_fields(j)) warnings.push_back(u.message());
+  report_warnings(file, warnings, strict);
   LoadedResult r;
   try {
     r = result_from_json(j);
@@ -28,6 +36,13 @@ int cmd_check(const std::string& file) {
     throw InputError(file + ": " + e.what());
   }
   std::unique_ptr<World> world;
+  try {
+    Workload check_only;
+    check_only.searches = false;  // re-evaluation: World, load arrays, the parsed file
+    check_memory(r.scenario, check_only, memory_mb);
+  } catch (const InputError& e) {
+    throw InputError(file + ": " + e.what());
+  }
   try {
     world = std::make_unique<World>(r.scenario);
   } catch (const InputError& e) {
@@ -38,8 +53,8 @@ int cmd_check(const std::string& file) {
   auto close = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); };
   if (problems.empty()) {
     for (std::size_t k = 0; k < r.uavs.size(); ++k) {
-      const std::string who = "uavs[" + std::to_string(k) + "]";
       const UavPlan& u = r.uavs[k];
+      const std::string who = uav_label(u, k);
       if (!close(ev.costs[k], u.cost))
         problems.push_back(who + ": reported cost " + json(u.cost).dump() + " but the path costs " +
                            json(ev.costs[k]).dump());
@@ -47,18 +62,36 @@ int cmd_check(const std::string& file) {
         problems.push_back(who + ": reported length_m " + json(u.length_m).dump() + " but the path is " +
                            json(ev.lengths_m[k]).dump() + " m");
       const auto& rsrp = r.reported_rsrp[k];
-      bool rsrp_ok = rsrp.size() == u.nodes.size();
-      for (std::size_t s = 0; rsrp_ok && s < rsrp.size(); ++s)
-        rsrp_ok = close(rsrp[s], world->rsrp(u.nodes[s], u.serving[s]));
-      if (!rsrp_ok) problems.push_back(who + ": rsrp_dbm differs from Eq. (3) along the path");
+      if (rsrp.size() != u.nodes.size())
+        problems.push_back(who + ": rsrp_dbm has " + std::to_string(rsrp.size()) + " values for " +
+                           std::to_string(u.nodes.size()) + " steps");
+      for (std::size_t s = 0; s < rsrp.size() && s < u.nodes.size(); ++s) {
+        const double expected = world->rsrp(u.nodes[s], u.serving[s]);
+        if (close(rsrp[s], expected)) continue;
+        problems.push_back(who + ": step " + std::to_string(s) + ": rsrp_dbm " + json(rsrp[s]).dump() +
+                           " but Eq. (3) gives " + json(expected).dump() + " for serving BS \"" +
+                           r.scenario.base_stations[u.serving[s]].name + "\"");
+        break;  // the first step says enough
+      }
     }
     const auto loads = link_loads_gbps(*world, r.uavs);
-    bool loads_ok = loads.size() == r.reported_link_loads.size();
-    for (std::size_t l = 0; loads_ok && l < loads.size(); ++l) {
-      loads_ok = loads[l].size() == r.reported_link_loads[l].size();
-      for (std::size_t t = 0; loads_ok && t < loads[l].size(); ++t) loads_ok = close(loads[l][t], r.reported_link_loads[l][t]);
+    if (loads.size() != r.reported_link_loads.size())
+      problems.push_back("links: the file lists " + std::to_string(r.reported_link_loads.size()) +
+                         " links, the scenario " + std::to_string(loads.size()));
+    for (std::size_t l = 0; l < loads.size() && l < r.reported_link_loads.size(); ++l) {
+      const auto& got = r.reported_link_loads[l];
+      if (got.size() != loads[l].size()) {
+        problems.push_back(link_label(r.scenario, l) + ": load_gbps has " + std::to_string(got.size()) +
+                           " values, the paths give t = 0.." + std::to_string(loads[l].size() - 1));
+        continue;
+      }
+      for (std::size_t t = 0; t < got.size(); ++t) {
+        if (close(loads[l][t], got[t])) continue;
+        problems.push_back(link_label(r.scenario, l) + " t=" + std::to_string(t) + ": load_gbps " +
+                           json(got[t]).dump() + " but the paths give " + json(loads[l][t]).dump());
+        break;  // the first step of each link
+      }
     }
-    if (!loads_ok) problems.push_back("links: load_gbps differs from the load of the paths");
     const json recomputed = metrics_to_json(ev.metrics);
     for (const auto& [key, value] : recomputed.items()) {
       if (!r.reported_metrics.contains(key)) {
@@ -89,10 +122,18 @@ int cmd_check(const std::string& file) {
 }  // namespace
 
 void add_check_command(CLI::App& app, Action& action) {
-  auto file = std::make_shared<std::string>();
+  struct Args {
+    std::string file;
+    bool strict = false;
+    std::optional<double> memory_mb;
+  };
+  auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("check", "Re-evaluate a result file: legal paths, serving BSs, costs, metrics");
-  cmd->add_option("result", *file, "Result JSON written by `stwo plan`")->required();
-  cmd->callback([&action, file] { action = [file] { return cmd_check(*file); }; });
+  cmd->add_option("result", a->file, "Result JSON written by `stwo plan`")->required();
+  cmd->add_flag("--strict", a->strict, "Treat warnings (unknown fields) as errors");
+  cmd->add_option("--memory-mb", a->memory_mb, "Refuse files estimated to need more memory (default: 75 % of physical)")
+      ->check(positive_mb());
+  cmd->callback([&action, a] { action = [a] { return cmd_check(a->file, a->strict, a->memory_mb); }; });
 }
 
 }  // namespace stwo::cli

@@ -1,4 +1,5 @@
 // `stwo compare`: several methods on one scenario, one row each (SPEC §7).
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include "stwo/eval/metrics.hpp"
@@ -14,7 +15,13 @@ using nlohmann::json;
 int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
                 const std::vector<std::string>& method_names, const std::string& format) {
   const auto methods = parse_methods(method_names, "--methods");
-  const auto loaded = load_world(so);
+  ScenarioOptions with_workload = so;
+  with_workload.workload.load_aware = std::any_of(methods.begin(), methods.end(), uses_load_feedback);
+  with_workload.workload.use_tables = !search.no_tables;
+  with_workload.workload.table_memory_mb = search.table_memory_mb;
+  with_workload.workload.results_kept = static_cast<int>(methods.size());
+  with_workload.workload.writes_result = false;
+  const auto loaded = load_world(with_workload);
   const World& world = *loaded;
   const Scenario& s = world.scenario();
   struct Row {

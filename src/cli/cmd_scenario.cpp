@@ -11,7 +11,10 @@ namespace {
 using nlohmann::json;
 
 int cmd_scenario(const ScenarioOptions& so, const std::string& out) {
-  const auto world = load_world(so);
+  ScenarioOptions with_workload = so;
+  with_workload.workload.searches = false;  // it checks reachability only
+  with_workload.workload.writes_result = false;
+  const auto world = load_world(with_workload);
   const Scenario& s = world->scenario();
   write_file_atomic(out, scenario_to_json(s).dump(2) + "\n");
   std::cerr << "stwo: wrote " << out << " (" << s.uavs.size() << " UAVs)\n";

@@ -1,6 +1,7 @@
 #include "common.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -9,6 +10,8 @@
 #include "progress.hpp"
 #include "stwo/model/default_scenario.hpp"
 #include "stwo/sweep/sweep.hpp"
+#include "stwo/io/json_file.hpp"
+#include "stwo/io/known_fields.hpp"
 #include "stwo/io/scenario_io.hpp"
 #include "stwo/model/generator.hpp"
 
@@ -23,14 +26,67 @@ void add_scenario_options(CLI::App& cmd, ScenarioOptions& o) {
   cmd.add_option("--bs-agg-gbps", o.bs_agg_gbps, "Capacity of every bs_agg link, Gbps");
   cmd.add_option("--horizon", o.horizon, "Most steps a UAV may take (motion.horizon)");
   cmd.add_flag("--allow-wait", o.allow_wait, "Let UAVs wait in place (motion.allow_wait)");
+  cmd.add_flag("--strict", o.strict, "Treat warnings (unknown fields, an unused uav_generator.count) as errors");
+  cmd.add_option("--memory-mb", o.memory_mb, "Refuse runs estimated to need more memory (default: 75 % of physical)")
+      ->check(positive_mb());
 }
+
+CLI::Validator positive_mb() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end != '\0' || !(x > 0) || !std::isfinite(x))
+          return "must be a positive number of MB, got " + v;
+        return "";
+      },
+      "MB > 0");
+}
+
+void report_warnings(const std::string& file, const std::vector<std::string>& warnings, bool strict) {
+  if (warnings.empty()) return;
+  if (strict)
+    throw InputError(file + ": " + warnings.front() +
+                     (warnings.size() > 1 ? " (and " + std::to_string(warnings.size() - 1) + " more)" : "") +
+                     " [--strict]");
+  for (const auto& w : warnings) std::cerr << "stwo: warning: " << file << ": " << w << "\n";
+}
+
+void check_memory(const Scenario& s, const Workload& w, const std::optional<double>& memory_mb) {
+  require_memory(estimate_memory(s, w), memory_mb ? *memory_mb : default_memory_limit_mb());
+}
+
+namespace {
+// The scenario of --scenario, its unknown fields reported (or refused).
+Scenario read_scenario(const ScenarioOptions& o) {
+  if (o.file.empty()) return default_scenario();
+  const nlohmann::json j = read_json_file(o.file);
+  Scenario s;
+  try {
+    s = scenario_from_json(j);
+  } catch (const InputError& e) {
+    throw InputError(o.file + ": " + e.what());
+  }
+  std::vector<std::string> warnings;
+  for (const auto& u : unknown_scenario_fields(j)) warnings.push_back(u.message());
+  const bool regenerates = o.uavs || o.seed;
+  if (!regenerates && s.uav_generator && !s.uavs.empty() &&
+      static_cast<std::size_t>(s.uav_generator->count) != s.uavs.size())
+    warnings.push_back("uav_generator.count is " + std::to_string(s.uav_generator->count) + " but uavs lists " +
+                       std::to_string(s.uavs.size()) +
+                       " UAVs: the uavs list is planned (the generator draws only with --uavs or --seed, or "
+                       "when \"uavs\" is absent)");
+  report_warnings(o.file, warnings, o.strict);
+  return s;
+}
+}  // namespace
 
 std::string source_name(const ScenarioOptions& o) {
   return o.file.empty() ? std::string("default scenario") : o.file;
 }
 
 std::unique_ptr<World> load_world(const ScenarioOptions& o) {
-  Scenario s = o.file.empty() ? default_scenario() : load_scenario_file(o.file);
+  Scenario s = read_scenario(o);
   if (o.uavs && *o.uavs <= 0) throw UsageError("--uavs must be positive, got " + std::to_string(*o.uavs));
   if (o.seed && *o.seed < 0) throw UsageError("--seed must be >= 0");
   if (o.rate_mbps && !(*o.rate_mbps > 0 && std::isfinite(*o.rate_mbps)))
@@ -52,6 +108,8 @@ std::unique_ptr<World> load_world(const ScenarioOptions& o) {
     if (o.agg_core_gbps) apply_sweep_param(s, "agg_core_gbps", *o.agg_core_gbps);
     if (o.bs_agg_gbps) apply_sweep_param(s, "bs_agg_gbps", *o.bs_agg_gbps);
     if (o.allow_wait) s.motion.allow_wait = true;
+    if (regenerate) s.uavs.clear();  // drawn below, after the memory check
+    check_memory(s, o.workload, o.memory_mb);
     if (regenerate) regenerate_uavs(s);
     resolve_uavs(s);
     if (o.rate_mbps) apply_sweep_param(s, "rate_mbps", *o.rate_mbps);  // generator and every UAV
@@ -80,7 +138,7 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
   cmd.add_option("--table-memory-mb", a.table_memory_mb,
                  "Memory for the exact cost-to-go tables; past it the plain heuristic serves")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_mb());
   cmd.add_flag("--no-tables", a.no_tables, "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
 }
 
@@ -95,7 +153,7 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
     PlanResult r = plan(world, method, options);
     progress.finish();
     if (r.table_fallback)
-      std::cerr << "stwo: note: " << method_name(method)
+      std::cerr << "stwo: note: method " << method_name(method)
                 << ": the exact cost-to-go tables outgrew --table-memory-mb; the plain heuristic "
                    "served instead (same optimality, much slower)\n";
     return r;

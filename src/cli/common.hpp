@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "stwo/model/world.hpp"
+#include "stwo/search/memory_estimate.hpp"
 #include "stwo/search/planners.hpp"
 #include "stwo/sweep/sweep.hpp"
 
@@ -34,6 +35,9 @@ struct ScenarioOptions {
   std::optional<double> bs_agg_gbps;
   std::optional<int> horizon;
   bool allow_wait = false;
+  bool strict = false;               // --strict: warnings (unknown fields, ...) are errors
+  std::optional<double> memory_mb;   // --memory-mb; unset: 75 % of physical memory
+  Workload workload;                 // what the command does, for the memory estimate
 };
 
 void add_scenario_options(CLI::App& cmd, ScenarioOptions& o);
@@ -42,6 +46,14 @@ std::string source_name(const ScenarioOptions& o);
 // Loads the scenario, applies the overrides, resolves the UAVs and compiles
 // it, checking that every UAV can be planned. The World holds the scenario.
 std::unique_ptr<World> load_world(const ScenarioOptions& o);
+
+// Prints each warning as "stwo: warning: FILE: ...", or with --strict throws
+// the first as an InputError (exit 1).
+void report_warnings(const std::string& file, const std::vector<std::string>& warnings, bool strict);
+// Refuses (InputError) a world the memory estimate says will not fit.
+void check_memory(const Scenario& s, const Workload& w, const std::optional<double>& memory_mb);
+// A CLI11 check for a positive size in MB with a one-line message.
+CLI::Validator positive_mb();
 
 std::vector<Method> parse_methods(const std::vector<std::string>& names, const std::string& option);
 

@@ -4,6 +4,17 @@
 
 namespace stwo {
 
+namespace {
+// "\"BS2\"" or, for an unnamed BS, "base_stations[1]".
+std::string bs_label(const World& world, int b) {
+  const auto& name = world.scenario().base_stations[b].name;
+  return name.empty() ? "base_stations[" + std::to_string(b) + "]" : "\"" + name + "\"";
+}
+std::string node_label(const World& world, int n) {
+  return "(" + std::to_string(world.node_i(n)) + ", " + std::to_string(world.node_j(n)) + ")";
+}
+}  // namespace
+
 Evaluation evaluate_plans(const World& world, Method method, const std::vector<UavPlan>& uavs) {
   const auto& scenario = world.scenario();
   Evaluation ev;
@@ -39,7 +50,8 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
     for (std::size_t s = 0; shaped && s < u.nodes.size(); ++s)
       if (u.nodes[s] < 0 || u.nodes[s] >= world.node_count() || u.serving[s] < 0 ||
           u.serving[s] >= world.bs_count()) {
-        problem("step " + std::to_string(s) + ": node or serving BS out of range");
+        problem("step " + std::to_string(s) + ": node or serving BS index out of range (serving_bs " +
+                std::to_string(u.serving[s]) + ", " + std::to_string(world.bs_count()) + " BSs)");
         shaped = false;
       }
     all_shaped = all_shaped && shaped;
@@ -50,10 +62,17 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
         const int t = u.departure + static_cast<int>(s);
         if (s + 1 < u.nodes.size() && u.nodes[s] == nodes[k].goal)
           problem("path passes the goal before its arrival (step " + std::to_string(s) + ")");
+        const std::string step = "step " + std::to_string(s) + " (t=" + std::to_string(t) + ")";
+        if (!world.passable(u.nodes[s])) {  // no BS serves there: say why, not "choice -1"
+          problem(step + ": node " + node_label(world, u.nodes[s]) +
+                  (world.no_fly(u.nodes[s]) ? " is inside a building taller than the flight altitude"
+                                            : " is in a coverage hole (no BS reaches radio.rsrp_min_dbm)"));
+          continue;
+        }
         const Serving srv = serve_for(method, world, load, u.nodes[s], t);
         if (srv.bs != u.serving[s])
-          problem("step " + std::to_string(s) + ": serving BS " + std::to_string(u.serving[s]) +
-                  " is not the method's choice " + std::to_string(srv.bs));
+          problem(step + ": serving BS " + bs_label(world, u.serving[s]) + " is not the method's choice " +
+                  bs_label(world, srv.bs));
         if (s == 0) continue;
         const int m = world.move_between(u.nodes[s - 1], u.nodes[s]);
         if (m < 0 || (m == kWait && !scenario.motion.allow_wait)) {

@@ -1,5 +1,8 @@
 #include "stwo/io/result_io.hpp"
 
+#include <cmath>
+#include <cstdint>
+
 #include "stwo/io/scenario_io.hpp"
 
 namespace stwo {
@@ -68,6 +71,26 @@ const json& need(const json& j, const std::string& key, const std::string& where
   if (!j.is_object() || !j.contains(key)) fail(where + key, "missing required field");
   return j.at(key);
 }
+// An int without a cast of an out-of-range double (UB): 1e10 or 2.5 is refused.
+int int_of(const json& v, const std::string& field) {
+  if (v.is_number_unsigned()) {
+    if (v.get<std::uint64_t>() <= 2'000'000'000u) return static_cast<int>(v.get<std::uint64_t>());
+  } else if (v.is_number_integer()) {
+    const auto x = v.get<std::int64_t>();
+    if (x >= -2'000'000'000 && x <= 2'000'000'000) return static_cast<int>(x);
+  } else if (v.is_number_float()) {
+    const double d = v.get<double>();
+    if (d == std::floor(d) && std::fabs(d) <= 2e9) return static_cast<int>(d);
+  }
+  fail(field, "expected an integer in +-2e9, got " + v.dump());
+}
+std::vector<int> ints_of(const json& v, const std::string& field) {
+  if (!v.is_array()) fail(field, "expected an array of integers");
+  std::vector<int> out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(int_of(v[i], field + "[" + std::to_string(i) + "]"));
+  return out;
+}
 }  // namespace
 
 LoadedResult result_from_json(const json& j) {
@@ -92,22 +115,27 @@ LoadedResult result_from_json(const json& j) {
       const json& u = uavs[k];
       const std::string w = "uavs[" + std::to_string(k) + "].";
       UavPlan p;
-      p.id = need(u, "id", w).get<int>();
+      p.id = int_of(need(u, "id", w), w + "id");
       p.rate_mbps = need(u, "rate_mbps", w).get<double>();
-      p.departure = need(u, "departure", w).get<int>();
-      p.arrival = need(u, "arrival", w).get<int>();
+      p.departure = int_of(need(u, "departure", w), w + "departure");
+      p.arrival = int_of(need(u, "arrival", w), w + "arrival");
       const json& path = need(u, "path", w);
+      if (!path.is_array()) fail(w + "path", "expected an array of [i, j] nodes");
       for (std::size_t s = 0; s < path.size(); ++s) {
-        const int i = path[s].at(0).get<int>(), j = path[s].at(1).get<int>();
+        const std::string step = w + "path[" + std::to_string(s) + "]";
+        const std::vector<int> ij = ints_of(path[s], step);
+        if (ij.size() != 2) fail(step, "expected [i, j]");
+        const int i = ij[0], j = ij[1];
         if (i < 0 || j < 0 || i >= width || j >= height)
           fail(w + "path[" + std::to_string(s) + "]", "node (" + std::to_string(i) + ", " + std::to_string(j) +
                                                           ") is outside the grid");
         p.nodes.push_back(j * width + i);
       }
-      p.serving = need(u, "serving_bs", w).get<std::vector<int>>();
+      p.serving = ints_of(need(u, "serving_bs", w), w + "serving_bs");
       p.length_m = need(u, "length_m", w).get<double>();
       p.cost = need(u, "cost", w).get<double>();
-      p.expansions = u.value("expansions", std::int64_t{0});
+      if (const auto e = u.find("expansions"); e != u.end() && e->is_number_integer())
+        p.expansions = e->get<std::int64_t>();  // statistics only; a float is not cast
       r.reported_rsrp.push_back(need(u, "rsrp_dbm", w).get<std::vector<double>>());
       r.uavs.push_back(std::move(p));
     }

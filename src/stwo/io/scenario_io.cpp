@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "stwo/io/files.hpp"
+#include "stwo/io/json_file.hpp"
 
 namespace stwo {
 namespace {
@@ -193,6 +194,10 @@ Scenario scenario_from_json(const json& j) {
     s.uav_generator = parse_generator(*g, "uav_generator");
   if (const json* u = find(j, "uavs")) {
     as_array(*u, "uavs");
+    // An empty list does not fall back to the generator: that would plan
+    // UAVs the file does not list (README, "which wins").
+    if (u->empty())
+      fail("uavs", "the list is empty; remove \"uavs\" to draw the UAVs from uav_generator");
     for (std::size_t i = 0; i < u->size(); ++i) s.uavs.push_back(parse_uav((*u)[i], at_index("uavs", i), static_cast<int>(i)));
   } else if (!s.uav_generator) {
     fail("uavs", "missing: give \"uavs\" or \"uav_generator\"");
@@ -267,13 +272,7 @@ json scenario_to_json(const Scenario& s) {
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  const std::string text = read_text_file(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": malformed JSON (" + e.what() + ")");
-  }
+  const json j = read_json_file(path);
   try {
     return scenario_from_json(j);
   } catch (const InputError& e) {

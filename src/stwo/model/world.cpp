@@ -8,6 +8,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "stwo/model/validate.hpp"
+
 namespace stwo {
 namespace {
 
@@ -89,6 +91,7 @@ World::World(const Scenario& scenario)
       bs_count_(static_cast<int>(scenario.base_stations.size())),
       res_(scenario.grid.resolution_m) {
   validate_static(scenario_);
+  validate_scenario_input(scenario_);  // ranges, names, backhaul topology
   const int n_nodes = node_count();
 
   // Backhaul paths as link indices.
