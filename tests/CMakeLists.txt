@@ -9,6 +9,7 @@ add_executable(stwo_tests
   test_heuristic.cpp
   test_evaluate.cpp
   test_io.cpp
+  test_validation.cpp
   test_sweep.cpp
   test_files.cpp)
 target_link_libraries(stwo_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
@@ -32,3 +33,10 @@ gtest_discover_tests(stwo_cli_hardening_tests DISCOVERY_TIMEOUT 60)
 # --shard auto (Slurm job arrays): the environment mapping, and through the binary.
 target_sources(stwo_tests PRIVATE test_shard_env.cpp)
 target_sources(stwo_cli_tests PRIVATE test_cli_shard.cpp)
+
+# Issue 7's validated input through the real binary.
+add_executable(stwo_cli_input_tests test_cli_input.cpp)
+target_link_libraries(stwo_cli_input_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(stwo_cli_input_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
+add_dependencies(stwo_cli_input_tests stwo)
+gtest_discover_tests(stwo_cli_input_tests DISCOVERY_TIMEOUT 60)
