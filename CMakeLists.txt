@@ -89,3 +89,9 @@ if(STWO_BUILD_BENCH)
     message(STATUS "Google Benchmark not found: bench/ is skipped")
   endif()
 endif()
+
+# The Python module (python/; skipped when pybind11 is not installed).
+option(STWO_BUILD_PYTHON "Build the Python module" ON)
+if(STWO_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

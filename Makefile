@@ -50,3 +50,9 @@ test-cluster:
 	@bash scripts/install-deps.sh slurm-wlm munge
 	$(MAKE) build
 	bash tests/cluster/slurm_sweep.sh $(BUILD)/stwo
+
+# The Python module: build/python/stwo (PYTHONPATH=build/python /usr/bin/python3 -c "import stwo").
+.PHONY: python
+python: deps
+	$(MAKE) configure
+	cmake --build $(BUILD) -j $(JOBS) --target stwo_python

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake nlohmann-json3-dev libcli11-dev googletest libgtest-dev
           libbenchmark-dev python3 python3-matplotlib)
-packages+=(pybind11-dev python3-dev python3-numpy python3-pytest)  # the Python module (python/)
+packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas)  # the Python module (python/)
 packages+=("$@")  # extra packages a make target needs, e.g. slurm-wlm munge for test-cluster
 missing=()
 for p in "${packages[@]}"; do

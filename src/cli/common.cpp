@@ -30,7 +30,10 @@ std::string source_name(const ScenarioOptions& o) {
 }
 
 std::unique_ptr<World> load_world(const ScenarioOptions& o) {
-  Scenario s = o.file.empty() ? default_scenario() : load_scenario_file(o.file);
+  return compile_world(o.file.empty() ? default_scenario() : load_scenario_file(o.file), o, source_name(o));
+}
+
+std::unique_ptr<World> compile_world(Scenario s, const ScenarioOptions& o, const std::string& source) {
   if (o.uavs && *o.uavs <= 0) throw UsageError("--uavs must be positive, got " + std::to_string(*o.uavs));
   if (o.seed && *o.seed < 0) throw UsageError("--seed must be >= 0");
   if (o.rate_mbps && !(*o.rate_mbps > 0 && std::isfinite(*o.rate_mbps)))
@@ -59,7 +62,7 @@ std::unique_ptr<World> load_world(const ScenarioOptions& o) {
     check_plannable(*world);
     return world;
   } catch (const InputError& e) {
-    throw InputError(source_name(o) + ": " + e.what());
+    throw InputError(source + ": " + e.what());
   }
 }
 

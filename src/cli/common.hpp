@@ -42,6 +42,9 @@ std::string source_name(const ScenarioOptions& o);
 // Loads the scenario, applies the overrides, resolves the UAVs and compiles
 // it, checking that every UAV can be planned. The World holds the scenario.
 std::unique_ptr<World> load_world(const ScenarioOptions& o);
+// The same for a scenario already in memory (the Python module); errors are
+// prefixed with `source`. o.file is not read.
+std::unique_ptr<World> compile_world(Scenario s, const ScenarioOptions& o, const std::string& source);
 
 std::vector<Method> parse_methods(const std::vector<std::string>& names, const std::string& option);
 
