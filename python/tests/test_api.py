@@ -126,6 +126,10 @@ def test_errors_raise_value_error_with_the_cli_message(cli, tmp_path, monkeypatc
         stwo.load_scenario("not-json.json")
     with pytest.raises(ValueError):
         stwo.load_scenario({"grid": {"width": 1, "height": 1, "resolution_m": float("nan")}})
+    with pytest.raises(ValueError, match="--table-memory-mb must be a positive number"):
+        stwo.plan(stwo.default_scenario(uavs=2), table_memory_mb=0)
+    with pytest.raises(ValueError, match=r"^--methods: unknown method \"x\""):
+        stwo.compare(stwo.default_scenario(uavs=2), methods=["stwo", "x"])
     with pytest.raises(TypeError, match="unknown option 'speed'"):
         stwo.plan(stwo.default_scenario(uavs=2), speed=3)
     with pytest.raises(TypeError):
