@@ -17,9 +17,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 message(STATUS "Python module for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
 
-# The module is a shared object, so the libraries it links must be PIC.
-set_target_properties(stwo_core stwo_cli_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
+# The libraries it links are PIC (CMAKE_POSITION_INDEPENDENT_CODE, top level).
 set(STWO_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 pybind11_add_module(stwo_python MODULE NO_EXTRAS bindings/module.cpp)
 target_link_libraries(stwo_python PRIVATE stwo_cli_lib)
