@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere, so that every library can also go into
+# the Python module (a shared object, python/).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -102,3 +105,9 @@ endif()
 include(GNUInstallDirs)
 install(TARGETS stwo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stwo/tools FILES_MATCHING PATTERN "*.py")
+
+# The Python module (python/; skipped when pybind11 is not installed).
+option(STWO_BUILD_PYTHON "Build the Python module" ON)
+if(STWO_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

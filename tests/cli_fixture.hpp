@@ -1,6 +1,5 @@
 // A CLI test fixture: a temporary directory per test, the real `stwo` binary run
 // through the shell with captured stdout/stderr and exit status.
-// captured stdout/stderr and exit status (the pattern of test_cli.cpp).
 #pragma once
 
 #include <gtest/gtest.h>

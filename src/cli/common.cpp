@@ -86,7 +86,10 @@ std::string source_name(const ScenarioOptions& o) {
 }
 
 std::unique_ptr<World> load_world(const ScenarioOptions& o) {
-  Scenario s = read_scenario(o);
+  return compile_world(read_scenario(o), o, source_name(o));
+}
+
+std::unique_ptr<World> compile_world(Scenario s, const ScenarioOptions& o, const std::string& source) {
   if (o.uavs && *o.uavs <= 0) throw UsageError("--uavs must be positive, got " + std::to_string(*o.uavs));
   if (o.seed && *o.seed < 0) throw UsageError("--seed must be >= 0");
   if (o.rate_mbps && !(*o.rate_mbps > 0 && std::isfinite(*o.rate_mbps)))
@@ -117,7 +120,7 @@ std::unique_ptr<World> load_world(const ScenarioOptions& o) {
     check_plannable(*world);
     return world;
   } catch (const InputError& e) {
-    throw InputError(source_name(o) + ": " + e.what());
+    throw InputError(source + ": " + e.what());
   }
 }
 
