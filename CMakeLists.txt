@@ -70,6 +70,25 @@ target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
 # (override with the STWO_TOOLS_DIR environment variable).
 target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
 
+# Exports and the HTML report (SPEC §10, §11): PROJ turns local metres into
+# lon/lat, GDAL's CPL escapes CSV fields and XML text.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STWO_PROJ REQUIRED IMPORTED_TARGET proj)
+pkg_check_modules(STWO_GDAL REQUIRED IMPORTED_TARGET gdal)
+include(cmake/report_assets.cmake)
+add_library(stwo_export
+  src/stwo/model/geometry.cpp
+  src/stwo/io/result_file.cpp
+  src/stwo/io/export_common.cpp
+  src/stwo/io/export_text.cpp
+  src/stwo/io/export_geo.cpp
+  src/stwo/report/report.cpp
+  src/stwo/report/report_data.cpp)
+target_link_libraries(stwo_export PUBLIC stwo_core PRIVATE PkgConfig::STWO_PROJ PkgConfig::STWO_GDAL)
+stwo_embed_report_assets(stwo_export)
+target_sources(stwo_cli_lib PRIVATE src/cli/cmd_export.cpp src/cli/cmd_report.cpp)
+target_link_libraries(stwo_cli_lib PUBLIC stwo_export)
+
 add_executable(stwo src/cli/main.cpp)
 target_link_libraries(stwo PRIVATE stwo_cli_lib)
 # The CLI binary lands at build/stwo whatever the generator's layout.

@@ -20,3 +20,33 @@ target_compile_definitions(stwo_cli_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stw
                                                    STWO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 add_dependencies(stwo_cli_tests stwo)
 gtest_discover_tests(stwo_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Exports and the report, checked with outside tools: GDAL's ogrinfo, PROJ's
+# cs2cs, XML and CSV parsers, and Debian's headless Chromium (tests/browser).
+add_test(NAME Exports.OutsideTools
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exports/test_exports.py $<TARGET_FILE:stwo>
+                 ${CMAKE_CURRENT_BINARY_DIR}/exports-work)
+add_test(NAME Report.Browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_report.py $<TARGET_FILE:stwo>
+                 ${CMAKE_CURRENT_BINARY_DIR}/browser-work)
+set_tests_properties(Report.Browser PROPERTIES TIMEOUT 120)
+
+# ns-3 replays the exported ns-2 trace (built only when Debian's ns-3 is found).
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(STWO_NS3 QUIET ns3-core ns3-network ns3-mobility)
+endif()
+if(STWO_NS3_FOUND)
+  add_executable(stwo_ns3_check ns3/ns2_trace_check.cpp)
+  # Only the libraries: ns-3's .pc Cflags hold a malformed "-I/usr;"; its headers are in /usr/include.
+  target_link_libraries(stwo_ns3_check PRIVATE ${STWO_NS3_LINK_LIBRARIES} nlohmann_json::nlohmann_json)
+  add_test(NAME Ns3.TraceMatchesPaths
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ns3/run_ns3_check.sh $<TARGET_FILE:stwo>
+                   $<TARGET_FILE:stwo_ns3_check> ${CMAKE_CURRENT_BINARY_DIR}/ns3-work)
+else()
+  message(STATUS "ns-3 (libns3-dev) not found: the ns-3 trace check is not built")
+endif()
+
+add_executable(stwo_export_tests test_exports.cpp)
+target_link_libraries(stwo_export_tests PRIVATE stwo_export GTest::gtest GTest::gtest_main)
+gtest_discover_tests(stwo_export_tests DISCOVERY_TIMEOUT 60)

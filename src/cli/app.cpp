@@ -24,6 +24,8 @@ int run(int argc, char** argv) {
   add_sweep_command(app, action);
   add_merge_command(app, action);
   add_reproduce_command(app, action);
+  add_export_command(app, action);
+  add_report_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -227,6 +227,14 @@ Scenario scenario_from_json(const json& j) {
       if (*s.motion.horizon <= 0) fail("motion.horizon", "must be positive, got " + std::to_string(*s.motion.horizon));
     }
   }
+  if (const json* g = find(j, "geo"); g && !g->is_null()) {
+    as_object(*g, "geo");
+    GeoFrame frame;
+    frame.crs = as_string(require(*g, "geo", "crs"), "geo.crs");
+    if (frame.crs.empty()) fail("geo.crs", "must not be empty");
+    frame.origin = as_point(require(*g, "geo", "origin"), "geo.origin");
+    s.geo = frame;
+  }
   return s;
 }
 
@@ -263,6 +271,7 @@ json scenario_to_json(const Scenario& s) {
   j["metrics"] = {{"congestion_threshold", s.metrics.congestion_threshold},
                   {"hotspot_threshold", s.metrics.hotspot_threshold}};
   j["motion"] = {{"allow_wait", s.motion.allow_wait}, {"horizon", s.horizon()}};
+  if (s.geo) j["geo"] = {{"crs", s.geo->crs}, {"origin", {s.geo->origin.x, s.geo->origin.y}}};
   return j;
 }
 

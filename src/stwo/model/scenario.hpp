@@ -87,6 +87,13 @@ struct MotionParams {
   std::optional<int> horizon;  // unset: 2 * (width + height)
 };
 
+// Optional tie of the local frame to the Earth (SPEC §9): local (x, y) =
+// projected (E - origin_E, N - origin_N) in the CRS `crs` (PROJ string or EPSG code).
+struct GeoFrame {
+  std::string crs;
+  Point2 origin;
+};
+
 struct Scenario {
   std::string name = "unnamed";
   GridSpec grid;
@@ -100,6 +107,7 @@ struct Scenario {
   CostParams cost;
   MetricParams metrics;
   MotionParams motion;
+  std::optional<GeoFrame> geo;
 
   int horizon() const { return motion.horizon.value_or(2 * (grid.width + grid.height)); }
 };

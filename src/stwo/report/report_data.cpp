@@ -1,0 +1,140 @@
+// The report's data: what the page's script needs, compact (paths as node
+// indices, values rounded to what the page shows).
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "stwo/io/scenario_io.hpp"
+#include "stwo/model/geometry.hpp"
+#include "stwo/model/world.hpp"
+#include "stwo/report/report.hpp"
+
+namespace stwo {
+namespace {
+
+using nlohmann::json;
+
+double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+
+// BSs that share an aggregation node share their AGG-core link: that link (the
+// path's first of kind agg_core, else its last) names the group.
+std::string agg_group(const Scenario& s, const BaseStation& b) {
+  for (const std::string& name : b.backhaul)
+    for (const Link& l : s.links)
+      if (l.name == name && l.kind == "agg_core") return name;
+  return b.backhaul.empty() ? std::string() : b.backhaul.back();
+}
+
+// Run lengths of the coverage-hole mask over node indices, starting with a run
+// of non-holes (possibly 0).
+json hole_runs(const World& world) {
+  json runs = json::array();
+  bool in_hole = false;
+  int run = 0;
+  for (int n = 0; n < world.node_count(); ++n) {
+    if (world.coverage_hole(n) != in_hole) {
+      runs.push_back(run);
+      run = 0;
+      in_hole = !in_hole;
+    }
+    ++run;
+  }
+  runs.push_back(run);
+  return runs;
+}
+
+json scenario_part(const Scenario& s, const World& world) {
+  json buildings = json::array();
+  for (const Building& b : s.buildings) {
+    json rings = json::array();
+    for (const auto& ring : building_rings(b)) {
+      json pts = json::array();
+      for (const Point2& p : ring) pts.push_back({p.x, p.y});
+      rings.push_back(std::move(pts));
+    }
+    buildings.push_back({{"name", b.name}, {"height_m", b.height_m}, {"no_fly", b.height_m >= s.altitude_m},
+                         {"rings", std::move(rings)}});
+  }
+  json bss = json::array();
+  for (const BaseStation& b : s.base_stations)
+    bss.push_back({{"name", b.name}, {"x", b.x}, {"y", b.y}, {"height_m", b.height_m},
+                   {"backhaul", b.backhaul}, {"agg", agg_group(s, b)}});
+  json links = json::array();
+  for (const Link& l : s.links)
+    links.push_back({{"name", l.name}, {"kind", l.kind}, {"capacity_gbps", l.capacity_gbps}});
+  return {{"name", s.name},
+          {"width", s.grid.width},
+          {"height", s.grid.height},
+          {"resolution_m", s.grid.resolution_m},
+          {"altitude_m", s.altitude_m},
+          {"theta", s.cost.theta},
+          {"rsrp_target_dbm", s.radio.rsrp_target_dbm},
+          {"buildings", std::move(buildings)},
+          {"base_stations", std::move(bss)},
+          {"links", std::move(links)},
+          {"holes", hole_runs(world)}};
+}
+
+json result_part(const LoadedResult& r, const std::string& name) {
+  json uavs = json::array();
+  for (std::size_t k = 0; k < r.uavs.size(); ++k) {
+    const UavPlan& u = r.uavs[k];
+    json rsrp = json::array();
+    for (double v : r.reported_rsrp[k]) rsrp.push_back(rounded(v, 0.01));
+    uavs.push_back({{"id", u.id}, {"departure", u.departure}, {"path", u.nodes}, {"serving", u.serving},
+                    {"rsrp", std::move(rsrp)}, {"length_m", u.length_m}});
+  }
+  json loads = json::array();
+  for (const auto& series : r.reported_link_loads) {
+    json l = json::array();
+    for (double v : series) l.push_back(rounded(v, 1e-4));
+    loads.push_back(std::move(l));
+  }
+  return {{"name", name}, {"label", method_label(r.method)}, {"metrics", r.reported_metrics},
+          {"uavs", std::move(uavs)}, {"link_loads", std::move(loads)}};
+}
+
+// Checks what the page indexes by, so a bad file cannot make it misdraw.
+void check_drawable(const ReportInput& in) {
+  const LoadedResult& r = in.result;
+  const int bs_count = static_cast<int>(r.scenario.base_stations.size());
+  for (std::size_t k = 0; k < r.uavs.size(); ++k) {
+    const UavPlan& u = r.uavs[k];
+    const std::string who = in.path + ": uavs[" + std::to_string(k) + "] (id " + std::to_string(u.id) + ")";
+    if (u.nodes.empty() || u.serving.size() != u.nodes.size() || r.reported_rsrp[k].size() != u.nodes.size() ||
+        u.departure < 0)
+      throw InputError(who + ": path, serving_bs and rsrp_dbm need one entry per step from departure");
+    for (int b : u.serving)
+      if (b < 0 || b >= bs_count) throw InputError(who + ": serving_bs " + std::to_string(b) + " is not a base station");
+  }
+  if (r.reported_link_loads.size() != r.scenario.links.size())
+    throw InputError(in.path + ": links: expected one entry per scenario link");
+}
+
+}  // namespace
+
+json report_data(const std::vector<ReportInput>& inputs) {
+  if (inputs.empty()) throw InputError("no result given");
+  const json first = scenario_to_json(inputs.front().result.scenario);
+  std::map<std::string, int> seen;
+  json results = json::array();
+  for (const ReportInput& in : inputs) {
+    if (scenario_to_json(in.result.scenario) != first)
+      throw InputError(in.path + ": its scenario differs from " + inputs.front().path +
+                       "'s; a report compares results of one scenario");
+    check_drawable(in);
+    const std::string method = method_name(in.result.method);
+    const int n = ++seen[method];
+    results.push_back(result_part(in.result, n == 1 ? method : method + "#" + std::to_string(n)));
+  }
+  std::unique_ptr<World> world;
+  try {
+    world = std::make_unique<World>(inputs.front().result.scenario);
+  } catch (const InputError& e) {
+    throw InputError(inputs.front().path + ": scenario." + e.what());
+  }
+  return {{"schema", "stwo.report-data/1"}, {"scenario", scenario_part(inputs.front().result.scenario, *world)},
+          {"results", std::move(results)}};
+}
+
+}  // namespace stwo
