@@ -5,6 +5,7 @@
 // and are redrawn only when the view changes, trails incrementally in time.
 (function () {
   'use strict';
+  const scriptStartMs = performance.now();
   const data = JSON.parse(document.getElementById('stwo-data').textContent);
   const sc = data.scenario;
   const W = sc.width, res = sc.resolution_m;
@@ -69,7 +70,7 @@
   const view = { scale: 1, ox: 0, oy: 0 };
   const canvas = $('map'), ctx = canvas.getContext('2d');
   const bgCanvas = document.createElement('canvas'), bg = bgCanvas.getContext('2d');
-  const trailCanvas = document.createElement('canvas'), tr = trailCanvas.getContext('2d');
+  const tr = canvas.getContext('2d');  // creates the trails' ImageData
   let bgDirty = true, trailUpTo = -1;  // trails drawn for steps (0, trailUpTo]
   let userMovedView = false;
 
@@ -89,7 +90,7 @@
     const wrap = $('map-wrap');
     const w = Math.max(1, Math.round(wrap.clientWidth * dpr)), h = Math.max(1, Math.round(wrap.clientHeight * dpr));
     if (w === canvas.width && h === canvas.height) return;
-    for (const c of [canvas, bgCanvas, trailCanvas]) { c.width = w; c.height = h; }
+    for (const c of [canvas, bgCanvas]) { c.width = w; c.height = h; }
     if (userMovedView) viewChanged(); else fitView();
   }
 
@@ -149,38 +150,63 @@
       bg.fillStyle = '#111';
       bg.fillText(b.name, px(b.x) + 9 * dpr, py(b.y) - 8 * dpr);
     });
+    bgPixels = new Uint32Array(bg.getImageData(0, 0, bgCanvas.width, bgCanvas.height).data.buffer);
     bgDirty = false;
+    trailUpTo = -1;
   }
 
   const trailMode = () => $('trails').value;
-
-  // Adds the trail segments entering steps a+1..b, one path per serving BS.
-  function addTrails(g, a, b) {
-    const { n, xs, ys, serv } = cur;
-    const paths = bss.map(() => new Path2D());
+  // Trails are rasterised by hand into a copy of the background's pixels
+  // (1-pixel lines blended 60 % over the background in the colour of the
+  // serving BS): a million segments cost tens of milliseconds this way,
+  // seconds as canvas strokes; a frame then costs one putImageData.
+  let bgPixels = null, trailPixels = null, trailImage = null;
+  const rgbOf = bsColour.map((c) => {
+    const probe = document.createElement('canvas').getContext('2d');
+    probe.fillStyle = c;
+    probe.fillRect(0, 0, 1, 1);
+    return Array.from(probe.getImageData(0, 0, 1, 1).data.slice(0, 3));
+  });
+  function clearTrails() {
+    if (!trailImage || trailImage.width !== bgCanvas.width || trailImage.height !== bgCanvas.height) {
+      trailImage = tr.createImageData(bgCanvas.width, bgCanvas.height);
+      trailPixels = new Uint32Array(trailImage.data.buffer);
+    }
+    trailPixels.set(bgPixels);
+  }
+  function addTrails(a, b) {
+    const { n, xs, ys, serv } = cur, w = trailImage.width, h = trailImage.height, pix = trailPixels, base = bgPixels;
+    const scale = view.scale, ox = view.ox, oy = view.oy;
     for (let s = Math.max(1, a + 1); s <= b; ++s) {
       const o = s * n, p = (s - 1) * n;
       for (let k = 0; k < n; ++k) {
         const bs = serv[o + k];
         if (bs < 0 || serv[p + k] < 0) continue;
-        paths[bs].moveTo(px(xs[p + k]), py(ys[p + k]));
-        paths[bs].lineTo(px(xs[o + k]), py(ys[o + k]));
+        const x0 = ox + xs[p + k] * scale, y0 = oy + (worldH - ys[p + k]) * scale;
+        const x1 = ox + xs[o + k] * scale, y1 = oy + (worldH - ys[o + k]) * scale;
+        if ((x0 < 0 && x1 < 0) || (y0 < 0 && y1 < 0) || (x0 >= w && x1 >= w) || (y0 >= h && y1 >= h)) continue;
+        const len = Math.ceil(Math.max(Math.abs(x1 - x0), Math.abs(y1 - y0))) || 1;
+        const dx = (x1 - x0) / len, dy = (y1 - y0) / len, [cr, cg, cb] = rgbOf[bs];
+        const r6 = cr * 154, g6 = cg * 154, b6 = cb * 154;
+        for (let i = 0, x = x0, y = y0; i <= len; ++i, x += dx, y += dy) {
+          const xi = x | 0, yi = y | 0;
+          if (xi < 0 || yi < 0 || xi >= w || yi >= h) continue;
+          const at = yi * w + xi, under = base[at];
+          pix[at] = (255 << 24 | ((under >>> 16 & 255) * 102 + b6) >> 8 << 16 |
+                     ((under >>> 8 & 255) * 102 + g6) >> 8 << 8 | ((under & 255) * 102 + r6) >> 8) >>> 0;
+        }
       }
     }
-    g.lineWidth = 1.2 * dpr;
-    g.globalAlpha = 0.55;
-    paths.forEach((path, bs) => { g.strokeStyle = bsColour[bs]; g.stroke(path); });
-    g.globalAlpha = 1;
   }
 
   function updateTrails() {
     const mode = trailMode();
-    if (mode !== 'all') return;
-    if (trailUpTo < 0 || t < trailUpTo) {
-      tr.clearRect(0, 0, trailCanvas.width, trailCanvas.height);
-      trailUpTo = 0;
+    if (mode === 'none') return;
+    if (mode === 'recent' || trailUpTo < 0 || t < trailUpTo) {
+      clearTrails();
+      trailUpTo = mode === 'recent' ? Math.max(0, t - 30) : 0;
     }
-    if (t > trailUpTo) { addTrails(tr, trailUpTo, t); trailUpTo = t; }
+    if (t > trailUpTo) { addTrails(trailUpTo, t); trailUpTo = t; }
   }
 
   function airborne(k) { return cur.serv[t * cur.n + k] >= 0; }
@@ -194,7 +220,6 @@
     if (x < canvas.width * m || x > canvas.width * (1 - m) || y < canvas.height * m || y > canvas.height * (1 - m)) {
       view.ox += canvas.width / 2 - x;
       view.oy += canvas.height / 2 - y;
-      userMovedView = true;
       viewChanged();
     }
   }
@@ -204,9 +229,8 @@
     if (bgDirty) drawBackground();
     updateTrails();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(bgCanvas, 0, 0);
-    if (trailMode() === 'all') ctx.drawImage(trailCanvas, 0, 0);
-    else if (trailMode() === 'recent') addTrails(ctx, Math.max(0, t - 30), t);
+    if (trailMode() === 'none') ctx.drawImage(bgCanvas, 0, 0);
+    else ctx.putImageData(trailImage, 0, 0);
     const { n, xs, ys, serv } = cur;
     const o = t * n, dots = bss.map(() => new Path2D()), rad = 3.2 * dpr;
     for (let k = 0; k < n; ++k) {
@@ -537,8 +561,6 @@
 
   buildLegend();
   buildMetrics();
-  const large = data.results[0].uavs.reduce((s, u) => s + u.path.length, 0) > 300000;
-  if (large) $('trails').value = 'recent';
   resize();
 
   // The test hook (SPEC §11).
@@ -561,10 +583,13 @@
     view: () => ({ scale: view.scale, offsetX: view.ox, offsetY: view.oy, worldHeight: worldH }),
   };
   setMethod(data.results[0].name);
-  // A link can open a state: report.html#method=stwo&t=120&uav=42.
+  // A link can open a state: report.html#method=stwo&t=120&uav=42&follow=0.
   const state = new URLSearchParams(location.hash.slice(1));
   if (state.has('method')) setMethod(state.get('method'));
+  if (state.get('follow') === '0') $('follow').checked = false;
   if (state.has('uav')) selectUav(Number(state.get('uav')));
   if (state.has('t')) setTime(state.get('t'));
+  // Page-load milestones (ms since navigation), for measurements.
+  window.stwoReport.timing = { scriptStartMs, readyMs: performance.now() };
   window.stwoReport.ready = true;
 })();
