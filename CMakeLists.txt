@@ -76,8 +76,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STWO_PROJ REQUIRED IMPORTED_TARGET proj)
 pkg_check_modules(STWO_GDAL REQUIRED IMPORTED_TARGET gdal)
 include(cmake/report_assets.cmake)
+target_sources(stwo_core PRIVATE src/stwo/model/geometry.cpp)
 add_library(stwo_export
-  src/stwo/model/geometry.cpp
   src/stwo/io/result_file.cpp
   src/stwo/io/export_common.cpp
   src/stwo/io/export_text.cpp

@@ -4,6 +4,9 @@ over but blocking radio), base stations coloured by aggregation node, their
 line-of-sight attach range, the UAV start region, starts and the goal.
 
     build/stwo scenario --out s.json && tools/draw_scenario.py s.json docs/default-scenario.svg
+
+For results (paths, serving BSs, link load over time) use `stwo report`, the
+interactive HTML page; this script draws a scenario alone.
 """
 import json
 import math

@@ -108,6 +108,16 @@ def test_default_report(browser):
           "the selected UAV's id is shown")
     check("served by" in browser.eval("document.getElementById('uav-info').textContent"),
           "its serving BS is shown")
+    browser.eval("(e => { e.value = '%d'; e.dispatchEvent(new Event('change')); })(document.getElementById('search'))"
+                 % result["uavs"][3]["id"])
+    check(browser.eval("document.getElementById('selected-id').textContent") == str(result["uavs"][3]["id"]),
+          "typing an id in the search box selects that UAV")
+    chart = browser.eval("(r => [r.left, r.top, r.width, r.height])(document.getElementById('load-chart')"
+                         ".getBoundingClientRect())")
+    browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=chart[0] + chart[2] / 2, y=chart[1] + chart[3] / 2)
+    hover = browser.eval("document.getElementById('load-hover').textContent")
+    check(hover.startswith("t = ") and any(l["name"] + ": " in hover for l in result["scenario"]["links"]),
+          "hovering the link-load chart shows the values: %r" % hover.split("\n")[:2])
     # A real click on another UAV selects a UAV drawn under the mouse.
     other = result["uavs"][7]
     browser.eval("window.stwoReport.setTime(%d)" % (other["departure"] + 3))

@@ -111,6 +111,10 @@ def main():
     bad = stwo("export", "r.json", "--format", "csv", "--start-time", "yesterday", "--out", "x", expect=2)
     check("--start-time" in bad.stderr and not os.path.exists("x"), "bad --start-time is a usage error")
 
+    bad = stwo("report", "r.json", "local.json", "--out", "mixed.html", expect=1)
+    check("local.json" in bad.stderr and "scenario" in bad.stderr and not os.path.exists("mixed.html"),
+          "report refuses results of different scenarios: " + bad.stderr.strip())
+
     a = open("r.geojson").read()
     stwo("export", "r.json", "--format", "geojson", "--out", "again.geojson", "--start-time", "2026-05-01T12:00:00Z")
     check(open("again.geojson").read() == a, "reruns are byte-identical")

@@ -36,7 +36,8 @@ std::string report_html(const std::vector<ReportInput>& inputs) {
   std::string page(report_assets::page_html);
   // Data last: the assets are ours, the data may contain anything (escaped).
   fill(page, "/*@STWO_CSS@*/", report_assets::report_css);
-  fill(page, "/*@STWO_JS@*/", report_assets::report_js);
+  fill(page, "/*@STWO_JS_MAP@*/", report_assets::report_map_js);
+  fill(page, "/*@STWO_JS_PANELS@*/", report_assets::report_panels_js);
   fill(page, "@STWO_DATA@", data);
   return page;
 }
