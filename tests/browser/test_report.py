@@ -130,6 +130,31 @@ def test_default_report(browser):
     check(picked is not None and picked_px is not None and abs(picked_px[0] - x) < 10 and abs(picked_px[1] - y) < 10,
           "clicking UAV %d on the map selects a UAV there (%s)" % (other["id"], picked))
 
+    # Wheel zoom around the map's centre: the scale grows, UAVs stay on their path's pixels.
+    u = result["uavs"][11]
+    browser.eval("window.stwoReport.setTime(%d)" % (u["departure"] + 2))
+    before = browser.eval("window.stwoReport.view()")
+    map_rect = browser.eval("(r => [r.left, r.top, r.width, r.height])(document.getElementById('map')"
+                            ".getBoundingClientRect())")
+    browser.call("Input.dispatchMouseEvent", type="mouseWheel", x=map_rect[0] + map_rect[2] / 2,
+                 y=map_rect[1] + map_rect[3] / 2, deltaX=0, deltaY=-400)
+    after = browser.eval("window.stwoReport.view()")
+    want = expected_pixel(after, result, 11, u["departure"] + 2)
+    got = browser.eval("window.stwoReport.uavPixel(%d)" % u["id"])
+    check(after["scale"] > before["scale"] * 1.5 and abs(got[0] - want[0]) < 0.01 and abs(got[1] - want[1]) < 0.01,
+          "wheel zooms in (scale %.3f -> %.3f) and UAVs follow the transform" % (before["scale"], after["scale"]))
+    browser.eval("document.getElementById('fit').click()")
+    check(abs(browser.eval("window.stwoReport.view()")["scale"] - before["scale"]) < 1e-9, "fit restores the view")
+    # Play advances time; pause stops it.
+    browser.eval("window.stwoReport.setTime(0); document.getElementById('speed').value = '50';"
+                 "document.getElementById('play').click()")
+    time.sleep(1.0)
+    browser.eval("document.getElementById('play').click()")
+    t_paused = browser.eval("window.stwoReport.time()")
+    time.sleep(0.3)
+    check(t_paused > 5 and browser.eval("window.stwoReport.time()") == t_paused,
+          "play advances time (to t = %d in 1 s at 50 steps/s), pause holds it" % t_paused)
+
     browser.eval("document.getElementById('trails').value = 'all'; window.stwoReport.setTime(0)")
     t0 = time.time()
     for t in range(0, steps, 4):

@@ -115,6 +115,10 @@ def main():
     check("local.json" in bad.stderr and "scenario" in bad.stderr and not os.path.exists("mixed.html"),
           "report refuses results of different scenarios: " + bad.stderr.strip())
 
+    stwo("report", "r.json", "--out", "one.html")
+    stwo("report", "r.json", "--out", "two.html")
+    check(open("one.html").read() == open("two.html").read(), "report reruns are byte-identical")
+
     a = open("r.geojson").read()
     stwo("export", "r.json", "--format", "geojson", "--out", "again.geojson", "--start-time", "2026-05-01T12:00:00Z")
     check(open("again.geojson").read() == a, "reruns are byte-identical")
