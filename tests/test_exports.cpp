@@ -100,6 +100,20 @@ TEST(Exports, Ns2StepsLeaveOneStepEarlyAtTheStepSpeed) {
   EXPECT_NE(trace.find("$node_(2) set Z_ 100"), std::string::npos);
 }
 
+TEST(Exports, IncompleteResultsAreRefusedNamingTheUav) {
+  LoadedResult r = small_result();
+  r.uavs[1].serving[0] = 99;
+  try {
+    export_result(r, ExportFormat::Csv, {});
+    FAIL() << "accepted a serving BS out of range";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("uavs[1]"), std::string::npos) << e.what();
+  }
+  r = small_result();
+  r.reported_rsrp[0].pop_back();
+  EXPECT_THROW(report_data({{"a.json", r}}), InputError);
+}
+
 TEST(Exports, KmlNeedsGeo) {
   EXPECT_THROW(export_result(small_result(), ExportFormat::Kml, {}), InputError);
 }

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 
+#include "stwo/io/result_file.hpp"
 #include "stwo/io/scenario_io.hpp"
 #include "stwo/model/geometry.hpp"
 #include "stwo/model/world.hpp"
@@ -94,23 +95,6 @@ json result_part(const LoadedResult& r, const std::string& name) {
           {"uavs", std::move(uavs)}, {"link_loads", std::move(loads)}};
 }
 
-// Checks what the page indexes by, so a bad file cannot make it misdraw.
-void check_drawable(const ReportInput& in) {
-  const LoadedResult& r = in.result;
-  const int bs_count = static_cast<int>(r.scenario.base_stations.size());
-  for (std::size_t k = 0; k < r.uavs.size(); ++k) {
-    const UavPlan& u = r.uavs[k];
-    const std::string who = in.path + ": uavs[" + std::to_string(k) + "] (id " + std::to_string(u.id) + ")";
-    if (u.nodes.empty() || u.serving.size() != u.nodes.size() || r.reported_rsrp[k].size() != u.nodes.size() ||
-        u.departure < 0)
-      throw InputError(who + ": path, serving_bs and rsrp_dbm need one entry per step from departure");
-    for (int b : u.serving)
-      if (b < 0 || b >= bs_count) throw InputError(who + ": serving_bs " + std::to_string(b) + " is not a base station");
-  }
-  if (r.reported_link_loads.size() != r.scenario.links.size())
-    throw InputError(in.path + ": links: expected one entry per scenario link");
-}
-
 }  // namespace
 
 json report_data(const std::vector<ReportInput>& inputs) {
@@ -122,7 +106,11 @@ json report_data(const std::vector<ReportInput>& inputs) {
     if (scenario_to_json(in.result.scenario) != first)
       throw InputError(in.path + ": its scenario differs from " + inputs.front().path +
                        "'s; a report compares results of one scenario");
-    check_drawable(in);
+    try {
+      check_result_complete(in.result);
+    } catch (const InputError& e) {
+      throw InputError(in.path + ": " + e.what());
+    }
     const std::string method = method_name(in.result.method);
     const int n = ++seen[method];
     results.push_back(result_part(in.result, n == 1 ? method : method + "#" + std::to_string(n)));
