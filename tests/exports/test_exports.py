@@ -94,6 +94,7 @@ def main():
     check(all(len(t.findall("k:when", ns)) == len(t.findall("gx:coord", ns)) == len(u["path"])
               for t, u in zip(tracks, r["uavs"])), "KML: a when and a coord per path step")
     check(any(p.text == 'BS "one", the first' for p in root.findall(".//k:Placemark/k:name", ns)), "KML names")
+    check(len(root.findall(".//k:Polygon", ns)) == n_bld, "KML: one extruded Polygon per building")
 
     stwo("export", "r.json", "--format", "ns2", "--out", "r.ns2")
     moves = sum(1 for l in open("r.ns2") if "setdest" in l)

@@ -116,6 +116,21 @@ std::string export_kml(const LoadedResult& r, const ExportOptions& o) {
     out << "<Placemark>\n<name>" << xml_text(b.name) << "</name>\n<Point><coordinates>" << number(lon) << ","
         << number(lat) << "," << number(b.height_m) << "</coordinates></Point>\n</Placemark>\n";
   }
+  for (const Building& b : s.buildings) {
+    out << "<Placemark>\n<name>" << xml_text(b.name) << "</name>\n<Polygon><extrude>1</extrude>"
+        << "<altitudeMode>relativeToGround</altitudeMode>\n";
+    const auto rings = building_rings(b);
+    for (std::size_t i = 0; i < rings.size(); ++i) {
+      const char* boundary = i == 0 ? "outerBoundaryIs" : "innerBoundaryIs";
+      out << "<" << boundary << "><LinearRing><coordinates>";
+      for (std::size_t v = 0; v <= rings[i].size(); ++v) {  // closed: the first point again at the end
+        const auto [lon, lat] = geo.lon_lat(rings[i][v % rings[i].size()]);
+        out << (v ? " " : "") << number(lon) << "," << number(lat) << "," << number(b.height_m);
+      }
+      out << "</coordinates></LinearRing></" << boundary << ">\n";
+    }
+    out << "</Polygon>\n</Placemark>\n";
+  }
   out << "</Document>\n</kml>\n";
   return out.str();
 }
