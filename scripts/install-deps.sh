@@ -3,8 +3,9 @@
 # Runs as root (or through sudo when available); does nothing when all are present.
 set -euo pipefail
 packages=(build-essential cmake nlohmann-json3-dev libcli11-dev googletest libgtest-dev
-          libbenchmark-dev python3 python3-matplotlib
-          pkg-config libproj-dev proj-bin libgdal-dev gdal-bin ns3 libns3-dev chromium python3-pil)
+          libbenchmark-dev python3 python3-matplotlib)
+# Exports (PROJ, GDAL), the ns-3 trace check, the report's browser tests.
+packages+=(pkg-config libproj-dev proj-bin libgdal-dev gdal-bin ns3 libns3-dev chromium python3-pil)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
