@@ -6,6 +6,8 @@ packages=(build-essential cmake nlohmann-json3-dev libcli11-dev googletest libgt
           libbenchmark-dev python3 python3-matplotlib)
 packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas)  # the Python module (python/)
 packages+=("$@")  # extra packages a make target needs, e.g. slurm-wlm munge for test-cluster
+# Exports (PROJ, GDAL), the ns-3 trace check, the report's browser tests.
+packages+=(pkg-config libproj-dev proj-bin libgdal-dev gdal-bin ns3 libns3-dev chromium python3-pil)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
