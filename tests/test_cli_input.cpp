@@ -226,6 +226,12 @@ TEST_F(CliInput, HugeInputsAreRefusedQuicklyWithTheEstimate) {
   r = stwo("compare --uavs 1000000000 --memory-mb 16384");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_LT(r.seconds, 2.0);
+  // A sweep estimates every varied point before any job runs.
+  r = stwo("sweep --vary uavs=10,1000000000 --methods vanilla --memory-mb 16384 --out sw");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("default scenario: sweep job 1: needs about"), std::string::npos) << r.err;
+  EXPECT_LT(r.seconds, 2.0);
+  EXPECT_FALSE(fs::exists(path("sw/runs.csv")));
   // The default scenario fits a small budget; a smaller one names the estimate.
   EXPECT_EQ(stwo("plan --method stwo --uavs 3 --memory-mb 512 --out out.json").status, 0);
   r = stwo("plan --method stwo --uavs 3 --memory-mb 1 --out out2.json");

@@ -56,6 +56,27 @@ int cmd_sweep(const ScenarioOptions& so, const SweepArgs& a, const std::string& 
     throw UsageError(e.what());
   }
   const Scenario base = load_world(so)->scenario();
+  // Each varied point, before any job draws its UAVs: `--vary uavs=1e9` is
+  // refused at once with the estimate, not by the OOM killer.
+  const std::vector<SweepJob> jobs = sweep_jobs(spec);
+  for (const SweepJob& job : jobs) {
+    if (job.seed != spec.first_seed) continue;  // seeds do not change the size
+    Scenario point = base;
+    try {
+      for (std::size_t i = 0; i < spec.vary.size(); ++i) apply_sweep_param(point, spec.vary[i].name, job.point[i]);
+    } catch (const InputError&) {
+      continue;  // run_sweep refuses the point with its own message
+    }
+    if (spec.regenerate) point.uavs.clear();
+    Workload w = so.workload;
+    w.writes_result = false;  // jobs write CSV rows
+    w.parallel_jobs = std::min<int>(default_threads(a.threads), static_cast<int>(jobs.size()));
+    try {
+      check_memory(point, w, so.memory_mb);
+    } catch (const InputError& e) {
+      throw InputError(source_name(so) + ": sweep job " + std::to_string(job.index) + ": " + e.what());
+    }
+  }
   return run_one_sweep(base, spec, out, default_threads(a.threads), shard, "sweep");
 }
 

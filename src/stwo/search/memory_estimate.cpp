@@ -150,7 +150,7 @@ double default_memory_limit_mb() {
 void require_memory(const MemoryEstimate& estimate, double limit_mb) {
   if (estimate.total_bytes() <= limit_mb * 1024 * 1024) return;
   std::ostringstream limit;
-  limit << limit_mb;
+  limit << (limit_mb >= 100 ? std::round(limit_mb) : limit_mb);
   throw InputError("needs about " + estimate.describe() + ", more than --memory-mb " + limit.str() +
                    " allows; raise --memory-mb, or shrink the grid, horizon, BS or UAV count");
 }
