@@ -189,6 +189,14 @@ TEST_F(CliInput, CheckNamesBssLinksAndSteps) {
   EXPECT_EQ(c.status, 1);
   const std::string link = r["links"][1]["name"];
   EXPECT_NE(c.err.find("links[1] (" + link + ") t=2: load_gbps 42.5 but the paths give"), std::string::npos) << c.err;
+  // A plan over a broken topology is no longer "ok": the embedded scenario is validated.
+  bad = r;
+  bad["scenario"]["base_stations"][0]["backhaul"] = {"BS1-AGG1", "BS1-AGG1", "AGG1-CORE"};
+  write("bad.json", bad.dump());
+  c = stwo("check bad.json");
+  EXPECT_EQ(c.status, 1);
+  EXPECT_NE(c.err.find("bad.json: scenario.base_stations[0] (BS1).backhaul[1]: link \"BS1-AGG1\" is already"),
+            std::string::npos) << c.err;
   // A path through a no-fly node says so, not "choice -1".
   bad = r;
   bad["scenario"]["buildings"].push_back({{"name", "new"}, {"x0", 0}, {"y0", 0}, {"x1", 1000}, {"y1", 1000}, {"height_m", 500}});

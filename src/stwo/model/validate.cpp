@@ -18,27 +18,27 @@ std::string num(double v) {
 
 // The table README.md shows; the names match the patterns of the fields below.
 const std::vector<InputRange> kRanges = {
-    {"grid.width, grid.height", 1, 1e6, "nodes", "and at most 50 million nodes in all"},
-    {"grid.resolution_m", 0.01, 1e4, "m", "node spacing from 1 cm to 10 km"},
-    {"altitude_m", 0.01, 1e5, "m", "flight level above ground"},
-    {"x, y, x0..y1, start, goal, start_region", -1e7, 1e7, "m",
+    {"grid_side", "grid.width, grid.height", 1, 1e6, "nodes", "and at most 50 million nodes in all"},
+    {"resolution", "grid.resolution_m", 0.01, 1e4, "m", "node spacing from 1 cm to 10 km"},
+    {"altitude", "altitude_m", 0.01, 1e5, "m", "flight level above ground"},
+    {"coordinate", "x, y, x0..y1, start, goal, start_region", -1e7, 1e7, "m",
      "10 000 km either way: grid indices and distances stay far inside int and double"},
-    {"buildings[].height_m, base_stations[].height_m", 0, 1e5, "m", "above ground, below 100 km"},
-    {"links[].capacity_gbps", 1e-3, 1e6, "Gbps", "1 Mbps to 1 Pbps: load ratios stay printable"},
-    {"links[].background_gbps", 0, 1e6, "Gbps", "at most 1 Pbps"},
-    {"uavs[].rate_mbps, uav_generator.rate_mbps", 1e-3, 1e6, "Mbps", "1 kbps to 1 Tbps per UAV"},
-    {"radio.p0_dbm", -300, 300, "dBm", "RSRP at 1 m; keeps every RSRP finite"},
-    {"radio.block_loss_db", 0, 1000, "dB", "a loss, so not negative"},
-    {"radio.rsrp_target_dbm, radio.rsrp_min_dbm", -500, 500, "dBm", "comparable with RSRP values"},
-    {"cost.alpha, cost.beta, cost.gamma, cost.k", 0, 1e18, "",
+    {"height", "buildings[].height_m, base_stations[].height_m", 0, 1e5, "m", "above ground, below 100 km"},
+    {"capacity", "links[].capacity_gbps", 1e-3, 1e6, "Gbps", "1 Mbps to 1 Pbps: load ratios stay printable"},
+    {"background", "links[].background_gbps", 0, 1e6, "Gbps", "at most 1 Pbps"},
+    {"rate", "uavs[].rate_mbps, uav_generator.rate_mbps", 1e-3, 1e6, "Mbps", "1 kbps to 1 Tbps per UAV"},
+    {"p0", "radio.p0_dbm", -300, 300, "dBm", "RSRP at 1 m; keeps every RSRP finite"},
+    {"block_loss", "radio.block_loss_db", 0, 1000, "dB", "a loss, so not negative"},
+    {"rsrp_level", "radio.rsrp_target_dbm, radio.rsrp_min_dbm", -500, 500, "dBm", "comparable with RSRP values"},
+    {"weight", "cost.alpha, cost.beta, cost.gamma, cost.k", 0, 1e18, "",
      "18 orders of magnitude between terms; path costs stay far below overflow"},
-    {"cost.theta", 0, 1000, "", "a utilisation threshold"},
-    {"metrics.congestion_threshold, metrics.hotspot_threshold", 0, 1000, "", "utilisation thresholds"},
+    {"theta", "cost.theta", 0, 1000, "", "a utilisation threshold"},
+    {"threshold", "metrics.congestion_threshold, metrics.hotspot_threshold", 0, 1000, "", "utilisation thresholds"},
 };
 
 const InputRange& range_of(const std::string& key) {
   for (const auto& r : kRanges)
-    if (std::string(r.field).find(key) != std::string::npos) return r;
+    if (key == r.key) return r;
   fail("internal: no range for " + key);
 }
 
@@ -54,8 +54,8 @@ void check_range(double v, const std::string& field, const std::string& key) {
 }
 
 void check_point(Point2 p, const std::string& field) {
-  check_range(p.x, field + "[0]", "start_region");
-  check_range(p.y, field + "[1]", "start_region");
+  check_range(p.x, field + "[0]", "coordinate");
+  check_range(p.y, field + "[1]", "coordinate");
 }
 
 std::string bs_who(const Scenario& s, std::size_t b) {
@@ -64,55 +64,55 @@ std::string bs_who(const Scenario& s, std::size_t b) {
 }
 
 void check_numbers(const Scenario& s) {
-  check_range(s.grid.width, "grid.width", "grid.width");
-  check_range(s.grid.height, "grid.height", "grid.width");
-  check_range(s.grid.resolution_m, "grid.resolution_m", "grid.resolution_m");
-  check_range(s.altitude_m, "altitude_m", "altitude_m");
+  check_range(s.grid.width, "grid.width", "grid_side");
+  check_range(s.grid.height, "grid.height", "grid_side");
+  check_range(s.grid.resolution_m, "grid.resolution_m", "resolution");
+  check_range(s.altitude_m, "altitude_m", "altitude");
   for (std::size_t i = 0; i < s.buildings.size(); ++i) {
     const auto& b = s.buildings[i];
     const std::string f = "buildings[" + std::to_string(i) + "]" + (b.name.empty() ? "" : " (" + b.name + ")");
-    check_range(b.x0, f + ".x0", "x0..y1");
-    check_range(b.y0, f + ".y0", "x0..y1");
-    check_range(b.x1, f + ".x1", "x0..y1");
-    check_range(b.y1, f + ".y1", "x0..y1");
-    check_range(b.height_m, f + ".height_m", "buildings[].height_m");
+    check_range(b.x0, f + ".x0", "coordinate");
+    check_range(b.y0, f + ".y0", "coordinate");
+    check_range(b.x1, f + ".x1", "coordinate");
+    check_range(b.y1, f + ".y1", "coordinate");
+    check_range(b.height_m, f + ".height_m", "height");
   }
   for (std::size_t i = 0; i < s.base_stations.size(); ++i) {
     const auto& b = s.base_stations[i];
-    check_range(b.x, bs_who(s, i) + ".x", "x, y");
-    check_range(b.y, bs_who(s, i) + ".y", "x, y");
-    check_range(b.height_m, bs_who(s, i) + ".height_m", "base_stations[].height_m");
+    check_range(b.x, bs_who(s, i) + ".x", "coordinate");
+    check_range(b.y, bs_who(s, i) + ".y", "coordinate");
+    check_range(b.height_m, bs_who(s, i) + ".height_m", "height");
   }
   for (std::size_t i = 0; i < s.links.size(); ++i) {
     const std::string f = "links[" + std::to_string(i) + "] (" + s.links[i].name + ")";
-    check_range(s.links[i].capacity_gbps, f + ".capacity_gbps", "capacity_gbps");
-    check_range(s.links[i].background_gbps, f + ".background_gbps", "background_gbps");
+    check_range(s.links[i].capacity_gbps, f + ".capacity_gbps", "capacity");
+    check_range(s.links[i].background_gbps, f + ".background_gbps", "background");
   }
   for (std::size_t k = 0; k < s.uavs.size(); ++k) {
     const auto& u = s.uavs[k];
     const std::string who = "uavs[" + std::to_string(k) + "] (id " + std::to_string(u.id) + ")";
     check_point(u.start, who + ".start");
     check_point(u.goal, who + ".goal");
-    check_range(u.rate_mbps, who + ".rate_mbps", "uavs[].rate_mbps");
+    check_range(u.rate_mbps, who + ".rate_mbps", "rate");
   }
   if (s.uav_generator) {
     const auto& g = *s.uav_generator;
     for (int i = 0; i < 4; ++i)
-      check_range(g.region[i], "uav_generator.start_region[" + std::to_string(i) + "]", "start_region");
+      check_range(g.region[i], "uav_generator.start_region[" + std::to_string(i) + "]", "coordinate");
     check_point(g.goal, "uav_generator.goal");
-    check_range(g.rate_mbps, "uav_generator.rate_mbps", "uav_generator.rate_mbps");
+    check_range(g.rate_mbps, "uav_generator.rate_mbps", "rate");
   }
-  check_range(s.radio.p0_dbm, "radio.p0_dbm", "p0_dbm");
-  check_range(s.radio.block_loss_db, "radio.block_loss_db", "block_loss_db");
-  check_range(s.radio.rsrp_target_dbm, "radio.rsrp_target_dbm", "rsrp_target_dbm");
-  if (s.radio.rsrp_min_dbm) check_range(*s.radio.rsrp_min_dbm, "radio.rsrp_min_dbm", "rsrp_min_dbm");
-  check_range(s.cost.alpha, "cost.alpha", "cost.alpha");
-  check_range(s.cost.beta, "cost.beta", "cost.alpha");
-  check_range(s.cost.gamma, "cost.gamma", "cost.alpha");
-  check_range(s.cost.k, "cost.k", "cost.alpha");
-  check_range(s.cost.theta, "cost.theta", "cost.theta");
-  check_range(s.metrics.congestion_threshold, "metrics.congestion_threshold", "congestion_threshold");
-  check_range(s.metrics.hotspot_threshold, "metrics.hotspot_threshold", "hotspot_threshold");
+  check_range(s.radio.p0_dbm, "radio.p0_dbm", "p0");
+  check_range(s.radio.block_loss_db, "radio.block_loss_db", "block_loss");
+  check_range(s.radio.rsrp_target_dbm, "radio.rsrp_target_dbm", "rsrp_level");
+  if (s.radio.rsrp_min_dbm) check_range(*s.radio.rsrp_min_dbm, "radio.rsrp_min_dbm", "rsrp_level");
+  check_range(s.cost.alpha, "cost.alpha", "weight");
+  check_range(s.cost.beta, "cost.beta", "weight");
+  check_range(s.cost.gamma, "cost.gamma", "weight");
+  check_range(s.cost.k, "cost.k", "weight");
+  check_range(s.cost.theta, "cost.theta", "theta");
+  check_range(s.metrics.congestion_threshold, "metrics.congestion_threshold", "threshold");
+  check_range(s.metrics.hotspot_threshold, "metrics.hotspot_threshold", "threshold");
 }
 
 // Names that files refer to must say one thing: a repeated BS or building
@@ -269,7 +269,7 @@ std::string nearest_name(const std::string& name, const std::vector<std::string>
   for (const auto& k : known) {
     const int d = name_distance(name, k);
     // Ties go to a name that holds the typed one in order ("rsrp_tar_dbm" in
-    // "rsrp_target_dbm", not "rsrp_min_dbm").
+    // "rsrp_target_dbm", not "rsrp_level").
     const int score = 2 * d - (is_subsequence(name, k) || is_subsequence(k, name) ? 1 : 0);
     if (best.empty() || score < best_score) best = k, best_d = d, best_score = score;
   }

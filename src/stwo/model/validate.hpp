@@ -18,6 +18,7 @@ inline constexpr const char* kLinkKinds[] = {"bs_agg", "agg_agg", "agg_core", "b
 
 // One row of the ranges table: field pattern, bounds, unit and why.
 struct InputRange {
+  const char* key;  // what the checks name it by
   const char* field;
   double min;
   double max;
