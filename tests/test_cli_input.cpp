@@ -234,6 +234,14 @@ TEST_F(CliInput, HugeInputsAreRefusedQuicklyWithTheEstimate) {
   r = stwo("compare --uavs 1000000000 --memory-mb 16384");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_LT(r.seconds, 2.0);
+  // A side near INT_MAX: its default horizon 2 * (w + h) must not overflow before the checks.
+  json wide = s;
+  wide["grid"]["width"] = 2000000000;
+  wide["motion"].erase("horizon");
+  write("wide.json", wide.dump());
+  r = stwo("plan --scenario wide.json --method stwo --memory-mb 16384 --out out.json");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("wide.json: needs about"), std::string::npos) << r.err;
   // A sweep estimates every varied point before any job runs.
   r = stwo("sweep --vary uavs=10,1000000000 --methods vanilla --memory-mb 16384 --out sw");
   EXPECT_EQ(r.status, 1) << r.err;

@@ -15,9 +15,9 @@ constexpr double kDouble = 8, kInt = 4, kU16 = 2, kByte = 1;
 
 // Steps of one UAV's plan: its Chebyshev distance in steps, with half again
 // for detours, capped by the horizon (load-aware plans detour most).
-double plan_steps(Point2 from, Point2 to, double res, int horizon) {
+double plan_steps(Point2 from, Point2 to, double res, double horizon) {
   const double cheb = std::max(std::fabs(to.x - from.x), std::fabs(to.y - from.y)) / res;
-  return std::min<double>(horizon, std::ceil(1.5 * cheb)) + 1;
+  return std::min(horizon, std::ceil(1.5 * cheb)) + 1;
 }
 
 }  // namespace
@@ -56,7 +56,9 @@ MemoryEstimate estimate_memory(const Scenario& s, const Workload& w) {
   const double cells = (static_cast<double>(s.grid.width) + 2) * (static_cast<double>(s.grid.height) + 2);
   const double bss = static_cast<double>(s.base_stations.size());
   const double links = static_cast<double>(s.links.size());
-  const int horizon = s.horizon();
+  // Not s.horizon(): this runs before the World checks the grid, and
+  // 2 * (width + height) can overflow an int there.
+  const double horizon = s.motion.horizon ? *s.motion.horizon : 2.0 * (static_cast<double>(s.grid.width) + s.grid.height);
   const double res = s.grid.resolution_m > 0 ? s.grid.resolution_m : 1.0;
 
   // UAVs: the list, or what the generator will draw (resolve_uavs).
@@ -113,7 +115,7 @@ MemoryEstimate estimate_memory(const Scenario& s, const Workload& w) {
     // expansion, each possibly on its own page), and the open list (24-byte
     // items). Expansions per plan step: about 1 with an exact heuristic (the
     // load-blind methods, or the tables), about 2100 without (README).
-    const double states = (horizon + 1.0) * nodes;
+    const double states = (horizon + 1) * nodes;
     const double pointer_array = (std::floor(states / 256) + 1) * kDouble;
     const bool exact_h = !w.load_aware || w.use_tables;
     const double expansions = max_steps * (exact_h ? 4 : 2100);
