@@ -189,6 +189,14 @@ TEST_F(CliInput, CheckNamesBssLinksAndSteps) {
   EXPECT_EQ(c.status, 1);
   const std::string link = r["links"][1]["name"];
   EXPECT_NE(c.err.find("links[1] (" + link + ") t=2: load_gbps 42.5 but the paths give"), std::string::npos) << c.err;
+  // A plan over a broken topology is no longer "ok": the embedded scenario is validated.
+  bad = r;
+  bad["scenario"]["base_stations"][0]["backhaul"] = {"BS1-AGG1", "BS1-AGG1", "AGG1-CORE"};
+  write("bad.json", bad.dump());
+  c = stwo("check bad.json");
+  EXPECT_EQ(c.status, 1);
+  EXPECT_NE(c.err.find("bad.json: scenario.base_stations[0] (BS1).backhaul[1]: link \"BS1-AGG1\" is already"),
+            std::string::npos) << c.err;
   // A path through a no-fly node says so, not "choice -1".
   bad = r;
   bad["scenario"]["buildings"].push_back({{"name", "new"}, {"x0", 0}, {"y0", 0}, {"x1", 1000}, {"y1", 1000}, {"height_m", 500}});
@@ -226,6 +234,20 @@ TEST_F(CliInput, HugeInputsAreRefusedQuicklyWithTheEstimate) {
   r = stwo("compare --uavs 1000000000 --memory-mb 16384");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_LT(r.seconds, 2.0);
+  // A side near INT_MAX: its default horizon 2 * (w + h) must not overflow before the checks.
+  json wide = s;
+  wide["grid"]["width"] = 2000000000;
+  wide["motion"].erase("horizon");
+  write("wide.json", wide.dump());
+  r = stwo("plan --scenario wide.json --method stwo --memory-mb 16384 --out out.json");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("wide.json: needs about"), std::string::npos) << r.err;
+  // A sweep estimates every varied point before any job runs.
+  r = stwo("sweep --vary uavs=10,1000000000 --methods vanilla --memory-mb 16384 --out sw");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("default scenario: sweep job 1: needs about"), std::string::npos) << r.err;
+  EXPECT_LT(r.seconds, 2.0);
+  EXPECT_FALSE(fs::exists(path("sw/runs.csv")));
   // The default scenario fits a small budget; a smaller one names the estimate.
   EXPECT_EQ(stwo("plan --method stwo --uavs 3 --memory-mb 512 --out out.json").status, 0);
   r = stwo("plan --method stwo --uavs 3 --memory-mb 1 --out out2.json");
