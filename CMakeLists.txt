@@ -25,6 +25,21 @@ find_package(Threads REQUIRED)
 option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+# `make sanitize`: ASan + UBSan (float-cast-overflow is not part of gcc's
+# "undefined"), stopping at the first report so that ctest fails on it.
+option(STWO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(STWO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+# `make fuzz`: libFuzzer harnesses in fuzz/ (clang); the library gets the
+# fuzzer's coverage instrumentation.
+option(STWO_FUZZ "Build the libFuzzer harnesses (fuzz/, clang only)" OFF)
+if(STWO_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 # No fused multiply-add contraction: results are then the same bit for bit
 # whatever vector width the compiler picks, so runs stay reproducible.
 add_compile_options(-ffp-contract=off)
@@ -78,6 +93,9 @@ target_link_libraries(stwo PRIVATE stwo_cli_lib)
 # The CLI binary lands at build/stwo whatever the generator's layout.
 set_target_properties(stwo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+if(STWO_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(STWO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -3,7 +3,7 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build run test bench reproduce clean format
+.PHONY: all deps configure build run test bench reproduce clean format sanitize fuzz
 
 all: build
 
@@ -36,6 +36,27 @@ bench: deps
 reproduce: deps
 	$(MAKE) build
 	./$(BUILD)/stwo reproduce --out out/reproduce
+
+# The whole test suite under ASan + UBSan (incl. float-cast-overflow), in its
+# own build dir; -O1 keeps it fast enough for CI.
+SANITIZE_BUILD ?= build-sanitize
+sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+	  -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_BENCH=OFF
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer harnesses (fuzz/) built with clang-14 + ASan + UBSan in build-fuzz,
+# each run for FUZZ_SECONDS from its seed corpus (fuzz/corpus/<harness>/).
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+fuzz:
+	@bash scripts/install-deps.sh clang-14 libfuzzer-14-dev libclang-rt-14-dev
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSTWO_FUZZ=ON -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_TESTS=OFF -DSTWO_BUILD_BENCH=OFF
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target stwo_fuzzers
+	bash scripts/run-fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages stwo needs, only those that are missing.
-# Runs as root (or through sudo when available); does nothing when all are present.
+# Usage: install-deps.sh [EXTRA-PACKAGE...]. Runs as root (or through sudo when available); does nothing when all are present.
 set -euo pipefail
 packages=(build-essential cmake nlohmann-json3-dev libcli11-dev googletest libgtest-dev
           libbenchmark-dev python3 python3-matplotlib)
+packages+=("$@")  # extra packages a target needs (make fuzz: clang-14 libfuzzer-14-dev ...)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

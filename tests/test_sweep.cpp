@@ -108,6 +108,7 @@ TEST_F(Sweep, ResumingAnInterruptedRunGivesTheSameFiles) {
   EXPECT_EQ(again.jobs_skipped, 8 - removed);
   EXPECT_EQ(again.jobs_run, removed);
   expect_same_tables(dir("full"), dir("cut"));
+  EXPECT_FALSE(fs::exists(fs::path(dir("cut")) / "jobs" / "job-000003.csv.tmp-999"));  // leftovers go
 }
 
 TEST(SweepStats, HandComputed) {

@@ -70,6 +70,20 @@ void check_spec(const Scenario& base, const SweepSpec& spec) {
   }
 }
 
+// Temporary job files of a killed run (write_file_atomic's "NAME.tmp-XXXXXX");
+// one sweep directory takes one process at a time, so none is in use.
+void remove_stale_temporaries(const std::string& dir, const std::function<void(const std::string&)>& warn) {
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "jobs", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("job-", 0) == 0 && name.find(".csv.tmp-") != std::string::npos && fs::remove(e.path(), ec)) ++removed;
+  }
+  if (removed > 0 && warn)
+    warn(dir + "/jobs: removed " + std::to_string(removed) + " temporary file" + (removed > 1 ? "s" : "") +
+         " of an interrupted run");
+}
+
 }  // namespace
 
 SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir,
@@ -99,6 +113,7 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
   fs::create_directories(fs::path(dir) / "jobs", ec);
   if (ec) fail(dir + ": cannot create the sweep directory (" + ec.message() + ")");
   if (!fs::exists(def_path)) write_file_atomic(def_path, def.dump(2) + "\n");
+  remove_stale_temporaries(dir, options.on_warning);
 
   // Every valid job file counts (also other shards'); a damaged one of this
   // shard is run again.
