@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages stwo needs, only those that are missing.
-# Runs as root (or through sudo when available); does nothing when all are present.
+# Usage: install-deps.sh [EXTRA-PACKAGE...]. Runs as root (or through sudo when available); does nothing when all are present.
 set -euo pipefail
 packages=(build-essential cmake nlohmann-json3-dev libcli11-dev googletest libgtest-dev
           libbenchmark-dev python3 python3-matplotlib)
 packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas)  # the Python module (python/)
-packages+=("$@")  # extra packages a make target needs, e.g. slurm-wlm munge for test-cluster
+packages+=("$@")  # extra packages a make target needs (test-cluster: slurm-wlm munge; fuzz: clang-14 libfuzzer-14-dev)
 # Exports (PROJ, GDAL), the ns-3 trace check, the report's browser tests.
 packages+=(pkg-config libproj-dev proj-bin libgdal-dev gdal-bin ns3 libns3-dev chromium python3-pil)
 missing=()
