@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <limits>
 #include <queue>
 #include <vector>
 
+#include "stwo/model/geometry.hpp"
 #include "stwo/model/optical.hpp"
 #include "stwo/search/planners.hpp"
 #include "stwo/model/radio.hpp"
@@ -25,7 +27,52 @@ inline std::string label(const char* prefix, long long n) {
   return s;
 }
 
+// Winding number by summed angles (no code shared with the planner's
+// crossing-number test); meaningful away from the boundary.
+inline bool winding_inside(Point2 p, const std::vector<Point2>& ring) {
+  double total = 0;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const Point2 a = ring[k], b = ring[(k + 1) % ring.size()];
+    total += std::atan2((a.x - p.x) * (b.y - p.y) - (a.y - p.y) * (b.x - p.x),
+                        (a.x - p.x) * (b.x - p.x) + (a.y - p.y) * (b.y - p.y));
+  }
+  return std::lround(total / (2 * std::numbers::pi)) != 0;
+}
+
+// In the footprint minus holes (box or polygon), by the winding reference.
+inline bool reference_in_footprint(Point2 p, const Building& b) {
+  if (!b.is_polygon()) return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1;
+  if (!winding_inside(p, b.footprint)) return false;
+  for (const auto& h : b.holes)
+    if (winding_inside(p, h)) return false;
+  return true;
+}
+
+// A random simple footprint: vertices by jittered angle around `centre`, radii
+// in [R/2, R]; an optional hole within R/5 of the centre, which such an outer
+// ring always contains.
+inline Building random_polygon_building(SplitMix64& rng, Point2 centre, double radius, bool with_hole,
+                                        const std::string& name) {
+  auto star = [&](int n, double r_lo, double r_hi) {
+    std::vector<Point2> ring;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2 * std::numbers::pi * (k + 0.8 * rng.uniform01()) / n;
+      const double r = r_lo + (r_hi - r_lo) * rng.uniform01();
+      ring.push_back({centre.x + r * std::cos(a), centre.y + r * std::sin(a)});
+    }
+    return ring;
+  };
+  Building b;
+  b.name = name;
+  b.footprint = star(static_cast<int>(rng.uniform_int(5, 12)), radius / 2, radius);
+  if (with_hole) b.holes.push_back(star(static_cast<int>(rng.uniform_int(3, 6)), radius / 10, radius / 5));
+  b.height_m = 40.0 + 120.0 * rng.uniform01();
+  set_bounding_box(b);
+  return b;
+}
+
 struct RandomOptions {
+  bool polygons = false;  // buildings as random footprints with holes and raised parts
   bool allow_wait = false;
   bool departures = false;
   bool background = false;
@@ -48,6 +95,15 @@ inline Scenario random_scenario(std::uint64_t seed, const RandomOptions& o) {
       s.buildings.push_back({label("B", static_cast<long long>(b)), x0, y0, x0 + std::round(rng.uniform01() * 25),
                              y0 + std::round(rng.uniform01() * 25), 40.0 + 120.0 * rng.uniform01()});
     }
+    if (o.polygons)
+      for (auto& b : s.buildings) {
+        const Point2 c{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2};
+        const double h = b.height_m;
+        b = random_polygon_building(rng, c, 8 + 20 * rng.uniform01(), rng.uniform01() < 0.5, b.name);
+        b.height_m = h;
+        if (rng.uniform01() < 0.3) b.min_height_m = std::round(rng.uniform01() * 1.3 * s.altitude_m);
+        b.min_height_m = std::min(b.min_height_m, b.height_m);
+      }
     const int n_bs = static_cast<int>(rng.uniform_int(2, 4));
     const int n_agg = static_cast<int>(rng.uniform_int(1, 2));
     for (int a = 0; a < n_agg; ++a)
@@ -108,7 +164,8 @@ class Reference {
   bool in_building(int i, int j) const {
     const double x = i * s_.grid.resolution_m, y = j * s_.grid.resolution_m;
     for (const auto& b : s_.buildings)
-      if (b.height_m >= s_.altitude_m && x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1) return true;
+      if (b.height_m >= s_.altitude_m && b.min_height_m <= s_.altitude_m && reference_in_footprint({x, y}, b))
+        return true;
     return false;
   }
   double rsrp(int i, int j, int b) const {

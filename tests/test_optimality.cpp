@@ -60,6 +60,32 @@ TEST_P(Optimality, EveryUavCostEqualsBruteForceDijkstra) {
   EXPECT_GT(with_background, 0);
 }
 
+// The same proof on cities of polygon footprints with holes and raised parts
+// (SPEC §9): no-fly from the reference's winding-number footprint test.
+TEST_P(Optimality, PolygonBuildingsEveryUavCostEqualsBruteForce) {
+  const Method method = GetParam();
+  int polygons = 0, raised = 0, uavs_checked = 0;
+  for (std::uint64_t seed = 100; seed < 100 + kScenarios / 2; ++seed) {
+    RandomOptions o = options_for(seed);
+    o.polygons = true;
+    const Scenario s = random_scenario(seed, o);
+    for (const auto& b : s.buildings) polygons += b.is_polygon(), raised += b.min_height_m > 0;
+    const World world(s);
+    const Reference ref(s);
+    for (int n = 0; n < world.node_count(); ++n)
+      ASSERT_EQ(world.passable(n), ref.passable(world.node_i(n), world.node_j(n))) << "seed " << seed << " node " << n;
+    const PlanResult r = plan(world, method);
+    for (std::size_t k = 0; k < s.uavs.size(); ++k, ++uavs_checked) {
+      const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
+      const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
+      ASSERT_TRUE(near(r.uavs[k].cost, best)) << method_name(method) << " seed " << seed << " uav " << k;
+    }
+  }
+  EXPECT_GT(polygons, kScenarios / 4);
+  EXPECT_GT(raised, 0);
+  EXPECT_GE(uavs_checked, kScenarios);
+}
+
 TEST_P(Optimality, ReportedCostsAndServingAgreeWithReevaluation) {
   const Method method = GetParam();
   for (std::uint64_t seed = 100; seed < 100 + kScenarios; ++seed) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "stwo/io/files.hpp"
+#include "stwo/model/geometry.hpp"
 
 namespace stwo {
 namespace {
@@ -92,15 +93,69 @@ Point2 as_point(const json& v, const std::string& path) {
   return {as_number(v[0], path + "[0]"), as_number(v[1], path + "[1]")};
 }
 
+// ---- polygon buildings and the geo block (SPEC §9) ----
+std::vector<Point2> as_ring(const json& v, const std::string& path) {
+  as_array(v, path);
+  std::vector<Point2> ring;
+  for (std::size_t i = 0; i < v.size(); ++i) ring.push_back(as_point(v[i], at_index(path, i)));
+  if (clean_ring(ring).size() < 3) fail(path, "a ring needs at least 3 distinct points");
+  return ring;
+}
+
+void parse_polygon_fields(const json& v, const std::string& path, Building& b) {
+  if (const json* m = find(v, "min_height_m")) b.min_height_m = as_number(*m, join(path, "min_height_m"));
+  if (const json* id = find(v, "source_id")) b.source_id = as_string(*id, join(path, "source_id"));
+  const json* fp = find(v, "footprint");
+  if (!fp) return;
+  b.footprint = as_ring(*fp, join(path, "footprint"));
+  if (const json* holes = find(v, "holes")) {
+    const std::string hp = join(path, "holes");
+    as_array(*holes, hp);
+    for (std::size_t i = 0; i < holes->size(); ++i) b.holes.push_back(as_ring((*holes)[i], at_index(hp, i)));
+  }
+  set_bounding_box(b);
+}
+
+void write_polygon_fields(const Building& b, json& out) {
+  if (b.is_polygon()) {
+    for (const char* k : {"x0", "y0", "x1", "y1"}) out.erase(k);
+    auto ring_json = [](const std::vector<Point2>& ring) {
+      json r = json::array();
+      for (const Point2& p : ring) r.push_back({p.x, p.y});
+      return r;
+    };
+    out["footprint"] = ring_json(b.footprint);
+    if (!b.holes.empty()) {
+      out["holes"] = json::array();
+      for (const auto& h : b.holes) out["holes"].push_back(ring_json(h));
+    }
+  }
+  if (b.min_height_m != 0.0) out["min_height_m"] = b.min_height_m;
+  if (!b.source_id.empty()) out["source_id"] = b.source_id;
+}
+
+GeoFrame parse_geo(const json& v, const std::string& path) {
+  as_object(v, path);
+  GeoFrame g;
+  g.crs = as_string(require(v, path, "crs"), join(path, "crs"));
+  const Point2 o = as_point(require(v, path, "origin"), join(path, "origin"));
+  g.origin_e = o.x;
+  g.origin_n = o.y;
+  return g;
+}
+// ---- end polygon buildings and geo ----
+
 Building parse_building(const json& v, const std::string& path) {
   as_object(v, path);
   Building b;
   if (const json* n = find(v, "name")) b.name = as_string(*n, join(path, "name"));
+  b.height_m = number_at(v, path, "height_m");
+  parse_polygon_fields(v, path, b);
+  if (b.is_polygon()) return b;
   b.x0 = number_at(v, path, "x0");
   b.y0 = number_at(v, path, "y0");
   b.x1 = number_at(v, path, "x1");
   b.y1 = number_at(v, path, "y1");
-  b.height_m = number_at(v, path, "height_m");
   return b;
 }
 
@@ -227,6 +282,7 @@ Scenario scenario_from_json(const json& j) {
       if (*s.motion.horizon <= 0) fail("motion.horizon", "must be positive, got " + std::to_string(*s.motion.horizon));
     }
   }
+  if (const json* g = find(j, "geo"); g && !g->is_null()) s.geo = parse_geo(*g, "geo");
   return s;
 }
 
@@ -237,8 +293,11 @@ json scenario_to_json(const Scenario& s) {
   j["grid"] = {{"width", s.grid.width}, {"height", s.grid.height}, {"resolution_m", s.grid.resolution_m}};
   j["altitude_m"] = s.altitude_m;
   j["buildings"] = json::array();
-  for (const auto& b : s.buildings)
-    j["buildings"].push_back({{"name", b.name}, {"x0", b.x0}, {"y0", b.y0}, {"x1", b.x1}, {"y1", b.y1}, {"height_m", b.height_m}});
+  for (const auto& b : s.buildings) {
+    json jb = {{"name", b.name}, {"x0", b.x0}, {"y0", b.y0}, {"x1", b.x1}, {"y1", b.y1}, {"height_m", b.height_m}};
+    write_polygon_fields(b, jb);
+    j["buildings"].push_back(std::move(jb));
+  }
   j["base_stations"] = json::array();
   for (const auto& b : s.base_stations)
     j["base_stations"].push_back({{"name", b.name}, {"x", b.x}, {"y", b.y}, {"height_m", b.height_m}, {"backhaul", b.backhaul}});
@@ -263,6 +322,7 @@ json scenario_to_json(const Scenario& s) {
   j["metrics"] = {{"congestion_threshold", s.metrics.congestion_threshold},
                   {"hotspot_threshold", s.metrics.hotspot_threshold}};
   j["motion"] = {{"allow_wait", s.motion.allow_wait}, {"horizon", s.horizon()}};
+  if (s.geo) j["geo"] = {{"crs", s.geo->crs}, {"origin", {s.geo->origin_e, s.geo->origin_n}}};
   return j;
 }
 

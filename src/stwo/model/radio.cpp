@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stwo/model/geometry.hpp"
+
 namespace stwo {
 
 bool segment_hits_box(const Point3& p, const Point3& q, const Building& box) {
   const double origin[3] = {p.x, p.y, p.z};
   const double delta[3] = {q.x - p.x, q.y - p.y, q.z - p.z};
-  const double lo[3] = {std::min(box.x0, box.x1), std::min(box.y0, box.y1), 0.0};
+  const double lo[3] = {std::min(box.x0, box.x1), std::min(box.y0, box.y1), box.min_height_m};
   const double hi[3] = {std::max(box.x0, box.x1), std::max(box.y0, box.y1), box.height_m};
   double t_enter = 0.0;
   double t_leave = 1.0;
@@ -28,10 +30,14 @@ bool segment_hits_box(const Point3& p, const Point3& q, const Building& box) {
   return true;
 }
 
+bool segment_hits_building(const Point3& p, const Point3& q, const Building& building) {
+  return building.is_polygon() ? segment_hits_prism(p, q, building) : segment_hits_box(p, q, building);
+}
+
 bool line_of_sight_blocked(const Point3& uav, const Point3& bs,
                            const std::vector<Building>& buildings) {
   return std::any_of(buildings.begin(), buildings.end(),
-                     [&](const Building& b) { return segment_hits_box(uav, bs, b); });
+                     [&](const Building& b) { return segment_hits_building(uav, bs, b); });
 }
 
 // Eq. (3)

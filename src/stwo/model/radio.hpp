@@ -10,8 +10,13 @@ struct Point3 {
 };
 
 // Exact closed segment-box test (slab method): true when the segment p-q
-// shares at least one point with the building box, touching included.
+// shares at least one point with the building box, touching included. The box
+// spans [min_height_m, height_m] in z (a polygon building: its bounding box).
 bool segment_hits_box(const Point3& p, const Point3& q, const Building& box);
+
+// The one per-building LOS test: the box test for boxes, the exact
+// segment-prism test (stwo/model/geometry.hpp) for polygon footprints.
+bool segment_hits_building(const Point3& p, const Point3& q, const Building& building);
 
 // True when any building blocks the straight UAV-BS segment (SPEC §1).
 bool line_of_sight_blocked(const Point3& uav, const Point3& bs,

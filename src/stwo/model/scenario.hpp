@@ -26,11 +26,27 @@ struct GridSpec {
   double resolution_m = 10.0;
 };
 
-// Axis-aligned box [x0,x1] x [y0,y1] x [0,height_m] in metres, closed.
+// A building (SPEC §1, §9), closed solid in metres. Box form: [x0,x1] x [y0,y1]
+// x [min_height_m, height_m]. Polygon form (footprint non-empty): the footprint
+// minus its holes, extruded over [min_height_m, height_m]; x0..y1 then hold the
+// footprint's bounding box (set on parse) so code that buckets by box still works.
 struct Building {
   std::string name;
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   double height_m = 0;
+  std::vector<Point2> footprint{};          // outer ring; empty: the box form
+  std::vector<std::vector<Point2>> holes{}; // inner rings (polygon form only)
+  double min_height_m = 0;                  // > 0: the solid starts above the ground
+  std::string source_id{};                  // where it came from, e.g. "way/123456"
+
+  bool is_polygon() const { return !footprint.empty(); }
+};
+
+// The local frame's place on Earth (SPEC §9): local (x, y) = projected
+// (E - origin_e, N - origin_n) in `crs`.
+struct GeoFrame {
+  std::string crs;
+  double origin_e = 0, origin_n = 0;
 };
 
 struct BaseStation {
@@ -100,6 +116,7 @@ struct Scenario {
   CostParams cost;
   MetricParams metrics;
   MotionParams motion;
+  std::optional<GeoFrame> geo;  // unset: a purely local scenario
 
   int horizon() const { return motion.horizon.value_or(2 * (grid.width + grid.height)); }
 };

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "stwo/model/geometry.hpp"
+
 namespace stwo {
 namespace {
 
@@ -27,6 +29,18 @@ void require_finite(double v, const std::string& field) {
   if (!std::isfinite(v)) fail(field + " must be a finite number");
 }
 
+// Polygon buildings: finite vertices, at least 3 distinct points per ring.
+void validate_polygon(const Building& b, const std::string& f) {
+  if (!b.is_polygon() && b.holes.empty()) return;
+  if (!b.is_polygon()) fail(f + " (" + b.name + "): holes need a footprint");
+  auto check_ring = [&](const std::vector<Point2>& ring, const std::string& what) {
+    for (const Point2& p : ring) require_finite(p.x + p.y, f + "." + what + " coordinates");
+    if (clean_ring(ring).size() < 3) fail(f + " (" + b.name + ")." + what + " needs at least 3 distinct points");
+  };
+  check_ring(b.footprint, "footprint");
+  for (std::size_t h = 0; h < b.holes.size(); ++h) check_ring(b.holes[h], "holes[" + std::to_string(h) + "]");
+}
+
 void validate_static(const Scenario& s) {
   if (s.grid.width <= 0 || s.grid.height <= 0)
     fail("grid: width and height must be positive, got " + std::to_string(s.grid.width) + " x " +
@@ -42,6 +56,9 @@ void validate_static(const Scenario& s) {
     for (double v : {b.x0, b.y0, b.x1, b.y1}) require_finite(v, f + " corners");
     if (b.x0 > b.x1 || b.y0 > b.y1) fail(f + " (" + b.name + "): needs x0 <= x1 and y0 <= y1");
     if (!(b.height_m >= 0.0)) fail(f + ".height_m must be >= 0, got " + num(b.height_m));
+    if (!(b.min_height_m >= 0.0) || !(b.min_height_m <= b.height_m))
+      fail(f + " (" + b.name + ").min_height_m must be in [0, height_m], got " + num(b.min_height_m));
+    validate_polygon(b, f);
   }
   if (s.base_stations.empty()) fail("base_stations: at least one base station is needed");
   if (s.base_stations.size() > 65535) fail("base_stations: at most 65535 are supported");
@@ -88,6 +105,7 @@ World::World(const Scenario& scenario)
       height_(scenario.grid.height),
       bs_count_(static_cast<int>(scenario.base_stations.size())),
       res_(scenario.grid.resolution_m) {
+  for (auto& b : scenario_.buildings) set_bounding_box(b);  // polygons built in code, too
   validate_static(scenario_);
   const int n_nodes = node_count();
 
@@ -106,10 +124,11 @@ World::World(const Scenario& scenario)
     }
   }
 
-  // No-fly nodes: footprints of buildings at least as tall as the flight altitude.
+  // No-fly nodes: footprints of solids spanning the flight altitude (a part
+  // starting above it, min_height_m > altitude, is flown under).
   no_fly_.assign(n_nodes, 0);
   for (const auto& b : scenario_.buildings) {
-    if (b.height_m < scenario_.altitude_m) continue;
+    if (b.height_m < scenario_.altitude_m || b.min_height_m > scenario_.altitude_m) continue;
     const int i0 = std::max(0, static_cast<int>(std::ceil(b.x0 / res_)));
     const int i1 = std::min(width_ - 1, static_cast<int>(std::floor(b.x1 / res_)));
     const int j0 = std::max(0, static_cast<int>(std::ceil(b.y0 / res_)));
@@ -117,7 +136,7 @@ World::World(const Scenario& scenario)
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         const double x = i * res_, y = j * res_;
-        if (x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1) no_fly_[node(i, j)] = 1;
+        if (point_in_footprint({x, y}, b)) no_fly_[node(i, j)] = 1;
       }
   }
 
