@@ -21,6 +21,7 @@ option(STWO_BUILD_BENCH "Build the Google Benchmark suite" ON)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(GDAL CONFIG REQUIRED)  # stwo import: OGR vector formats, PROJ reprojection
 
 option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 
@@ -55,6 +56,18 @@ target_include_directories(stwo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
 
+# `stwo import` (SPEC §9): the only part that needs GDAL.
+add_library(stwo_import
+  src/stwo/io/import_csv.cpp
+  src/stwo/io/import_frame.cpp
+  src/stwo/io/import_heights.cpp
+  src/stwo/io/import_buildings.cpp
+  src/stwo/io/import_sites.cpp
+  src/stwo/io/import_backhaul.cpp
+  src/stwo/io/import_uavs.cpp
+  src/stwo/io/import_scenario.cpp)
+target_link_libraries(stwo_import PUBLIC stwo_core GDAL::GDAL)
+
 add_library(stwo_cli_lib
   src/cli/app.cpp
   src/cli/common.cpp
@@ -65,8 +78,10 @@ add_library(stwo_cli_lib
   src/cli/cmd_check.cpp
   src/cli/cmd_generate.cpp
   src/cli/cmd_sweep.cpp
-  src/cli/cmd_reproduce.cpp)
+  src/cli/cmd_reproduce.cpp
+  src/cli/cmd_import.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
+target_link_libraries(stwo_cli_lib PUBLIC stwo_import)
 # `stwo reproduce` runs the figure and report script from the source tree
 # (override with the STWO_TOOLS_DIR environment variable).
 target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")

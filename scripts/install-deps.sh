@@ -3,7 +3,8 @@
 # Runs as root (or through sudo when available); does nothing when all are present.
 set -euo pipefail
 packages=(build-essential cmake nlohmann-json3-dev libcli11-dev googletest libgtest-dev
-          libbenchmark-dev python3 python3-matplotlib)
+          libbenchmark-dev python3 python3-matplotlib
+          libgdal-dev gdal-bin proj-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -54,12 +54,25 @@ def main(argv):
         out.append(f'<rect x="{X(x0):.1f}" y="{Y(y1):.1f}" width="{(x1-x0)*scale:.1f}" '
                    f'height="{(y1-y0)*scale:.1f}" fill="#fff3c4" stroke="#d9b100" stroke-dasharray="6,4"/>')
         out.append(f'<text x="{X(x0)+4:.1f}" y="{Y(y1)+14:.1f}" fill="#8a7000">start region</text>')
+    labels = len(s["buildings"]) <= 12  # a real district has too many to label
     for b in s["buildings"]:
-        tall = b["height_m"] >= alt
-        out.append(f'<rect x="{X(b["x0"]):.1f}" y="{Y(b["y1"]):.1f}" width="{(b["x1"]-b["x0"])*scale:.1f}" '
-                   f'height="{(b["y1"]-b["y0"])*scale:.1f}" fill="{"#555" if tall else "#bbb"}" stroke="#333"/>')
-        out.append(f'<text x="{X(b["x0"])+3:.1f}" y="{Y(b["y0"])-4:.1f}" fill="{"white" if tall else "#222"}">'
-                   f'{b.get("name","")} {b["height_m"]:.0f} m</text>')
+        # No-fly when the solid spans the altitude; a part starting above it is flown under.
+        tall = b["height_m"] >= alt and b.get("min_height_m", 0.0) <= alt
+        fill = "#555" if tall else "#bbb"
+        if "footprint" in b:  # polygon form (SPEC §9): outer ring and holes, even-odd fill
+            rings = [b["footprint"]] + b.get("holes", [])
+            d = " ".join("M " + " L ".join(f"{X(x):.1f},{Y(y):.1f}" for x, y in r) + " Z" for r in rings)
+            out.append(f'<path d="{d}" fill="{fill}" fill-rule="evenodd" stroke="#333" stroke-width="0.6"/>')
+            xs = [p[0] for p in b["footprint"]]
+            ys = [p[1] for p in b["footprint"]]
+            x0, y0 = min(xs), min(ys)
+        else:
+            out.append(f'<rect x="{X(b["x0"]):.1f}" y="{Y(b["y1"]):.1f}" width="{(b["x1"]-b["x0"])*scale:.1f}" '
+                       f'height="{(b["y1"]-b["y0"])*scale:.1f}" fill="{fill}" stroke="#333"/>')
+            x0, y0 = b["x0"], b["y0"]
+        if labels:
+            out.append(f'<text x="{X(x0)+3:.1f}" y="{Y(y0)-4:.1f}" fill="{"white" if tall else "#222"}">'
+                       f'{b.get("name","")} {b["height_m"]:.0f} m</text>')
     for u in s.get("uavs", []):
         out.append(f'<circle cx="{X(u["start"][0]):.1f}" cy="{Y(u["start"][1]):.1f}" r="1.6" fill="#777"/>')
     for i, bs in enumerate(s["base_stations"]):
@@ -85,7 +98,7 @@ def main(argv):
     legend_y = Y(0) + 30
     lines = [f'{s.get("name","")}: {s["grid"]["width"]} x {s["grid"]["height"]} nodes at {res:g} m, '
              f'UAV altitude {alt:g} m; 0 m at lower left, x east, y north',
-             'dark boxes: no-fly buildings; light: flown over but blocking radio; grey dots: UAV starts',
+             'dark: no-fly buildings; light: flown over (or under) but blocking radio; grey dots: UAV starts',
              'BS colour = aggregation node' + (f'; dashed circles: line-of-sight range of the {floor:g} dBm '
                                                 f'attach floor' if floor is not None else '')]
     for k, line in enumerate(lines):
