@@ -227,6 +227,10 @@ TEST_F(Import, BadInputIsRefusedWithNothingWritten) {
   expect_refused("--buildings points.geojson", "no building footprint among its 1 features");
   expect_refused("--buildings " + data("district.geojson") + " --bbox 1,2,3", "--bbox", 2);
   expect_refused("--buildings " + data("district.geojson") + " --uavs 3", "--uavs needs --sites");
+  for (const char* ext : {".shp", ".shx", ".dbf"})  // a CRS GDAL cannot use, on metre coordinates
+    fs::copy_file(data("district_utm") + ext, dir_ / (std::string("nocrs") + ext));
+  std::ofstream(dir_ / "nocrs.prj") << R"(PROJCS["nonsense",PROJECTION["Foo_Bar"]])";
+  expect_refused("--buildings nocrs.shp", "nocrs.shp (layer nocrs): no CRS");
 }
 
 }  // namespace

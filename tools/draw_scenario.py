@@ -87,8 +87,11 @@ def main(argv):
                            f'stroke="{colour}" stroke-opacity="0.5" stroke-dasharray="3,3" clip-path="url(#map)"/>')
         out.append(f'<polygon points="{X(bs["x"]):.1f},{Y(bs["y"])-8:.1f} {X(bs["x"])-7:.1f},{Y(bs["y"])+6:.1f} '
                    f'{X(bs["x"])+7:.1f},{Y(bs["y"])+6:.1f}" fill="{colour}"/>')
-        out.append(f'<text x="{X(bs["x"])+9:.1f}" y="{Y(bs["y"])+4:.1f}" fill="{colour}">'
-                   f'{bs["name"]} ({bs["height_m"]:.0f} m) &#8594; {" &#8594; ".join(bs["backhaul"])}</text>')
+        # Few BSs: name, height and backhaul path; an imported city's many: the name only.
+        few = len(s["base_stations"]) <= 5
+        label = f'{bs["name"]} ({bs["height_m"]:.0f} m) &#8594; {" &#8594; ".join(bs["backhaul"])}' if few else bs["name"]
+        size = "" if few else ' font-size="10"'
+        out.append(f'<text x="{X(bs["x"])+9:.1f}" y="{Y(bs["y"])+4:.1f}" fill="{colour}"{size}>{label}</text>')
     goals = {tuple(u["goal"]) for u in s.get("uavs", [])}
     if gen:
         goals.add(tuple(gen["goal"]))
