@@ -90,3 +90,48 @@ TEST(ImportBackhaul, OneLinkPerBsAndPerAgg) {
 
 }  // namespace
 }  // namespace stwo
+
+#include "stwo/io/scenario_io.hpp"
+#include "stwo/model/default_scenario.hpp"
+
+namespace stwo {
+namespace {
+
+TEST(PolygonScenarioFile, RoundTripsFootprintsHolesBaseSourceAndGeo) {
+  Scenario s = default_scenario();
+  Building b;
+  b.name = "court";
+  b.footprint = {{100, 100}, {200, 100}, {200, 180}, {100, 180}};
+  b.holes = {{{130, 120}, {170, 120}, {170, 160}, {130, 160}}};
+  b.height_m = 130;
+  b.min_height_m = 12;
+  b.source_id = "relation/42";
+  s.buildings.push_back(b);
+  s.geo = GeoFrame{"EPSG:32633", 391480.5, 5820103.25};
+  const nlohmann::json j = scenario_to_json(s);
+  EXPECT_FALSE(j["buildings"].back().contains("x0"));  // the polygon form only
+  const Scenario back = scenario_from_json(j);
+  const Building& r = back.buildings.back();
+  ASSERT_EQ(r.footprint.size(), 4u);
+  ASSERT_EQ(r.holes.size(), 1u);
+  EXPECT_EQ(r.holes[0][2].x, 170);
+  EXPECT_EQ(r.min_height_m, 12);
+  EXPECT_EQ(r.source_id, "relation/42");
+  EXPECT_EQ(r.x0, 100);  // the bounding box is set on parse
+  EXPECT_EQ(r.y1, 180);
+  ASSERT_TRUE(back.geo);
+  EXPECT_EQ(back.geo->crs, "EPSG:32633");
+  EXPECT_EQ(back.geo->origin_n, 5820103.25);
+  EXPECT_EQ(scenario_to_json(back), j);
+  nlohmann::json bad = j;
+  bad["buildings"].back()["footprint"] = {{0, 0}, {1, 1}, {0, 0}};
+  try {
+    (void)scenario_from_json(bad);
+    FAIL() << "a 2-point footprint was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("buildings[3].footprint"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace stwo
