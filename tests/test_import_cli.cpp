@@ -216,6 +216,7 @@ TEST_F(Import, ImportedCityPlansWithEveryMethodAndChecks) {
 TEST_F(Import, BadInputIsRefusedWithNothingWritten) {
   std::ofstream(dir_ / "notes.geojson") << "hello, I am not a vector file\n";
   expect_refused("--buildings notes.geojson", "notes.geojson: not a vector file");
+  expect_refused("--buildings missing.geojson", "missing.geojson: cannot read");
   expect_refused("--buildings " + data("district.geojson") + " --sites " + data("cells_bad.csv"),
                  "cells_bad.csv: line 3: expected 14 columns");
   std::ofstream(dir_ / "far.csv") << "LTE,262,2,1,1,0,2.35,48.85,1000,5,1,0,0,0\n";

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <optional>
 
@@ -112,6 +113,9 @@ std::map<std::string, std::string> parse_hstore(const std::string& text) {
 }
 
 std::vector<RawBuilding> read_buildings(const std::string& path, const HeightRule& rule, ImportCounts& counts) {
+  std::error_code ec;
+  if (path.rfind("/vsi", 0) != 0 && !std::filesystem::exists(path, ec))  // GDAL's virtual paths aside
+    throw InputError(path + ": cannot read (no such file)");
   GDALAllRegister();
   CPLErrorReset();
   CPLPushErrorHandler(CPLQuietErrorHandler);
