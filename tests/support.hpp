@@ -72,12 +72,12 @@ inline Building random_polygon_building(SplitMix64& rng, Point2 centre, double r
 }
 
 struct RandomOptions {
-  bool polygons = false;  // buildings as random footprints with holes and raised parts
   bool allow_wait = false;
   bool departures = false;
   bool background = false;
   bool attach_floor = false;
   bool random_weights = false;
+  bool polygons = false;  // buildings as random footprints with holes and raised parts
 };
 
 // A small random city. UAV start and goal points are passable and connected
