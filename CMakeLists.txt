@@ -24,6 +24,7 @@ option(STWO_BUILD_BENCH "Build the Google Benchmark suite" ON)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(GDAL CONFIG REQUIRED)  # stwo import: OGR vector formats, PROJ reprojection
 
 option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 
@@ -56,6 +57,7 @@ endif()
 
 add_library(stwo_core
   src/stwo/model/radio.cpp
+  src/stwo/model/geometry.cpp
   src/stwo/model/optical.cpp
   src/stwo/model/world.cpp
   src/stwo/model/default_scenario.cpp
@@ -81,6 +83,18 @@ target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
 # --shard auto (Slurm job arrays).
 target_sources(stwo_core PRIVATE src/stwo/sweep/shard_env.cpp)
 
+# `stwo import` (SPEC §9): the only part that needs GDAL.
+add_library(stwo_import
+  src/stwo/io/import_csv.cpp
+  src/stwo/io/import_frame.cpp
+  src/stwo/io/import_heights.cpp
+  src/stwo/io/import_buildings.cpp
+  src/stwo/io/import_sites.cpp
+  src/stwo/io/import_backhaul.cpp
+  src/stwo/io/import_uavs.cpp
+  src/stwo/io/import_scenario.cpp)
+target_link_libraries(stwo_import PUBLIC stwo_core GDAL::GDAL)
+
 add_library(stwo_cli_lib
   src/cli/app.cpp
   src/cli/common.cpp
@@ -91,8 +105,10 @@ add_library(stwo_cli_lib
   src/cli/cmd_check.cpp
   src/cli/cmd_generate.cpp
   src/cli/cmd_sweep.cpp
-  src/cli/cmd_reproduce.cpp)
+  src/cli/cmd_reproduce.cpp
+  src/cli/cmd_import.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
+target_link_libraries(stwo_cli_lib PUBLIC stwo_import)
 # `stwo reproduce` runs the figure and report script from the source tree
 # (override with the STWO_TOOLS_DIR environment variable).
 target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
@@ -101,9 +117,7 @@ target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_
 # lon/lat, GDAL's CPL escapes CSV fields and XML text.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STWO_PROJ REQUIRED IMPORTED_TARGET proj)
-pkg_check_modules(STWO_GDAL REQUIRED IMPORTED_TARGET gdal)
 include(cmake/report_assets.cmake)
-target_sources(stwo_core PRIVATE src/stwo/model/geometry.cpp)
 add_library(stwo_export
   src/stwo/io/result_file.cpp
   src/stwo/io/export_common.cpp
@@ -111,7 +125,7 @@ add_library(stwo_export
   src/stwo/io/export_geo.cpp
   src/stwo/report/report.cpp
   src/stwo/report/report_data.cpp)
-target_link_libraries(stwo_export PUBLIC stwo_core PRIVATE PkgConfig::STWO_PROJ PkgConfig::STWO_GDAL)
+target_link_libraries(stwo_export PUBLIC stwo_core PRIVATE PkgConfig::STWO_PROJ GDAL::GDAL)
 stwo_embed_report_assets(stwo_export)
 target_sources(stwo_cli_lib PRIVATE src/cli/cmd_export.cpp src/cli/cmd_report.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_export)

@@ -37,7 +37,7 @@ TEST(Exports, GeoBlockRoundTripsThroughScenarioFiles) {
   const Scenario back = scenario_from_json(scenario_to_json(s));
   ASSERT_TRUE(back.geo);
   EXPECT_EQ(back.geo->crs, "EPSG:32633");
-  EXPECT_EQ(back.geo->origin.x, 500000);
+  EXPECT_EQ(back.geo->origin_e, 500000);
   EXPECT_FALSE(scenario_from_json(scenario_to_json(default_scenario())).geo);
   json bad = scenario_to_json(s);
   bad["geo"]["origin"] = {1};

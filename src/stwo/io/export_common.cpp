@@ -35,7 +35,7 @@ struct GeoTransform::Impl {
 };
 
 GeoTransform::GeoTransform(const GeoFrame& frame) : impl_(std::make_unique<Impl>()) {
-  impl_->origin = frame.origin;
+  impl_->origin = {frame.origin_e, frame.origin_n};
   impl_->ctx = proj_context_create();
   proj_log_level(impl_->ctx, PJ_LOG_NONE);
   PJ* raw = proj_create_crs_to_crs(impl_->ctx, frame.crs.c_str(), "EPSG:4326", nullptr);
