@@ -33,7 +33,7 @@ TEST(Exports, Iso8601RoundTripsAndHonoursOffsets) {
 
 TEST(Exports, GeoBlockRoundTripsThroughScenarioFiles) {
   Scenario s = default_scenario();
-  s.geo = GeoFrame{"EPSG:32633", {500000, 5000000}};
+  s.geo = GeoFrame{"EPSG:32633", 500000, 5000000};
   const Scenario back = scenario_from_json(scenario_to_json(s));
   ASSERT_TRUE(back.geo);
   EXPECT_EQ(back.geo->crs, "EPSG:32633");
@@ -46,11 +46,11 @@ TEST(Exports, GeoBlockRoundTripsThroughScenarioFiles) {
 
 TEST(Exports, ProjGivesLonLatOfTheUtmZoneCentre) {
   // The central meridian of UTM zone 33 is 15 E; northing 0 is the equator.
-  const exporting::GeoTransform geo(GeoFrame{"EPSG:32633", {500000, 0}});
+  const exporting::GeoTransform geo(GeoFrame{"EPSG:32633", 500000, 0});
   const auto [lon, lat] = geo.lon_lat({0, 0});
   EXPECT_NEAR(lon, 15.0, 1e-9);
   EXPECT_NEAR(lat, 0.0, 1e-9);
-  EXPECT_THROW(exporting::GeoTransform(GeoFrame{"not a crs", {0, 0}}), InputError);
+  EXPECT_THROW(exporting::GeoTransform(GeoFrame{"not a crs", 0, 0}), InputError);
 }
 
 TEST(Exports, CsvAndXmlEscaping) {

@@ -173,7 +173,7 @@ TEST(Geometry, NoFlyUsesPolygonAndMinHeight) {
   floating.min_height_m = 120;
   s.buildings = {l, floating};
   s.base_stations = {{"BS", 95, 5, 25, {"L1"}}};
-  s.links = {{"L1", "bs_agg", 10, 0}};
+  s.links = {{"L1", "bs_core", 10, 0}};
   const World w(s);
   EXPECT_TRUE(w.no_fly(w.node(0, 0)));
   EXPECT_TRUE(w.no_fly(w.node(6, 3)));   // boundary vertex

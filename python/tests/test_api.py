@@ -140,9 +140,10 @@ def test_planning_releases_the_gil():
     scenario = stwo.default_scenario(uavs=60)
     span = {}
 
-    def work():
+    def work():  # plans until at least 0.3 s have passed, however fast one plan is
         span["start"] = time.perf_counter()
-        stwo.plan(scenario, "stwo", tables=False, uavs=3)
+        while time.perf_counter() - span["start"] < 0.3:
+            stwo.plan(scenario, "stwo", tables=False, uavs=3)
         span["end"] = time.perf_counter()
 
     ticks = []

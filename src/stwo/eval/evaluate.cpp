@@ -10,8 +10,15 @@ std::string bs_label(const World& world, int b) {
   const auto& name = world.scenario().base_stations[b].name;
   return name.empty() ? "base_stations[" + std::to_string(b) + "]" : "\"" + name + "\"";
 }
+// Appends instead of `"(" + std::to_string(...)`: GCC 12 warns -Wrestrict
+// falsely on a literal + temporary string.
 std::string node_label(const World& world, int n) {
-  return "(" + std::to_string(world.node_i(n)) + ", " + std::to_string(world.node_j(n)) + ")";
+  std::string s = "(";
+  s += std::to_string(world.node_i(n));
+  s += ", ";
+  s += std::to_string(world.node_j(n));
+  s += ")";
+  return s;
 }
 }  // namespace
 
