@@ -44,6 +44,7 @@ add_library(stwo_core
   src/stwo/model/generator.cpp
   src/stwo/search/heuristic.cpp
   src/stwo/search/planners.cpp
+  src/stwo/search/bound.cpp
   src/stwo/eval/metrics.cpp
   src/stwo/eval/evaluate.cpp
   src/stwo/io/files.cpp
@@ -64,7 +65,8 @@ add_library(stwo_cli_lib
   src/cli/cmd_check.cpp
   src/cli/cmd_generate.cpp
   src/cli/cmd_sweep.cpp
-  src/cli/cmd_reproduce.cpp)
+  src/cli/cmd_reproduce.cpp
+  src/cli/cmd_bound.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
 # `stwo reproduce` runs the figure and report script from the source tree
 # (override with the STWO_TOOLS_DIR environment variable).

@@ -20,3 +20,7 @@ target_compile_definitions(stwo_cli_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stw
                                                    STWO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 add_dependencies(stwo_cli_tests stwo)
 gtest_discover_tests(stwo_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Beyond the paper (issue 11): the PeakLoad bound, order strategies, costs, NC.
+target_sources(stwo_tests PRIVATE test_bound.cpp)
+target_sources(stwo_cli_tests PRIVATE test_cli_beyond.cpp)

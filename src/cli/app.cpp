@@ -24,6 +24,7 @@ int run(int argc, char** argv) {
   add_sweep_command(app, action);
   add_merge_command(app, action);
   add_reproduce_command(app, action);
+  add_bound_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

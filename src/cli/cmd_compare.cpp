@@ -3,6 +3,7 @@
 #include <iostream>
 #include "stwo/eval/metrics.hpp"
 #include "stwo/io/result_io.hpp"
+#include "stwo/search/bound.hpp"
 
 #include "common.hpp"
 
@@ -12,7 +13,8 @@ namespace {
 using nlohmann::json;
 
 int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
-                const std::vector<std::string>& method_names, const std::string& format) {
+                const std::vector<std::string>& method_names, const std::string& format,
+                bool with_bound) {
   const auto methods = parse_methods(method_names, "--methods");
   const auto loaded = load_world(so);
   const World& world = *loaded;
@@ -23,6 +25,10 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
     PlanResult result;
   };
   std::vector<Row> rows;
+  // --bound: the certified lower bound of every plan's PeakLoad (search/bound.hpp).
+  std::optional<PeakLoadBound> bound;
+  if (with_bound) bound = peak_load_lower_bound(world);
+  auto gap = [&](const Metrics& m) { return m.peak_load - bound->peak_load_lower_bound; };
   for (Method m : methods) {
     PlanResult r = plan_with_progress(world, m, source_name(so), search);
     Metrics metrics = compute_metrics(world, r.uavs);
@@ -30,17 +36,23 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
   }
   if (format == "json") {
     json results = json::array();
-    for (const auto& row : rows)
+    for (const auto& row : rows) {
       results.push_back({{"method", method_name(row.method)},
                          {"metrics", metrics_to_json(row.metrics)},
                          {"stats", {{"wall_ms", row.result.wall_ms}, {"expansions", row.result.expansions}}}});
+      if (bound) results.back()["gap_to_bound"] = gap(row.metrics);
+    }
     json j = {{"schema", "stwo.compare/1"}, {"scenario", s.name}, {"uavs", s.uavs.size()},
               {"results", std::move(results)}};
+    if (bound)
+      j["bound"] = {{"peak_load_lower_bound", bound->peak_load_lower_bound},
+                    {"at_step", bound->at_step}, {"how", bound->how}};
     std::cout << j.dump(2) << "\n";
   } else if (format == "csv") {
     std::cout << "method,peak_load,congestion_ratio,hotspot_ratio,peak_load_bs_agg,peak_load_agg_core,"
                  "avg_rsrp_dbm,avg_length_m,makespan,handovers,min_rsrp_dbm,below_target_ratio,"
-                 "mean_flight_steps,wall_ms,expansions\n";
+                 "mean_flight_steps,wall_ms,expansions"
+              << (bound ? ",peak_load_lower_bound,gap_to_bound" : "") << "\n";
     for (const auto& row : rows) {
       const auto& m = row.metrics;
       auto kind = [&](const char* k) {
@@ -52,7 +64,10 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
                 << kind("bs_agg") << ',' << kind("agg_core") << ',' << json(m.avg_rsrp_dbm).dump()
                 << ',' << json(m.avg_length_m).dump() << ',' << m.makespan << ',' << m.handovers
                 << ',' << json(m.min_rsrp_dbm).dump() << ',' << json(m.below_target_ratio).dump()
-                << ',' << json(m.mean_flight_steps).dump() << ',' << fixed(row.result.wall_ms, 3) << ',' << row.result.expansions << "\n";
+                << ',' << json(m.mean_flight_steps).dump() << ',' << fixed(row.result.wall_ms, 3) << ',' << row.result.expansions;
+      if (bound)
+        std::cout << ',' << json(bound->peak_load_lower_bound).dump() << ',' << json(gap(row.metrics)).dump();
+      std::cout << "\n";
     }
   } else {
     std::cout << s.name << ": " << s.uavs.size() << " UAVs, grid " << s.grid.width << " x "
@@ -62,7 +77,7 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
               << "PeakLoad(%)" << std::setw(9) << "Cong(%)" << std::setw(12) << "Hotspot(%)"
               << std::setw(14) << "AvgRSRP(dBm)" << std::setw(11) << "AvgLen(m)" << std::setw(10)
               << "Makespan" << std::setw(11) << "Handovers" << std::setw(11) << "Time(ms)"
-              << "\n";
+              << (bound ? "    Gap(pt)" : "") << "\n";
     for (const auto& row : rows) {
       const auto& m = row.metrics;
       std::cout << std::left << std::setw(28) << method_label(row.method) << std::right
@@ -70,9 +85,14 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
                 << fixed(100 * m.congestion_ratio, 2) << std::setw(12)
                 << fixed(100 * m.hotspot_ratio, 2) << std::setw(14) << fixed(m.avg_rsrp_dbm, 2)
                 << std::setw(11) << fixed(m.avg_length_m, 1) << std::setw(10) << m.makespan
-                << std::setw(11) << m.handovers << std::setw(11) << fixed(row.result.wall_ms, 1)
-                << "\n";
+                << std::setw(11) << m.handovers << std::setw(11) << fixed(row.result.wall_ms, 1);
+      if (bound) std::cout << std::setw(11) << fixed(100 * gap(m), 2);
+      std::cout << "\n";
     }
+    if (bound)
+      std::cout << "PeakLoad lower bound (no plan goes below): "
+                << fixed(100 * bound->peak_load_lower_bound, 2) << " % (step " << bound->at_step
+                << "; stwo bound explains)\n";
   }
   return 0;
 }
@@ -85,15 +105,18 @@ void add_compare_command(CLI::App& app, Action& action) {
     SearchArgs search;
     std::vector<std::string> methods = {"vanilla", "signal", "optical", "stwo"};
     std::string format = "table";
+    bool bound = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("compare", "Run several methods on one scenario, one row each");
   add_scenario_options(*cmd, a->scenario);
   cmd->add_option("--methods", a->methods, "Comma-separated methods (default: all four)")->delimiter(',');
   cmd->add_option("--format", a->format, "table | json | csv")->check(CLI::IsMember({"table", "json", "csv"}));
+  cmd->add_flag("--bound", a->bound,
+                "Also print the certified PeakLoad lower bound and each method's gap to it");
   add_search_options(*cmd, a->search);
   cmd->callback([&action, a] {
-    action = [a] { return cmd_compare(a->scenario, a->search, a->methods, a->format); };
+    action = [a] { return cmd_compare(a->scenario, a->search, a->methods, a->format, a->bound); };
   });
 }
 

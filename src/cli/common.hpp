@@ -74,5 +74,6 @@ void add_generate_command(CLI::App& app, Action& action);
 void add_sweep_command(CLI::App& app, Action& action);
 void add_merge_command(CLI::App& app, Action& action);
 void add_reproduce_command(CLI::App& app, Action& action);
+void add_bound_command(CLI::App& app, Action& action);
 
 }  // namespace stwo::cli

@@ -1,0 +1,83 @@
+// The beyond-the-paper commands and options (issue 11) through the real binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct CliResult {
+  int status = -1;
+  std::string out, err;
+};
+
+class Beyond : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/stwo-beyond-XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  CliResult stwo(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string("cd '") + dir_.string() + "' && '" + STWO_BINARY + "' " + args +
+                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  }
+  fs::path dir_;
+};
+
+TEST_F(Beyond, BoundPrintsTheSpecShape) {
+  const CliResult r = stwo("bound --uavs 200");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("schema"), "stwo.bound/1");
+  EXPECT_NEAR(j.at("peak_load_lower_bound").get<double>(), 1.0, 1e-6);
+  EXPECT_EQ(j.at("at_step"), 0);
+  EXPECT_FALSE(j.at("how").get<std::string>().empty());
+}
+
+TEST_F(Beyond, BoundRefusesBadInputWithOneMessage) {
+  const CliResult r = stwo("bound --scenario missing.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+  EXPECT_EQ(stwo("bound --uavs 0").status, 2);
+}
+
+TEST_F(Beyond, CompareBoundGivesEachMethodsGap) {
+  const CliResult r = stwo("compare --uavs 30 --bound --format json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  const double z = j.at("bound").at("peak_load_lower_bound").get<double>();
+  EXPECT_GT(z, 0.0);
+  ASSERT_EQ(j.at("results").size(), 4u);
+  for (const auto& row : j.at("results")) {
+    const double peak = row.at("metrics").at("peak_load").get<double>();
+    EXPECT_LE(z, peak + 1e-12) << row.at("method");
+    EXPECT_NEAR(row.at("gap_to_bound").get<double>(), peak - z, 1e-12);
+  }
+  const CliResult csv = stwo("compare --uavs 30 --bound --format csv --methods vanilla");
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_NE(csv.out.find(",peak_load_lower_bound,gap_to_bound\n"), std::string::npos) << csv.out;
+  const CliResult plain = stwo("compare --uavs 30 --format csv --methods vanilla");
+  EXPECT_EQ(plain.out.find("peak_load_lower_bound"), std::string::npos);
+}
+
+}  // namespace
