@@ -45,6 +45,8 @@ add_library(stwo_core
   src/stwo/search/heuristic.cpp
   src/stwo/search/planners.cpp
   src/stwo/search/bound.cpp
+  src/stwo/search/order.cpp
+  src/stwo/search/negotiated.cpp
   src/stwo/eval/metrics.cpp
   src/stwo/eval/evaluate.cpp
   src/stwo/io/files.cpp

@@ -163,6 +163,7 @@ class Reference {
         case Method::Signal: key = -r; cost = s_.cost.beta * csig; break;
         case Method::Optical: key = copt(L, b, t); cost = s_.cost.gamma * key; break;
         case Method::Stwo: key = s_.cost.beta * csig + s_.cost.gamma * copt(L, b, t); cost = key; break;
+        case Method::Nc: key = s_.cost.beta * csig + s_.cost.gamma * copt(L, b, t); cost = key; break;
       }
       // Lower key wins; ties: higher RSRP, then lower index (b ascending). Keys
       // within 1e-9 (relative) count as ties: this reference sums loads in Gbps

@@ -81,3 +81,22 @@ TEST_F(Beyond, CompareBoundGivesEachMethodsGap) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Beyond, OrderedPlanPassesCheckAndBadOrderIsAUsageError) {
+  const CliResult r = stwo("plan --uavs 20 --method stwo --order longest-first --out r.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(slurp(dir_ / "r.json"));
+  ASSERT_TRUE(j.contains("planning_order"));
+  EXPECT_EQ(j.at("planning_order").size(), 20u);
+  for (std::size_t k = 0; k < 20; ++k) EXPECT_EQ(j.at("uavs")[k].at("id"), k);  // scenario order
+  const CliResult c = stwo("check r.json");
+  EXPECT_EQ(c.status, 0) << c.out << c.err;
+  const CliResult bad = stwo("plan --uavs 20 --method stwo --order tallest --out x.json");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--order"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.json"));
+}
+
+}  // namespace

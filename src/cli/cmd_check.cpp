@@ -33,7 +33,7 @@ int cmd_check(const std::string& file) {
   } catch (const InputError& e) {
     throw InputError(file + ": scenario." + e.what());
   }
-  const Evaluation ev = evaluate_plans(*world, r.method, r.uavs);
+  const Evaluation ev = evaluate_plans(*world, r.method, r.uavs, r.planning_order);
   std::vector<std::string> problems = ev.problems;
   auto close = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); };
   if (problems.empty()) {

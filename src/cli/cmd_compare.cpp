@@ -41,6 +41,7 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
                          {"metrics", metrics_to_json(row.metrics)},
                          {"stats", {{"wall_ms", row.result.wall_ms}, {"expansions", row.result.expansions}}}});
       if (bound) results.back()["gap_to_bound"] = gap(row.metrics);
+      if (!row.result.rounds.empty()) results.back()["stats"]["rounds"] = rounds_to_json(row.result);
     }
     json j = {{"schema", "stwo.compare/1"}, {"scenario", s.name}, {"uavs", s.uavs.size()},
               {"results", std::move(results)}};

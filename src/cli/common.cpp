@@ -69,7 +69,7 @@ std::vector<Method> parse_methods(const std::vector<std::string>& names, const s
     auto m = parse_method(n);
     if (!m)
       throw UsageError(option + ": unknown method \"" + n +
-                       "\" (expected vanilla, signal, optical or stwo)");
+                       "\" (expected vanilla, signal, optical, stwo or nc)");
     out.push_back(*m);
   }
   if (out.empty()) throw UsageError(option + ": give at least one method");
@@ -81,6 +81,13 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
                  "Memory for the exact cost-to-go tables; past it the plain heuristic serves")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--order", a.order,
+                 "Sequential planning order: given | longest-first | shortest-first | random:S "
+                 "(longest = static shortest flight distance; results keep the scenario's order)")
+      ->capture_default_str();
+  cmd.add_option("--rounds", a.rounds, "nc: most negotiated-congestion rounds")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--no-tables", a.no_tables, "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
 }
 
@@ -90,6 +97,12 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   PlanOptions options;
   options.table_memory_mb = search.table_memory_mb;
   options.use_tables = !search.no_tables;
+  const auto order = parse_order(search.order);
+  if (!order)
+    throw UsageError("--order: expected given, longest-first, shortest-first or random:S, got \"" +
+                     search.order + "\"");
+  options.order = *order;
+  options.nc_rounds = search.rounds;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
   try {
     PlanResult r = plan(world, method, options);

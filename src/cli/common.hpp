@@ -49,6 +49,9 @@ std::vector<Method> parse_methods(const std::vector<std::string>& names, const s
 struct SearchArgs {
   double table_memory_mb = PlanOptions{}.table_memory_mb;
   bool no_tables = false;
+  // --order: the sequential methods' planning order (this one changes results).
+  std::string order = "given";
+  int rounds = PlanOptions{}.nc_rounds;  // --rounds (nc)
 };
 
 void add_search_options(CLI::App& cmd, SearchArgs& a);

@@ -1,10 +1,14 @@
 #include "stwo/eval/evaluate.hpp"
 
+#include "stwo/search/negotiated.hpp"
+
+#include <algorithm>
 #include <cstdlib>
 
 namespace stwo {
 
-Evaluation evaluate_plans(const World& world, Method method, const std::vector<UavPlan>& uavs) {
+Evaluation evaluate_plans(const World& world, Method method, const std::vector<UavPlan>& uavs,
+                          const std::vector<int>& planning_order) {
   const auto& scenario = world.scenario();
   Evaluation ev;
   LoadState load(world, time_steps_needed(world));
@@ -22,7 +26,29 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
     return ev;
   }
   bool all_shaped = true;
-  for (std::size_t k = 0; k < uavs.size(); ++k) {
+  std::vector<char> listed(uavs.size(), 0);
+  for (int k : planning_order)
+    if (k >= 0 && k < static_cast<int>(uavs.size())) listed[k] = 1;
+  if (!planning_order.empty() &&
+      (planning_order.size() != uavs.size() || std::count(listed.begin(), listed.end(), 1) != static_cast<long>(uavs.size()))) {
+    ev.problems.push_back("planning_order does not list every UAV");
+    return ev;
+  }
+  // STWO-NC's serving BSs come from a negotiation whose state a result does not
+  // hold: its BSs must be eligible, and its costs are the own-traffic STWO cost
+  // under the plan's final load (negotiated.hpp).
+  const bool negotiated = method == Method::Nc;
+  LoadState final_load(world, time_steps_needed(world));
+  if (negotiated)
+    for (const auto& u : uavs) {
+      bool in_range = u.departure >= 0;
+      for (int b : u.serving) in_range = in_range && b >= 0 && b < world.bs_count();
+      if (in_range) final_load.add_traffic(u.departure, u.serving, u.rate_mbps);
+    }
+  ev.costs.assign(uavs.size(), 0.0);
+  ev.lengths_m.assign(uavs.size(), 0.0);
+  for (std::size_t pos = 0; pos < uavs.size(); ++pos) {
+    const std::size_t k = planning_order.empty() ? pos : static_cast<std::size_t>(planning_order[pos]);
     const UavPlan& u = uavs[k];
     const auto& spec = scenario.uavs[k];
     const std::string who = "uavs[" + std::to_string(k) + "] (id " + std::to_string(u.id) + ")";
@@ -50,7 +76,16 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
         const int t = u.departure + static_cast<int>(s);
         if (s + 1 < u.nodes.size() && u.nodes[s] == nodes[k].goal)
           problem("path passes the goal before its arrival (step " + std::to_string(s) + ")");
-        const Serving srv = serve_for(method, world, load, u.nodes[s], t);
+        Serving srv;
+        if (negotiated) {
+          const auto elig = world.eligible(u.nodes[s]);
+          if (std::find(elig.begin(), elig.end(), u.serving[s]) == elig.end())
+            problem("step " + std::to_string(s) + ": serving BS " + std::to_string(u.serving[s]) +
+                    " is not eligible there");
+          srv = {u.serving[s], own_traffic_cost(world, final_load, u.nodes[s], u.serving[s], t)};
+        } else {
+          srv = serve_for(method, world, load, u.nodes[s], t);
+        }
         if (srv.bs != u.serving[s])
           problem("step " + std::to_string(s) + ": serving BS " + std::to_string(u.serving[s]) +
                   " is not the method's choice " + std::to_string(srv.bs));
@@ -64,8 +99,8 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
         cost += alpha * world.move_length(m) + srv.cost;
       }
     }
-    ev.costs.push_back(cost);
-    ev.lengths_m.push_back(length);
+    ev.costs[k] = cost;
+    ev.lengths_m[k] = length;
     if (shaped && uses_load_feedback(method)) load.add_traffic(u.departure, u.serving, u.rate_mbps);
   }
   // Metrics only of a plan whose every path is well formed (indices in range).

@@ -18,6 +18,10 @@ struct Evaluation {
   std::vector<std::string> problems;  // empty when every path is legal and rule-abiding
 };
 
-Evaluation evaluate_plans(const World& world, Method method, const std::vector<UavPlan>& uavs);
+// `planning_order`: scenario indices in the order a sequential method planned
+// them (empty: the scenario's order); each UAV's cost is checked under the
+// load of the UAVs planned before it.
+Evaluation evaluate_plans(const World& world, Method method, const std::vector<UavPlan>& uavs,
+                          const std::vector<int>& planning_order = {});
 
 }  // namespace stwo

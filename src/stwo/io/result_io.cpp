@@ -20,6 +20,16 @@ json metrics_to_json(const Metrics& m) {
           {"mean_flight_steps", m.mean_flight_steps}};
 }
 
+json rounds_to_json(const PlanResult& result) {
+  json rounds = json::array();
+  for (const auto& r : result.rounds)
+    rounds.push_back({{"round", r.round}, {"peak_load", r.peak_load},
+                      {"congestion_ratio", r.congestion_ratio}, {"total_cost", r.total_cost},
+                      {"avg_length_m", r.avg_length_m}, {"makespan", r.makespan},
+                      {"changed", r.changed}});
+  return rounds;
+}
+
 json result_to_json(const World& world, const PlanResult& result, const Metrics& metrics,
                     bool include_timing) {
   json j;
@@ -43,6 +53,12 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
                     {"expansions", u.expansions}});
   }
   j["uavs"] = std::move(uavs);
+  // The sequential planning order, when it is not the scenario's (--order):
+  // `check` needs it to know the load each UAV saw.
+  bool given_order = true;
+  for (std::size_t k = 0; k < result.planning_order.size(); ++k)
+    given_order = given_order && result.planning_order[k] == static_cast<int>(k);
+  if (!given_order) j["planning_order"] = result.planning_order;
   const auto loads = link_loads_gbps(world, result.uavs);
   json links = json::array();
   for (std::size_t l = 0; l < loads.size(); ++l) {
@@ -56,6 +72,7 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
   j["metrics"] = metrics_to_json(metrics);
   json stats = {{"expansions", result.expansions}};
   if (include_timing) stats["wall_ms"] = result.wall_ms;
+  if (!result.rounds.empty()) stats["rounds"] = rounds_to_json(result);
   j["stats"] = std::move(stats);
   return j;
 }
@@ -121,6 +138,18 @@ LoadedResult result_from_json(const json& j) {
     fail("links", std::string("wrong type (") + e.what() + ")");
   }
   r.reported_metrics = need(j, "metrics", "");
+  if (j.contains("planning_order")) {
+    const json& order = j["planning_order"];
+    std::vector<char> seen(r.uavs.size(), 0);
+    if (!order.is_array() || order.size() != r.uavs.size())
+      fail("planning_order", "expected an array of every UAV index once");
+    for (const auto& k : order) {
+      if (!k.is_number_integer() || k.get<long long>() < 0 ||
+          k.get<long long>() >= static_cast<long long>(r.uavs.size()) || seen[k.get<std::size_t>()]++)
+        fail("planning_order", "expected an array of every UAV index once");
+      r.planning_order.push_back(k.get<int>());
+    }
+  }
   return r;
 }
 

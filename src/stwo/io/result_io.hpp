@@ -13,6 +13,8 @@ namespace stwo {
 inline constexpr const char* kResultSchema = "stwo.result/1";
 
 nlohmann::json metrics_to_json(const Metrics& m);
+// STWO-NC's stats.rounds: each round's metrics.
+nlohmann::json rounds_to_json(const PlanResult& result);
 
 // With include_timing false, stats.wall_ms is left out so that two runs give
 // byte-identical files.
@@ -26,6 +28,7 @@ struct LoadedResult {
   std::vector<std::vector<double>> reported_rsrp;        // per UAV, per step
   std::vector<std::vector<double>> reported_link_loads;  // per link, per step (Gbps)
   nlohmann::json reported_metrics;
+  std::vector<int> planning_order;  // empty: the scenario's order
 };
 
 // Parses a result file's content; errors name the field. Path nodes are

@@ -1,5 +1,7 @@
 #include "stwo/search/planners.hpp"
 
+#include "stwo/search/negotiated.hpp"
+
 #include <chrono>
 #include <limits>
 #include <map>
@@ -16,6 +18,7 @@ std::string method_name(Method m) {
     case Method::Signal: return "signal";
     case Method::Optical: return "optical";
     case Method::Stwo: return "stwo";
+    case Method::Nc: return "nc";
   }
   return "?";
 }
@@ -26,6 +29,7 @@ std::string method_label(Method m) {
     case Method::Signal: return "Signal-Aware A*";
     case Method::Optical: return "Sequential Optical-only A*";
     case Method::Stwo: return "STWO";
+    case Method::Nc: return "STWO-NC";
   }
   return "?";
 }
@@ -33,10 +37,11 @@ std::string method_label(Method m) {
 std::optional<Method> parse_method(const std::string& name) {
   for (Method m : kAllMethods)
     if (method_name(m) == name) return m;
+  if (name == method_name(Method::Nc)) return Method::Nc;
   return std::nullopt;
 }
 
-bool uses_load_feedback(Method m) { return m == Method::Optical || m == Method::Stwo; }
+bool uses_load_feedback(Method m) { return m == Method::Optical || m == Method::Stwo || m == Method::Nc; }
 
 int time_steps_needed(const World& world) {
   int latest = 0;
@@ -60,6 +65,8 @@ decltype(auto) with_policy(Method method, const World& world, const LoadState& l
     case Method::Signal: return f(SignalPolicy(world));
     case Method::Optical: return f(OpticalPolicy(world, load));
     case Method::Stwo: return f(StwoPolicy(world, load));
+    // NC's searches run in negotiated.cpp; elsewhere (tools, tests) its base cost is STWO's.
+    case Method::Nc: return f(StwoPolicy(world, load));
   }
   throw std::logic_error("unknown method");
 }
@@ -151,7 +158,10 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   };
   std::map<int, TableSlot> tables;
   const int total = static_cast<int>(scenario.uavs.size());
-  for (int k = 0; k < total; ++k) {
+  out.planning_order = planning_order(world, options.order);
+  out.uavs.assign(total, UavPlan{});
+  for (int planned = 0; planned < total; ++planned) {
+    const int k = out.planning_order[planned];
     const auto& spec = scenario.uavs[k];
     auto it = cost_to_go.find(nodes[k].goal);
     if (it == cost_to_go.end())
@@ -211,14 +221,15 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       for (auto& [goal, slot] : tables) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
       prefix = time_prefix(policy, load.time_steps());
     }
-    out.uavs.push_back(std::move(p));
-    if (options.on_progress) options.on_progress(k + 1, total);
+    out.uavs[k] = std::move(p);
+    if (options.on_progress) options.on_progress(planned + 1, total);
   }
 }
 
 }  // namespace
 
 PlanResult plan(const World& world, Method method, const PlanOptions& options) {
+  if (method == Method::Nc) return plan_negotiated(world, options);
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult out;
   out.method = method;

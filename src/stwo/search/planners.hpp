@@ -9,17 +9,19 @@
 #include <vector>
 
 #include "stwo/model/optical.hpp"
+#include "stwo/search/order.hpp"
 #include "stwo/search/search.hpp"
 #include "stwo/model/world.hpp"
 
 namespace stwo {
 
-enum class Method { Vanilla, Signal, Optical, Stwo };
+// Nc is STWO-NC (negotiated.hpp); kAllMethods are the paper's four.
+enum class Method { Vanilla, Signal, Optical, Stwo, Nc };
 
 inline constexpr Method kAllMethods[] = {Method::Vanilla, Method::Signal, Method::Optical,
                                          Method::Stwo};
 
-std::string method_name(Method m);     // command-line name: vanilla, signal, optical, stwo
+std::string method_name(Method m);     // command-line name: vanilla, signal, optical, stwo, nc
 std::string method_label(Method m);    // paper name: "Vanilla A*", ...
 std::optional<Method> parse_method(const std::string& name);
 bool uses_load_feedback(Method m);
@@ -129,6 +131,16 @@ struct PlanResult {
   int table_updates = 0;  // incremental table updates
   bool table_fallback = false;  // some goal outgrew the table memory budget
   double wall_ms = 0;
+  // Scenario indices in the order they were planned (uavs stay in scenario order).
+  std::vector<int> planning_order;
+  // STWO-NC: round 0 (the STWO plan) and each re-planning round.
+  struct Round {
+    int round = 0;
+    double peak_load = 0, congestion_ratio = 0, total_cost = 0, avg_length_m = 0;
+    int makespan = 0;
+    int changed = 0;  // UAVs whose path or serving BSs changed in the round
+  };
+  std::vector<Round> rounds;
 };
 
 struct PlanOptions {
@@ -142,6 +154,16 @@ struct PlanOptions {
   bool use_tables = true;
   // Memory the tables may take together; past it a goal falls back to the plain bound.
   double table_memory_mb = 3072;
+  // Which UAV the sequential methods plan first (--order).
+  PlanOrder order;
+  // STWO-NC: most re-planning rounds (--rounds).
+  int nc_rounds = 20;
+  // STWO-NC, for tests: called after each re-plan with the UAV's index, the
+  // other UAVs' load, the present factor, the history [link][t] and the new
+  // plan (whose cost is the search's cost under the negotiated step cost).
+  std::function<void(int, const LoadState&, double, const std::vector<std::vector<double>>&,
+                     const UavPlan&)>
+      on_replan;
 };
 
 // Plans every UAV of the world's scenario with `method`. Sequential methods see

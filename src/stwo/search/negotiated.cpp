@@ -1,0 +1,203 @@
+#include "stwo/search/negotiated.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "stwo/eval/metrics.hpp"
+
+namespace stwo {
+namespace {
+
+constexpr double kInitialPresent = 0.5;  // pres_1
+constexpr double kPresentGrowth = 1.6;   // pres_{r+1} = 1.6 * pres_r
+constexpr double kHistoryGain = 0.5;     // history added per round per unit of overuse
+
+double capacity_mbps(const World& world, int link) {
+  return world.scenario().links[link].capacity_gbps * 1000.0;
+}
+
+// U_max^own(b, t): Eq. (5) with `rate_mbps` added on every link of P_b.
+double own_u_max(const World& world, const LoadState& load, double rate_mbps, int bs, int t) {
+  double u = 0.0;
+  for (int l : world.backhaul(bs))
+    u = std::max(u, offered_load_ratio(load.load_mbps(l, t) + rate_mbps, capacity_mbps(world, l)));
+  return u;
+}
+
+class NegotiatedPolicy {
+ public:
+  NegotiatedPolicy(const World& w, const LoadState& others, double rate, double present,
+                   const std::vector<std::vector<double>>& history)
+      : world_(w), others_(others), rate_(rate), present_(present), history_(history) {}
+  Serving serve(int node, int t) const { return negotiated_serve(world_, others_, rate_, present_, history_, node, t); }
+
+ private:
+  const World& world_;
+  const LoadState& others_;
+  double rate_, present_;
+  const std::vector<std::vector<double>>& history_;
+};
+
+struct Candidate {
+  std::vector<UavPlan> uavs;
+  Metrics metrics;
+  double total_cost = 0;
+};
+
+// Reported costs (own-traffic STWO cost under the plan's final load) and metrics.
+Candidate assess(const World& world, std::vector<UavPlan> uavs) {
+  LoadState all(world, time_steps_needed(world));
+  for (const auto& u : uavs) all.add_traffic(u.departure, u.serving, u.rate_mbps);
+  Candidate c;
+  const double alpha = world.scenario().cost.alpha;
+  for (auto& u : uavs) {
+    u.cost = 0;
+    for (std::size_t s = 1; s < u.nodes.size(); ++s)
+      u.cost += alpha * world.move_length(world.move_between(u.nodes[s - 1], u.nodes[s])) +
+                own_traffic_cost(world, all, u.nodes[s], u.serving[s], u.departure + static_cast<int>(s));
+    c.total_cost += u.cost;
+  }
+  c.metrics = compute_metrics(world, uavs);
+  c.uavs = std::move(uavs);
+  return c;
+}
+
+auto rank(const Candidate& c) {
+  return std::make_tuple(c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost);
+}
+
+}  // namespace
+
+Serving negotiated_serve(const World& world, const LoadState& others, double rate_mbps,
+                         double present_factor, const std::vector<std::vector<double>>& history,
+                         int node, int t) {
+  const auto& cost = world.scenario().cost;
+  int best = -1;
+  double best_c = 0.0;
+  for (int b : world.eligible(node)) {
+    const double u = own_u_max(world, others, rate_mbps, b, t);
+    double hist = 0.0;
+    if (!history.empty())
+      for (int l : world.backhaul(b)) hist = std::max(hist, history[l][t]);
+    const double c = cost.beta * world.csig(node, b) +
+                     cost.gamma * (optical_cost(u, cost.theta, cost.k) +
+                                   present_factor * std::max(0.0, u - 1.0) + hist);
+    if (best < 0 || c < best_c) best = b, best_c = c;
+  }
+  return {best, best_c};
+}
+
+double own_traffic_cost(const World& world, const LoadState& all, int node, int bs, int t) {
+  const auto& cost = world.scenario().cost;
+  // `all` already carries the UAV's own traffic on P_bs.
+  double u = 0.0;
+  for (int l : world.backhaul(bs)) u = std::max(u, all.utilization(l, t));
+  return cost.beta * world.csig(node, bs) + cost.gamma * optical_cost(u, cost.theta, cost.k);
+}
+
+PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scenario& s = world.scenario();
+  PlanResult out = plan(world, Method::Stwo, options);  // round 0
+  out.method = Method::Nc;
+  const auto nodes = validate_uavs(world);
+  const int steps = time_steps_needed(world);
+  LoadState load(world, steps);
+  for (const auto& u : out.uavs) load.add_traffic(u.departure, u.serving, u.rate_mbps);
+
+  Candidate best = assess(world, out.uavs);
+  out.rounds.push_back({0, best.metrics.peak_load, best.metrics.congestion_ratio, best.total_cost,
+                        best.metrics.avg_length_m, best.metrics.makespan, 0});
+  std::vector<UavPlan> current = out.uavs;
+  std::vector<std::vector<double>> history(world.link_count(), std::vector<double>(steps, 0.0));
+  auto add_history = [&] {
+    for (int l = 0; l < world.link_count(); ++l)
+      for (int t = 0; t < steps; ++t)
+        history[l][t] += kHistoryGain * std::max(0.0, load.utilization(l, t) - 1.0);
+  };
+  add_history();
+
+  // The heuristic's parts: STWO's static bound and, per goal, a cost-to-go
+  // table kept exact for the load of the other UAVs (see negotiated.hpp).
+  const StwoPolicy stwo(world, load);
+  std::vector<double> static_part(world.node_count());
+  for (int n = 0; n < world.node_count(); ++n) static_part[n] = stwo.static_lower_bound(n);
+  std::vector<double> terms(static_cast<std::size_t>(world.node_count()) * world.bs_count(),
+                            std::numeric_limits<double>::infinity());
+  for (int p = 0; p < world.node_count(); ++p)
+    if (world.passable(p))
+      for (int b : world.eligible(p)) terms[static_cast<std::size_t>(b) * world.node_count() + p] = stwo.bs_term(p, b);
+  std::map<int, StaticCostToGo> to_go;
+  struct Slot {
+    std::unique_ptr<CostToGoTable> table;
+    int changed_until = 0;
+  };
+  std::map<int, Slot> tables;
+  const double budget = options.table_memory_mb * 1024.0 * 1024.0;
+  SearchArena arena;
+  std::vector<double> per_step(steps);
+
+  for (int round = 1; round <= options.nc_rounds; ++round) {
+    const double present = kInitialPresent * std::pow(kPresentGrowth, round - 1);
+    int changed = 0;
+    for (int k : out.planning_order) {
+      const UavPlan old = current[k];
+      load.add_traffic(old.departure, old.serving, -old.rate_mbps);  // rip up
+      for (auto& [g, slot] : tables) slot.changed_until = std::max(slot.changed_until, old.arrival + 1);
+      const int goal = nodes[k].goal;
+      auto it = to_go.find(goal);
+      if (it == to_go.end())
+        it = to_go.emplace(goal, static_cost_to_go(world, goal, static_part, s.cost.alpha)).first;
+      const CostToGoTable* table = nullptr;
+      if (options.use_tables) {
+        auto slot = tables.find(goal);
+        const double bytes = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(load)) *
+                             static_cast<double>(tables.size() + (slot == tables.end()));
+        if (slot == tables.end() && bytes <= budget) {
+          slot = tables.emplace(goal, Slot{}).first;
+          slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, s.cost.gamma, load,
+                                                               static_cast<std::size_t>(steps));
+        } else if (slot != tables.end() && slot->second.changed_until > 0) {
+          slot->second.table->update(load, slot->second.changed_until);
+          slot->second.changed_until = 0;
+        }
+        if (slot != tables.end()) table = slot->second.table.get();
+      }
+      for (int t = 0; t < steps; ++t) per_step[t] = stwo.time_lower_bound(t);
+      const std::vector<double> prefix = prefix_sums(per_step);
+      const NegotiatedPolicy policy(world, load, old.rate_mbps, present, history);
+      const SearchQuery query{nodes[k].start, goal, old.departure, s.horizon(), s.motion.allow_wait};
+      SearchResult r = space_time_astar(world, policy, Heuristic{&it->second, &prefix, table}, query, arena);
+      if (!r.found) throw InputError("nc: a re-plan found no path (internal error)");
+      UavPlan p = old;
+      p.arrival = p.departure + static_cast<int>(r.nodes.size()) - 1;
+      p.length_m = 0;
+      for (std::size_t i = 1; i < r.nodes.size(); ++i)
+        p.length_m += world.move_length(world.move_between(r.nodes[i - 1], r.nodes[i]));
+      p.cost = r.cost;
+      p.expansions = r.expansions;
+      p.nodes = std::move(r.nodes);
+      p.serving = std::move(r.serving);
+      out.expansions += p.expansions;
+      if (options.on_replan) options.on_replan(k, load, present, history, p);
+      changed += p.nodes != old.nodes || p.serving != old.serving;
+      load.add_traffic(p.departure, p.serving, p.rate_mbps);
+      for (auto& [g, slot] : tables) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
+      current[k] = std::move(p);
+    }
+    Candidate c = assess(world, current);
+    out.rounds.push_back({round, c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost,
+                          c.metrics.avg_length_m, c.metrics.makespan, changed});
+    if (rank(c) < rank(best)) best = std::move(c);
+    if (changed == 0) break;
+    add_history();
+  }
+  out.uavs = std::move(best.uavs);
+  out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace stwo

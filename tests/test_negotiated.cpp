@@ -1,0 +1,131 @@
+// STWO-NC: every re-plan is an exact minimum of the negotiated cost it states
+// (brute-force Dijkstra over the space-time graph, under the other UAVs' load,
+// which falls when a UAV is ripped up), the kept plan is never worse than
+// STWO's by (PeakLoad, congestion), its result re-evaluates cleanly, and the
+// negotiated cost matches an independent recomputation.
+#include <gtest/gtest.h>
+
+#include <queue>
+
+#include "stwo/eval/evaluate.hpp"
+#include "stwo/search/negotiated.hpp"
+#include "support.hpp"
+
+using namespace stwo;
+using namespace stwo::test;
+
+namespace {
+
+bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
+
+// Plain Dijkstra over (node, tau) with the negotiated node cost.
+double brute_force(const World& w, const UavSpec& u, const std::function<double(int, int)>& node_cost) {
+  const auto nodes = validate_uavs(w);
+  const int start = w.snap(u.start), goal = w.snap(u.goal), T = w.scenario().horizon();
+  const int n = w.node_count();
+  std::vector<double> dist(static_cast<std::size_t>(n) * (T + 1), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[start] = 0;
+  open.push({0, static_cast<std::size_t>(start)});
+  while (!open.empty()) {
+    auto [d, s] = open.top();
+    open.pop();
+    if (d > dist[s]) continue;
+    const int p = static_cast<int>(s % n), tau = static_cast<int>(s / n);
+    if (p == goal) return d;
+    if (tau == T) continue;
+    for (int m = 0; m <= (w.scenario().motion.allow_wait ? kWait : kMoveCount - 1); ++m) {
+      if (m < kMoveCount && !(w.move_mask(p) & (1u << m))) continue;
+      const int q = m == kWait ? p : w.move_target(p, m);
+      const std::size_t s2 = static_cast<std::size_t>(tau + 1) * n + q;
+      const double c = d + (w.scenario().cost.alpha * w.move_length(m) + node_cost(q, u.departure + tau + 1));
+      if (c < dist[s2]) dist[s2] = c, open.push({c, s2});
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(Negotiated, EveryReplanIsExactUnderTheCostItStates) {
+  int replans = 0, with_history = 0;
+  for (std::uint64_t seed = 0; seed < 16; ++seed) {
+    RandomOptions o;
+    o.allow_wait = seed % 2;
+    o.departures = (seed / 2) % 2;
+    o.background = (seed / 4) % 2;
+    const Scenario s = random_scenario(500 + seed, o);
+    const World w(s);
+    PlanOptions options;
+    options.nc_rounds = 3;
+    options.use_tables = seed % 3 != 0;
+    options.on_replan = [&](int k, const LoadState& others, double present,
+                            const std::vector<std::vector<double>>& history, const UavPlan& p) {
+      const double best = brute_force(w, s.uavs[k], [&](int q, int t) {
+        return negotiated_serve(w, others, s.uavs[k].rate_mbps, present, history, q, t).cost;
+      });
+      ASSERT_TRUE(near(p.cost, best)) << "seed " << seed << " uav " << k << ": " << p.cost << " vs " << best;
+      ++replans;
+      for (const auto& row : history)
+        for (double h : row) with_history += h > 0;
+    };
+    (void)plan(w, Method::Nc, options);
+  }
+  EXPECT_GT(replans, 100);
+  EXPECT_GT(with_history, 0);  // some re-plans saw history costs
+}
+
+TEST(Negotiated, ServeMatchesAnIndependentRecomputation) {
+  const Scenario s = random_scenario(77, {.background = true});
+  const World w(s);
+  const Reference ref(s);
+  const PlanResult r = plan(w, Method::Stwo);
+  LoadState others(w, time_steps_needed(w));
+  for (std::size_t k = 1; k < r.uavs.size(); ++k) others.add_traffic(r.uavs[k].departure, r.uavs[k].serving, r.uavs[k].rate_mbps);
+  const std::vector<UavPlan> earlier(r.uavs.begin() + 1, r.uavs.end());
+  const auto L = ref.loads(earlier, time_steps_needed(w));
+  const double rate = s.uavs[0].rate_mbps, present = 3.0;
+  for (int n = 0; n < w.node_count(); ++n) {
+    if (!w.passable(n)) continue;
+    for (int t = 0; t < 5; ++t) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int b = 0; b < w.bs_count(); ++b) {
+        if (!ref.eligible(w.node_i(n), w.node_j(n), b)) continue;
+        double u = 0;
+        for (const auto& name : s.base_stations[b].backhaul)
+          for (std::size_t l = 0; l < s.links.size(); ++l)
+            if (s.links[l].name == name) u = std::max(u, (L.gbps[l][t] + rate / 1000) / s.links[l].capacity_gbps);
+        const double csig = std::max(0.0, s.radio.rsrp_target_dbm - ref.rsrp(w.node_i(n), w.node_j(n), b));
+        const double copt = u + s.cost.k * std::pow(std::max(0.0, u - s.cost.theta), 2);
+        best = std::min(best, s.cost.beta * csig + s.cost.gamma * (copt + present * std::max(0.0, u - 1)));
+      }
+      EXPECT_NEAR(negotiated_serve(w, others, rate, present, {}, n, t).cost, best, 1e-6 * std::max(1.0, best));
+    }
+  }
+}
+
+TEST(Negotiated, KeepsAPlanNoWorseThanStwoAndReEvaluatesCleanly) {
+  int strictly_better = 0;
+  for (std::uint64_t seed = 0; seed < 24; ++seed) {
+    const Scenario s = random_scenario(700 + seed, {.departures = seed % 2 == 1});
+    const World w(s);
+    const Metrics stwo = compute_metrics(w, plan(w, Method::Stwo).uavs);
+    const PlanResult nc = plan(w, Method::Nc);
+    const Metrics m = compute_metrics(w, nc.uavs);
+    EXPECT_LE(m.peak_load, stwo.peak_load + 1e-12) << seed;
+    if (m.peak_load == stwo.peak_load) {
+      EXPECT_LE(m.congestion_ratio, stwo.congestion_ratio + 1e-12) << seed;
+    }
+    strictly_better += m.peak_load < stwo.peak_load - 1e-12;
+    ASSERT_FALSE(nc.rounds.empty());
+    EXPECT_EQ(nc.rounds[0].peak_load, stwo.peak_load);
+    const Evaluation ev = evaluate_plans(w, Method::Nc, nc.uavs);
+    ASSERT_TRUE(ev.problems.empty()) << ev.problems.front();
+    for (std::size_t k = 0; k < nc.uavs.size(); ++k) EXPECT_TRUE(near(ev.costs[k], nc.uavs[k].cost));
+    // Deterministic.
+    const PlanResult again = plan(w, Method::Nc);
+    for (std::size_t k = 0; k < nc.uavs.size(); ++k) EXPECT_EQ(again.uavs[k].nodes, nc.uavs[k].nodes);
+  }
+  EXPECT_GT(strictly_better, 0);
+}
+
+}  // namespace
