@@ -100,3 +100,22 @@ TEST_F(Beyond, OrderedPlanPassesCheckAndBadOrderIsAUsageError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Beyond, NcRecordsItsRoundsAndPassesCheck) {
+  const CliResult r = stwo("plan --uavs 8 --method nc --rounds 2 --out nc.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(slurp(dir_ / "nc.json"));
+  EXPECT_EQ(j.at("method"), "nc");
+  const auto& rounds = j.at("stats").at("rounds");
+  ASSERT_GE(rounds.size(), 2u);
+  EXPECT_LE(rounds.size(), 3u);
+  EXPECT_EQ(rounds[0].at("round"), 0);
+  EXPECT_LE(j.at("metrics").at("peak_load").get<double>(), rounds[0].at("peak_load").get<double>() + 1e-12);
+  const CliResult c = stwo("check nc.json");
+  EXPECT_EQ(c.status, 0) << c.out << c.err;
+  EXPECT_EQ(stwo("plan --uavs 8 --method nc --rounds -1 --out x.json").status, 2);
+}
+
+}  // namespace
