@@ -121,8 +121,20 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
   add_history();
 
   // The heuristic's parts: STWO's static bound and, per goal, a cost-to-go
-  // table kept exact for the load of the other UAVs (see negotiated.hpp).
-  const StwoPolicy stwo(world, load);
+  // table kept exact for the load of the other UAVs (see negotiated.hpp) plus
+  // the smallest rate of any UAV on every link (just below it, so that
+  // rounding cannot lift it above a UAV's own-traffic U): every re-planned
+  // UAV counts at least that much own traffic wherever it flies, so the table
+  // stays a lower bound of the negotiated cost and is far tighter than one
+  // without own traffic (every airborne step then costs its marginal load).
+  double min_rate = std::numeric_limits<double>::infinity();
+  for (const auto& u : s.uavs) min_rate = std::min(min_rate, u.rate_mbps);
+  Scenario with_own = s;
+  for (auto& l : with_own.links) l.background_gbps += min_rate * (1 - 1e-9) / 1000.0;
+  const World own_world(with_own);
+  LoadState table_load(own_world, steps);
+  for (const auto& u : out.uavs) table_load.add_traffic(u.departure, u.serving, u.rate_mbps);
+  const StwoPolicy stwo(world, table_load);
   std::vector<double> static_part(world.node_count());
   for (int n = 0; n < world.node_count(); ++n) static_part[n] = stwo.static_lower_bound(n);
   std::vector<double> terms(static_cast<std::size_t>(world.node_count()) * world.bs_count(),
@@ -146,6 +158,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
     for (int k : out.planning_order) {
       const UavPlan old = current[k];
       load.add_traffic(old.departure, old.serving, -old.rate_mbps);  // rip up
+      table_load.add_traffic(old.departure, old.serving, -old.rate_mbps);
       for (auto& [g, slot] : tables) slot.changed_until = std::max(slot.changed_until, old.arrival + 1);
       const int goal = nodes[k].goal;
       auto it = to_go.find(goal);
@@ -154,14 +167,14 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       const CostToGoTable* table = nullptr;
       if (options.use_tables) {
         auto slot = tables.find(goal);
-        const double bytes = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(load)) *
+        const double bytes = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(table_load)) *
                              static_cast<double>(tables.size() + (slot == tables.end()));
         if (slot == tables.end() && bytes <= budget) {
           slot = tables.emplace(goal, Slot{}).first;
-          slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, s.cost.gamma, load,
+          slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, s.cost.gamma, table_load,
                                                                static_cast<std::size_t>(steps));
         } else if (slot != tables.end() && slot->second.changed_until > 0) {
-          slot->second.table->update(load, slot->second.changed_until);
+          slot->second.table->update(table_load, slot->second.changed_until);
           slot->second.changed_until = 0;
         }
         if (slot != tables.end()) table = slot->second.table.get();
@@ -185,6 +198,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       if (options.on_replan) options.on_replan(k, load, present, history, p);
       changed += p.nodes != old.nodes || p.serving != old.serving;
       load.add_traffic(p.departure, p.serving, p.rate_mbps);
+      table_load.add_traffic(p.departure, p.serving, p.rate_mbps);
       for (auto& [g, slot] : tables) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
       current[k] = std::move(p);
     }
