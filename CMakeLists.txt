@@ -66,6 +66,9 @@ add_library(stwo_core
   src/stwo/search/heuristic.cpp
   src/stwo/search/planners.cpp
   src/stwo/search/memory_estimate.cpp
+  src/stwo/search/bound.cpp
+  src/stwo/search/order.cpp
+  src/stwo/search/negotiated.cpp
   src/stwo/eval/metrics.cpp
   src/stwo/eval/evaluate.cpp
   src/stwo/io/files.cpp
@@ -106,7 +109,8 @@ add_library(stwo_cli_lib
   src/cli/cmd_generate.cpp
   src/cli/cmd_sweep.cpp
   src/cli/cmd_reproduce.cpp
-  src/cli/cmd_import.cpp)
+  src/cli/cmd_import.cpp
+  src/cli/cmd_bound.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_import)
 # `stwo reproduce` runs the figure and report script from the source tree

@@ -27,6 +27,7 @@ int run(int argc, char** argv) {
   add_export_command(app, action);
   add_report_command(app, action);
   add_import_command(app, action);
+  add_bound_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -64,6 +64,9 @@ std::vector<Method> parse_methods(const std::vector<std::string>& names, const s
 struct SearchArgs {
   double table_memory_mb = PlanOptions{}.table_memory_mb;
   bool no_tables = false;
+  // --order: the sequential methods' planning order (this one changes results).
+  std::string order = "given";
+  int rounds = PlanOptions{}.nc_rounds;  // --rounds (nc)
 };
 
 void add_search_options(CLI::App& cmd, SearchArgs& a);
@@ -104,5 +107,6 @@ void add_reproduce_command(CLI::App& app, Action& action);
 void add_export_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 void add_import_command(CLI::App& app, Action& action);
+void add_bound_command(CLI::App& app, Action& action);
 
 }  // namespace stwo::cli
