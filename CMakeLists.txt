@@ -38,6 +38,7 @@ endif()
 
 add_library(stwo_core
   src/stwo/model/radio.cpp
+  src/stwo/model/los_grid.cpp
   src/stwo/model/optical.cpp
   src/stwo/model/world.cpp
   src/stwo/model/default_scenario.cpp

@@ -8,6 +8,8 @@
 //   BM_BaseStations/method:M/bs:B        generate_city 100 x 100, B BSs, 100 UAVs
 //   BM_Tables/method:M/tables:T          default scenario, 40 UAVs, exact
 //                                        cost-to-go tables on (1) or off (0)
+//   BM_Preset/method:M/preset:P/eps_pct:E  `stwo generate --preset district` (P 0)
+//                                        or `city` (P 1), --suboptimality E/100
 //
 // Iteration counts are Google Benchmark's default (enough for 0.5 s, so one
 // for the slow cases); the slowest case takes about 10 s and the whole suite
@@ -133,6 +135,25 @@ void BM_Tables(benchmark::State& state) {
 BENCHMARK(BM_Tables)
     ->ArgNames({"method", "tables"})
     ->ArgsProduct({{kOptical, kStwo}, {1, 0}})
+    ->Unit(benchmark::kMillisecond);
+
+// 5. The presets of issue 8 (SPEC §13). World construction is outside the
+// timed loop (about 1 s for district, see docs/PERFORMANCE.md for city).
+void BM_Preset(benchmark::State& state) {
+  stwo::CityOptions o;
+  stwo::apply_city_preset(state.range(1) == 0 ? "district" : "city", o);
+  stwo::PlanOptions options;
+  options.suboptimality = static_cast<double>(state.range(2)) / 100.0;
+  time_plan(state, stwo::generate_city(o), method_of(state), options);
+}
+BENCHMARK(BM_Preset)
+    ->ArgNames({"method", "preset", "eps_pct"})
+    ->Args({kVanilla, 0, 0})
+    ->Args({kStwo, 0, 0})
+    ->Args({kStwo, 0, 5})
+    ->Args({kVanilla, 1, 0})
+    ->Args({kStwo, 1, 5})
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

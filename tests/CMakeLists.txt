@@ -9,7 +9,9 @@ add_executable(stwo_tests
   test_heuristic.cpp
   test_evaluate.cpp
   test_io.cpp
-  test_sweep.cpp)
+  test_sweep.cpp
+  test_scale.cpp
+  test_suboptimality.cpp)
 target_link_libraries(stwo_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(stwo_tests DISCOVERY_TIMEOUT 60)
 

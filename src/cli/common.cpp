@@ -81,6 +81,11 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
                  "Memory for the exact cost-to-go tables; past it the plain heuristic serves")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--suboptimality", a.suboptimality,
+                 "EPS >= 0: every UAV's cost within (1 + EPS) of its optimum given the load it saw "
+                 "(0: exact); the result records uavs[k].bound")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--no-tables", a.no_tables, "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
 }
 
@@ -90,6 +95,7 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   PlanOptions options;
   options.table_memory_mb = search.table_memory_mb;
   options.use_tables = !search.no_tables;
+  options.suboptimality = search.suboptimality;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
   try {
     PlanResult r = plan(world, method, options);

@@ -49,6 +49,7 @@ std::vector<Method> parse_methods(const std::vector<std::string>& names, const s
 struct SearchArgs {
   double table_memory_mb = PlanOptions{}.table_memory_mb;
   bool no_tables = false;
+  double suboptimality = 0;
 };
 
 void add_search_options(CLI::App& cmd, SearchArgs& a);

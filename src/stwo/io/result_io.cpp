@@ -1,5 +1,7 @@
 #include "stwo/io/result_io.hpp"
 
+#include <algorithm>
+
 #include "stwo/io/scenario_io.hpp"
 
 namespace stwo {
@@ -41,6 +43,7 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
                     {"length_m", u.length_m},
                     {"cost", u.cost},
                     {"expansions", u.expansions}});
+    if (result.suboptimality > 0) uavs.back()["bound"] = u.bound;
   }
   j["uavs"] = std::move(uavs);
   const auto loads = link_loads_gbps(world, result.uavs);
@@ -56,6 +59,15 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
   j["metrics"] = metrics_to_json(metrics);
   json stats = {{"expansions", result.expansions}};
   if (include_timing) stats["wall_ms"] = result.wall_ms;
+  if (result.suboptimality > 0) {
+    // What the bounded mode certified: every cost <= (1 + EPS) * bound.
+    double worst = 1.0;
+    for (const auto& u : result.uavs)
+      if (u.bound > 0) worst = std::max(worst, u.cost / u.bound);
+    stats["suboptimality"] = result.suboptimality;
+    stats["certified_ratio_max"] = worst;
+    stats["table_updates_skipped"] = result.tables_skipped;
+  }
   j["stats"] = std::move(stats);
   return j;
 }

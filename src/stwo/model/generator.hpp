@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 #include "stwo/model/scenario.hpp"
 
@@ -25,11 +27,24 @@ struct CityOptions {
   double bs_agg_gbps = 50.0;
   double agg_core_gbps = 100.0;
   std::uint64_t seed = 1;
+  // Goals drawn from this many hub nodes (1: the classic single goal).
+  int goals = 1;
+  // Departures uniform in [0, departure_window] steps (0: all leave at once).
+  int departure_window = 0;
+  std::optional<double> rsrp_min_dbm;  // attach floor written to radio.rsrp_min_dbm
 };
+
+// Applies `--preset district|city` (SPEC §13) to `options`; false for an unknown
+// name. Explicit options are applied after it by the caller, so they override.
+bool apply_city_preset(const std::string& name, CityOptions& options);
 
 // A random city: buildings, BSs on a jittered lattice each homed on an AGG,
 // UAVs starting in the lower-left 60 % and flying to a common goal near the
-// upper-right corner (the layout of the paper's experiment, scaled).
+// upper-right corner (the layout of the paper's experiment, scaled). With
+// goals > 1 or a departure window the UAVs are written out explicitly (the
+// scenario then has no uav_generator: one goal and one departure cannot
+// describe them). Building footprints shrink as 1/sqrt(buildings/10) past 10
+// buildings so that they cover about the same share of the city at any count.
 Scenario generate_city(const CityOptions& options);
 
 }  // namespace stwo

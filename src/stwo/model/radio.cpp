@@ -28,10 +28,14 @@ bool segment_hits_box(const Point3& p, const Point3& q, const Building& box) {
   return true;
 }
 
+bool segment_hits_building(const Point3& p, const Point3& q, const Building& building) {
+  return segment_hits_box(p, q, building);
+}
+
 bool line_of_sight_blocked(const Point3& uav, const Point3& bs,
                            const std::vector<Building>& buildings) {
   return std::any_of(buildings.begin(), buildings.end(),
-                     [&](const Building& b) { return segment_hits_box(uav, bs, b); });
+                     [&](const Building& b) { return segment_hits_building(uav, bs, b); });
 }
 
 // Eq. (3)

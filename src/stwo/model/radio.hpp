@@ -13,6 +13,12 @@ struct Point3 {
 // shares at least one point with the building box, touching included.
 bool segment_hits_box(const Point3& p, const Point3& q, const Building& box);
 
+// The one exact per-building test every line-of-sight query runs: today the
+// box test above (buildings are boxes x0..x1 x y0..y1 x 0..height_m). A
+// building of another shape plugs in here, keeping x0..y1 as its bounding box
+// (BuildingGrid buckets by it).
+bool segment_hits_building(const Point3& p, const Point3& q, const Building& building);
+
 // True when any building blocks the straight UAV-BS segment (SPEC §1).
 bool line_of_sight_blocked(const Point3& uav, const Point3& bs,
                            const std::vector<Building>& buildings);

@@ -1,5 +1,8 @@
 #include "stwo/model/world.hpp"
 
+#include "stwo/model/los_grid.hpp"
+#include "stwo/model/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -82,7 +85,7 @@ void validate_static(const Scenario& s) {
 
 }  // namespace
 
-World::World(const Scenario& scenario)
+World::World(const Scenario& scenario, int threads)
     : scenario_(scenario),
       width_(scenario.grid.width),
       height_(scenario.grid.height),
@@ -121,32 +124,7 @@ World::World(const Scenario& scenario)
       }
   }
 
-  // Radio tables: Eq. (3) per node and BS, then the eligible BSs in serving order.
-  rsrp_.resize(static_cast<std::size_t>(n_nodes) * bs_count_);
-  order_.resize(rsrp_.size());
-  eligible_count_.assign(n_nodes, 0);
-  const auto& radio = scenario_.radio;
-  std::vector<std::uint16_t> idx(bs_count_);
-  for (int n = 0; n < n_nodes; ++n) {
-    const Point3 p = node_point(n);
-    double* row = &rsrp_[static_cast<std::size_t>(n) * bs_count_];
-    for (int b = 0; b < bs_count_; ++b) {
-      const auto& bs = scenario_.base_stations[b];
-      const Point3 q{bs.x, bs.y, bs.height_m};
-      const double d = std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) +
-                                 (p.z - q.z) * (p.z - q.z));
-      row[b] = rsrp_dbm(radio.p0_dbm, d, line_of_sight_blocked(p, q, scenario_.buildings),
-                        radio.block_loss_db);
-    }
-    std::iota(idx.begin(), idx.end(), 0);
-    std::stable_sort(idx.begin(), idx.end(),
-                     [&](std::uint16_t a, std::uint16_t b) { return row[a] > row[b]; });
-    std::uint16_t count = 0;
-    for (int k = 0; k < bs_count_; ++k)
-      if (!radio.rsrp_min_dbm || row[idx[k]] >= *radio.rsrp_min_dbm) ++count;
-    std::copy(idx.begin(), idx.end(), &order_[static_cast<std::size_t>(n) * bs_count_]);
-    eligible_count_[n] = count;
-  }
+  compute_radio(resolve_threads(threads));
 
   // Legal moves per node (no corner cutting).
   for (int m = 0; m <= kMoveCount; ++m) {
@@ -170,6 +148,90 @@ World::World(const Scenario& scenario)
     }
     move_mask_[n] = mask;
   }
+}
+
+// Radio tables: Eq. (3) for every node and BS in range, then each node's
+// eligible BSs in serving order. Nodes are split over the threads in
+// contiguous slices whose lists are concatenated in node order.
+void World::compute_radio(int threads) {
+  const int n_nodes = node_count();
+  const auto& radio = scenario_.radio;
+  const BuildingGrid buildings(scenario_.buildings);
+  // Beyond this distance even an unblocked BS is below the floor: no line of
+  // sight test is needed there. The exact Eq. (3) comparison still decides
+  // every BS inside a hair more than the range.
+  double range2 = std::numeric_limits<double>::infinity();
+  if (radio.rsrp_min_dbm) {
+    const double range = std::pow(10.0, (radio.p0_dbm - *radio.rsrp_min_dbm) / 20.0);
+    range2 = std::max(1.0, range) * std::max(1.0, range) * (1.0 + 1e-9);
+  }
+  struct Slice {
+    std::vector<std::uint32_t> count;
+    std::vector<std::uint16_t> bs;
+    std::vector<double> rsrp;
+  };
+  std::vector<Slice> slices(static_cast<std::size_t>(threads));
+  parallel_slices(n_nodes, threads, [&](long long begin, long long end, int part) {
+    Slice& out = slices[static_cast<std::size_t>(part)];
+    BuildingGrid::Query los(buildings);
+    std::vector<std::pair<double, std::uint16_t>> row;
+    for (long long n = begin; n < end; ++n) {
+      const Point3 p = node_point(static_cast<int>(n));
+      row.clear();
+      for (int b = 0; b < bs_count_; ++b) {
+        const auto& bs = scenario_.base_stations[b];
+        const Point3 q{bs.x, bs.y, bs.height_m};
+        const double d2 = (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
+        if (d2 > range2) continue;
+        const double d = std::sqrt(d2);
+        if (radio.rsrp_min_dbm && rsrp_dbm(radio.p0_dbm, d, false, radio.block_loss_db) < *radio.rsrp_min_dbm)
+          continue;
+        const double r = rsrp_dbm(radio.p0_dbm, d, los.blocked(p, q), radio.block_loss_db);
+        if (radio.rsrp_min_dbm && r < *radio.rsrp_min_dbm) continue;
+        row.push_back({r, static_cast<std::uint16_t>(b)});
+      }
+      // RSRP descending, then BS index ascending (SPEC §3's tie rule).
+      std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : a.second < b.second;
+      });
+      out.count.push_back(static_cast<std::uint32_t>(row.size()));
+      for (const auto& [r, b] : row) {
+        out.bs.push_back(b);
+        out.rsrp.push_back(r);
+      }
+    }
+  });
+  elig_start_.assign(static_cast<std::size_t>(n_nodes) + 1, 0);
+  std::size_t total = 0;
+  for (const auto& sl : slices) total += sl.bs.size();
+  elig_bs_.reserve(total);
+  elig_rsrp_.reserve(total);
+  std::size_t n = 0;
+  for (auto& sl : slices) {
+    for (std::uint32_t c : sl.count) {
+      elig_start_[n + 1] = elig_start_[n] + c;
+      ++n;
+    }
+    elig_bs_.insert(elig_bs_.end(), sl.bs.begin(), sl.bs.end());
+    elig_rsrp_.insert(elig_rsrp_.end(), sl.rsrp.begin(), sl.rsrp.end());
+    sl = Slice{};
+  }
+}
+
+double World::rsrp(int n, int bs) const {
+  const auto list = eligible(n);
+  for (std::size_t k = 0; k < list.size(); ++k)
+    if (list[k] == bs) return eligible_rsrp(n, k);
+  const auto& b = scenario_.base_stations.at(static_cast<std::size_t>(bs));
+  const Point3 p = node_point(n), q{b.x, b.y, b.height_m};
+  const double d = std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z));
+  return rsrp_dbm(scenario_.radio.p0_dbm, d, line_of_sight_blocked(p, q, scenario_.buildings),
+                  scenario_.radio.block_loss_db);
+}
+
+std::size_t World::bytes() const {
+  return elig_start_.size() * sizeof(std::uint64_t) + elig_bs_.size() * sizeof(std::uint16_t) +
+         elig_rsrp_.size() * sizeof(double) + no_fly_.size() + move_mask_.size();
 }
 
 Point3 World::node_point(int n) const {

@@ -1,6 +1,6 @@
 // The scenario compiled for search: node grid, no-fly mask, precomputed radio
-// tables (RSRP per node and BS, eligible BSs in serving order), backhaul paths
-// as link indices, and per-node legal moves.
+// tables (per node, only its eligible BSs in serving order with their RSRP),
+// backhaul paths as link indices, and per-node legal moves.
 #pragma once
 
 #include <array>
@@ -27,7 +27,9 @@ class World {
  public:
   // Validates the static part of the scenario (grid, links, BSs, parameters);
   // throws InputError naming the field. UAVs are checked by validate_uavs().
-  explicit World(const Scenario& scenario);
+  // The radio tables are computed on `threads` threads (0: every core); the
+  // result does not depend on it.
+  explicit World(const Scenario& scenario, int threads = 0);
 
   const Scenario& scenario() const { return scenario_; }
   int width() const { return width_; }
@@ -43,7 +45,7 @@ class World {
   int snap(Point2 p) const;
 
   bool no_fly(int n) const { return no_fly_[n] != 0; }
-  bool coverage_hole(int n) const { return eligible_count_[n] == 0; }
+  bool coverage_hole(int n) const { return elig_start_[n + 1] == elig_start_[n]; }
   bool passable(int n) const { return !no_fly(n) && !coverage_hole(n); }
 
   // Bit m set when move m (0..7) from n is legal: target on the grid and
@@ -58,18 +60,32 @@ class World {
   int link_count() const { return static_cast<int>(scenario_.links.size()); }
   const std::vector<int>& backhaul(int bs) const { return backhaul_[bs]; }
 
-  double rsrp(int n, int bs) const { return rsrp_[static_cast<std::size_t>(n) * bs_count_ + bs]; }
+  // RSRP of any BS at n: stored for eligible BSs, recomputed (brute-force line
+  // of sight) for the others, which no plan ever serves from.
+  double rsrp(int n, int bs) const;
   double csig(int n, int bs) const {
     return signal_cost(scenario_.radio.rsrp_target_dbm, rsrp(n, bs));
   }
   // Eligible BSs at n, by RSRP descending then index ascending: scanning in this
-  // order with a strict "<" applies SPEC §3's tie rule by itself.
+  // order with a strict "<" applies SPEC §3's tie rule by itself. Their C_sig
+  // is then non-decreasing along the list, which lets a min over BSs stop
+  // early (planners.hpp). The RSRPs are the doubles of Eq. (3), not narrowed.
   std::span<const std::uint16_t> eligible(int n) const {
-    return {&order_[static_cast<std::size_t>(n) * bs_count_],
-            static_cast<std::size_t>(eligible_count_[n])};
+    return {elig_bs_.data() + elig_start_[n], static_cast<std::size_t>(elig_start_[n + 1] - elig_start_[n])};
   }
-  int best_rsrp_bs(int n) const { return order_[static_cast<std::size_t>(n) * bs_count_]; }
-  double min_csig(int n) const { return csig(n, best_rsrp_bs(n)); }
+  // The k-th eligible BS's RSRP and C_sig at n (k indexes eligible(n)).
+  double eligible_rsrp(int n, std::size_t k) const { return elig_rsrp_[elig_start_[n] + k]; }
+  double eligible_csig(int n, std::size_t k) const {
+    return signal_cost(scenario_.radio.rsrp_target_dbm, eligible_rsrp(n, k));
+  }
+  // Strongest eligible BS (-1 in a coverage hole, which no path enters).
+  int best_rsrp_bs(int n) const { return coverage_hole(n) ? -1 : elig_bs_[elig_start_[n]]; }
+  // Its C_sig, the least at n (0 in a coverage hole).
+  double min_csig(int n) const { return coverage_hole(n) ? 0.0 : eligible_csig(n, 0); }
+  // Eligible (node, BS) pairs in all: the size of the sparse radio lists.
+  std::size_t eligible_pairs() const { return elig_bs_.size(); }
+  // Bytes the compiled world's arrays take (for memory estimates).
+  std::size_t bytes() const;
 
  private:
   Scenario scenario_;
@@ -80,9 +96,12 @@ class World {
   std::array<int, 9> move_offset_{};
   std::array<double, 9> move_length_{};
   std::vector<std::vector<int>> backhaul_;
-  std::vector<double> rsrp_;
-  std::vector<std::uint16_t> order_;
-  std::vector<std::uint16_t> eligible_count_;
+  // Sparse radio lists (CSR): node n's eligible BSs are entries
+  // elig_start_[n] .. elig_start_[n+1]-1, in serving order.
+  std::vector<std::uint64_t> elig_start_;
+  std::vector<std::uint16_t> elig_bs_;
+  std::vector<double> elig_rsrp_;
+  void compute_radio(int threads);
 };
 
 // A UAV's start and goal as nodes.

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "stwo/model/optical.hpp"
+#include "stwo/model/parallel.hpp"
 
 #include <deque>
 #include <functional>
@@ -74,49 +75,50 @@ double CostToGoTable::bytes_for(const World& world, int layers) {
          static_cast<double>(layers) * sizeof(double);
 }
 
+double CostToGoTable::fixed_bytes_for(const World& world) {
+  // Flat part and four diagonal penalties per cell, one cell index per node.
+  return bytes_for(world, 5) + 4.0 * world.node_count();
+}
+
 int CostToGoTable::layers_for(const LoadState& load) {
   return std::min(load.quiet_from(), load.time_steps() - 1);
 }
 
-CostToGoTable::CostToGoTable(const World& world, int goal, const std::vector<double>& terms,
-                             double gamma, const LoadState& load, std::size_t max_layers_reserved)
-    : goal_(goal),
+CostToGoTable::CostToGoTable(const World& world, int goal, double term_scale, double gamma,
+                             const LoadState& load, int threads, std::size_t parallel_min_cells)
+    : world_(&world),
+      goal_(goal),
       width_(world.width()),
       height_(world.height()),
       stride_(static_cast<std::size_t>(world.width()) + 2),
       cells_((static_cast<std::size_t>(world.width()) + 2) * (static_cast<std::size_t>(world.height()) + 2)),
       bs_count_(world.bs_count()),
+      term_scale_(term_scale),
       gamma_(gamma),
-      allow_wait_(world.scenario().motion.allow_wait) {
+      allow_wait_(world.scenario().motion.allow_wait),
+      threads_(std::max(1, threads)),
+      parallel_min_cells_(parallel_min_cells) {
   const double inf = std::numeric_limits<double>::infinity();
   const double alpha = world.scenario().cost.alpha;
   alen_straight_ = alpha * world.move_length(0);
   alen_diagonal_ = alpha * world.move_length(4);
   const int n = world.node_count();
-  terms_.assign(static_cast<std::size_t>(bs_count_) * cells_, inf);
-  for (int b = 0; b < bs_count_; ++b)
-    for (int p = 0; p < n; ++p)
-      terms_[static_cast<std::size_t>(b) * cells_ + padded(p)] = terms[static_cast<std::size_t>(b) * n + p];
   diag_penalty_.assign(4 * cells_, inf);
   for (int p = 0; p < n; ++p)
     for (int m = 4; m < kMoveCount; ++m)
       if (world.move_mask(p) & (1u << m)) diag_penalty_[(m - 4) * cells_ + padded(p)] = 0.0;
   cell_of_.resize(n);
   for (int p = 0; p < n; ++p) cell_of_[p] = static_cast<std::uint32_t>(padded(p));
-  // Room for every layer the load can need (within the caller's budget), so
-  // growing never copies.
-  layers_.reserve(std::min<std::size_t>(load.time_steps(), max_layers_reserved) * cells_);
-  w_.assign(3 * stride_, inf);
-  a_.assign(3 * stride_, inf);
-  d_.assign(3 * stride_, inf);
 
   // Flat part: the static cost to go under background load only.
-  std::vector<double> w_background(n, inf);
+  std::vector<double> oc(static_cast<std::size_t>(bs_count_));
   const std::vector<double>& bg = load.background_c_opt();
-  for (int b = 0; b < bs_count_; ++b) {
-    const double oc = gamma_ * bg[b];
-    for (int p = 0; p < n; ++p)
-      w_background[p] = std::min(w_background[p], terms[static_cast<std::size_t>(b) * n + p] + oc);
+  for (int b = 0; b < bs_count_; ++b) oc[b] = gamma_ * bg[b];
+  const double oc_floor = gamma_ * *std::min_element(bg.begin(), bg.end());
+  std::vector<double> w_background(n, inf), row(stride_);
+  for (int j = 0; j < height_; ++j) {
+    node_costs(static_cast<std::size_t>(j) + 1, oc.data(), oc_floor, row.data());
+    for (int i = 0; i < width_; ++i) w_background[world.node(i, j)] = row[static_cast<std::size_t>(i) + 1];
   }
   const std::vector<double> h = static_cost_to_go(world, goal, w_background, alpha).cost;
   flat_.assign(cells_, inf);
@@ -124,50 +126,54 @@ CostToGoTable::CostToGoTable(const World& world, int goal, const std::vector<dou
   update(load, std::numeric_limits<int>::max());
 }
 
-// One backward layer: J(p, t) = min over moves of (alpha*len + w(q, t+1)) + J(q, t+1),
-// w(q, t+1) = min_b (term(b, q) + gamma*C_opt(b, t+1)). Row by row, with the
-// straight and diagonal candidates of three rows in a small rolling buffer
-// that stays in L1, and branch-free loops that the compiler vectorises.
-void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, double* j_out) const {
-  const std::size_t s = stride_;
-  const std::size_t rows = cells_ / s;
-  const double* copt = load.c_opt_row(t + 1);
-  double oc[kMaxBsInline];
-  std::vector<double> oc_heap;
-  double* ocp = oc;
-  if (bs_count_ > kMaxBsInline) {
-    oc_heap.resize(bs_count_);
-    ocp = oc_heap.data();
+// w(p) = min over eligible b of term_scale*C_sig(p, b) + oc[b], with the
+// early exit of StwoPolicy::serve (the same proof: the term is non-decreasing
+// along eligible(p), oc[b] >= oc_floor), so the value is the full minimum's.
+void CostToGoTable::node_costs(std::size_t r, const double* oc, double oc_floor, double* w) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::fill_n(w, stride_, inf);
+  if (r == 0 || r > static_cast<std::size_t>(height_)) return;
+  const int j = static_cast<int>(r) - 1;
+  for (int i = 0; i < width_; ++i) {
+    const int p = world_->node(i, j);
+    if (!world_->passable(p)) continue;
+    const auto list = world_->eligible(p);
+    double best = inf;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const double term = term_scale_ * world_->eligible_csig(p, k);
+      if (term + oc_floor >= best) break;
+      const double v = term + oc[list[k]];
+      best = v < best ? v : best;
+    }
+    w[static_cast<std::size_t>(i) + 1] = best;
   }
-  for (int b = 0; b < bs_count_; ++b) ocp[b] = gamma_ * copt[b];
-  // Rows r-1, r, r+1 of a (straight) and d (diagonal) live in slots (r % 3).
+}
+
+// Interior rows [r0, r1) of one backward layer: J(p, t) = min over moves of
+// (alpha*len + w(q, t+1)) + J(q, t+1). The straight and diagonal candidates
+// of three rows live in a small rolling buffer (9 * stride doubles at
+// `buffers`) that stays in cache; the move loops are branch-free.
+void CostToGoTable::rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor,
+                         const double* j_next, double* j_out, double* buffers) const {
+  const std::size_t s = stride_;
+  double* w_ = buffers;
+  double* a_ = buffers + 3 * s;
+  double* d_ = buffers + 6 * s;
   auto fill_row = [&](std::size_t r) {
     double* w = &w_[(r % 3) * s];
     double* a = &a_[(r % 3) * s];
     double* d = &d_[(r % 3) * s];
-    const std::size_t base = r * s;
-    const double* term0 = &terms_[base];
-    for (std::size_t i = 0; i < s; ++i) w[i] = term0[i] + ocp[0];
-    for (int b = 1; b < bs_count_; ++b) {
-      const double* term = &terms_[static_cast<std::size_t>(b) * cells_ + base];
-      const double o = ocp[b];
-      for (std::size_t i = 0; i < s; ++i) {
-        const double v = term[i] + o;
-        w[i] = v < w[i] ? v : w[i];
-      }
-    }
-    const double* jn = &j_next[base];
+    node_costs(r, oc, oc_floor, w);
+    const double* jn = &j_next[r * s];
     for (std::size_t i = 0; i < s; ++i) {
       a[i] = (alen_straight_ + w[i]) + jn[i];
       d[i] = (alen_diagonal_ + w[i]) + jn[i];
     }
   };
   const double inf = std::numeric_limits<double>::infinity();
-  std::fill_n(j_out, s, inf);
-  std::fill_n(j_out + (rows - 1) * s, s, inf);
-  fill_row(0);
-  fill_row(1);
-  for (std::size_t r = 1; r + 1 < rows; ++r) {
+  fill_row(r0 - 1);
+  fill_row(r0);
+  for (std::size_t r = r0; r < r1; ++r) {
     fill_row(r + 1);
     const double* a_dn = &a_[((r - 1) % 3) * s];
     const double* a_md = &a_[(r % 3) * s];
@@ -206,18 +212,40 @@ void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, do
       }
     }
   }
+}
+
+void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, double* j_out) const {
+  const std::size_t s = stride_;
+  const std::size_t n_rows = cells_ / s;
+  const double* copt = load.c_opt_row(t + 1);
+  std::vector<double> oc(static_cast<std::size_t>(bs_count_));
+  for (int b = 0; b < bs_count_; ++b) oc[b] = gamma_ * copt[b];
+  const double oc_floor = gamma_ * load.min_c_opt(t + 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::fill_n(j_out, s, inf);
+  std::fill_n(j_out + (n_rows - 1) * s, s, inf);
+  const int parts = cells_ >= parallel_min_cells_ ? threads_ : 1;
+  std::vector<double> buffers(static_cast<std::size_t>(parts) * 9 * s);
+  const long long interior = static_cast<long long>(n_rows) - 2;
+  parallel_slices(interior, parts, [&](long long begin, long long end, int part) {
+    if (begin < end)
+      rows(static_cast<std::size_t>(begin) + 1, static_cast<std::size_t>(end) + 1, oc.data(), oc_floor, j_next,
+           j_out, &buffers[static_cast<std::size_t>(part) * 9 * s]);
+  });
   j_out[padded(goal_)] = 0.0;
 }
 
 void CostToGoTable::update(const LoadState& load, int changed_until) {
   const int new_flat = layers_for(load);
-  if (new_flat > t_flat_)
-    layers_.resize(static_cast<std::size_t>(new_flat) * cells_, std::numeric_limits<double>::infinity());
+  // New layers replace what was flat there, so every layer below them is
+  // recomputed too (top-down from the flat part), before any is read.
+  const bool grew = new_flat > t_flat_;
+  while (static_cast<int>(layers_.size()) < new_flat) layers_.emplace_back(new double[cells_]);
   t_flat_ = std::max(t_flat_, new_flat);
-  const int top = std::min(changed_until, t_flat_);
+  const int top = grew ? t_flat_ : std::min(changed_until, t_flat_);
   for (int t = top - 1; t >= 0; --t) {
-    const double* j_next = t + 1 >= t_flat_ ? flat_.data() : &layers_[static_cast<std::size_t>(t + 1) * cells_];
-    layer(load, t, j_next, &layers_[static_cast<std::size_t>(t) * cells_]);
+    const double* j_next = t + 1 >= t_flat_ ? flat_.data() : layers_[static_cast<std::size_t>(t + 1)].get();
+    layer(load, t, j_next, layers_[static_cast<std::size_t>(t)].get());
   }
 }
 

@@ -18,7 +18,9 @@
 // t + d(p) beyond the horizon cannot reach the goal in time and are pruned.
 #pragma once
 
+#include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "stwo/model/world.hpp"
@@ -64,16 +66,27 @@ class LoadState;
 // unchanged: update() recomputes only the layers below it.
 //
 // Layout: layers of a padded (width+2) x (height+2) grid whose border and
-// impassable cells hold +inf, so each layer is a few branch-free passes.
+// impassable cells hold +inf, so each layer is a few branch-free passes;
+// each layer is its own allocation (growing never copies the table). The
+// node cost reads the World's sparse radio lists (only eligible BSs) with
+// the same exact early exit as StwoPolicy::serve, so there is no B x cells
+// array. Rows of a layer are split over `threads` threads; each cell's value
+// does not depend on the split.
 class CostToGoTable {
  public:
-  // terms: term(b, p) BS-major over plain node indices, +inf where b is not
-  // eligible at p or p is impassable.
-  CostToGoTable(const World& world, int goal, const std::vector<double>& terms, double gamma,
-                const LoadState& load, std::size_t max_layers_reserved);
+  // The node cost is w(p, t) = min over eligible b of
+  //   term_scale * C_sig(p, b) + gamma * C_opt(b, t)
+  // (term_scale = beta for STWO, 0 for Optical-only). Layers are computed on
+  // `threads` threads when the grid has at least `parallel_min_cells` cells.
+  CostToGoTable(const World& world, int goal, double term_scale, double gamma, const LoadState& load,
+                int threads = 1, std::size_t parallel_min_cells = kParallelMinCells);
+
+  static constexpr std::size_t kParallelMinCells = 1u << 17;
 
   // Bytes the layers take for `layers` time steps on this world's grid.
   static double bytes_for(const World& world, int layers);
+  // Bytes of one table beyond its layers (flat part, penalties, indices).
+  static double fixed_bytes_for(const World& world);
   // Layers the table holds after an update under `load`.
   static int layers_for(const LoadState& load);
 
@@ -86,30 +99,34 @@ class CostToGoTable {
 
   double at(int node, int t) const {
     const std::size_t cell = cell_of_[node];
-    return t >= t_flat_ ? flat_[cell] : layers_[static_cast<std::size_t>(t) * cells_ + cell];
+    return t >= t_flat_ ? flat_[cell] : layers_[static_cast<std::size_t>(t)][cell];
   }
 
  private:
   std::size_t padded(int node) const {
     return static_cast<std::size_t>(node / width_ + 1) * stride_ + static_cast<std::size_t>(node % width_ + 1);
   }
+  // w(p) for every cell of padded row r (border and impassable cells +inf).
+  void node_costs(std::size_t r, const double* oc, double oc_floor, double* w) const;
   void layer(const LoadState& load, int t, const double* j_next, double* j_out) const;
-  static constexpr int kMaxBsInline = 64;
+  void rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor, const double* j_next,
+            double* j_out, double* buffers) const;
 
+  const World* world_;  // a pointer, so that tables stay movable
   int goal_;
   int width_, height_;
   std::size_t stride_, cells_;
   int t_flat_ = 0;
   int bs_count_;
-  double gamma_;
+  double term_scale_, gamma_;
   bool allow_wait_;
+  int threads_;
+  std::size_t parallel_min_cells_;
   double alen_straight_, alen_diagonal_;
-  std::vector<double> terms_;         // [b][cell]
   std::vector<double> diag_penalty_;  // [4][cell]: 0 or +inf (no corner cutting)
   std::vector<double> flat_;          // H_flat per cell
-  std::vector<double> layers_;        // [t][cell], t < t_flat_
+  std::vector<std::unique_ptr<double[]>> layers_;  // [t][cell], t < t_flat_
   std::vector<std::uint32_t> cell_of_;  // node -> padded cell
-  mutable std::vector<double> w_, a_, d_;  // three-row rolling buffers
 };
 
 }  // namespace stwo

@@ -1,6 +1,10 @@
 #include "stwo/search/planners.hpp"
 
+#include "stwo/model/parallel.hpp"
+
 #include <chrono>
+#include <cmath>
+#include <ios>
 #include <limits>
 #include <map>
 #include <set>
@@ -67,19 +71,6 @@ decltype(auto) with_policy(Method method, const World& world, const LoadState& l
 template <class Policy>
 constexpr bool kLoadAware = requires(const Policy& p) { p.load(); };
 
-// term(b, p) in BS-major order, +inf where b is not eligible at p or p is
-// impassable, so one layer of w is a few passes of adds and mins.
-template <class Policy>
-std::vector<double> bs_major_terms(const World& world, const Policy& policy) {
-  const int n = world.node_count(), nb = world.bs_count();
-  std::vector<double> terms(static_cast<std::size_t>(n) * nb, std::numeric_limits<double>::infinity());
-  for (int p = 0; p < n; ++p) {
-    if (!world.passable(p)) continue;
-    for (int b : world.eligible(p)) terms[static_cast<std::size_t>(b) * n + p] = policy.bs_term(p, b);
-  }
-  return terms;
-}
-
 void require_reachable(const StaticCostToGo& to_goal, const UavNodes& nodes, int horizon,
                        const UavSpec& spec, std::size_t k) {
   const int need = to_goal.steps[nodes.start];
@@ -114,9 +105,7 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
                                   world.scenario().cost.alpha);
   parts.time_prefix = time_prefix(policy, steps);
   if constexpr (kLoadAware<Policy>)
-    if (with_table)
-      parts.table.emplace(world, goal, bs_major_terms(world, policy), policy.gamma(), policy.load(),
-                          static_cast<std::size_t>(steps));
+    if (with_table) parts.table.emplace(world, goal, policy.term_scale(), policy.gamma(), policy.load());
   return parts;
 }
 
@@ -139,15 +128,13 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   constexpr std::size_t kMaxTables = 8;
   const double budget = options.table_memory_mb * 1024.0 * 1024.0;
   const bool uses_tables = sequential && options.use_tables;
-  const auto reserve_layers = static_cast<std::size_t>(
-      std::max(1.0, budget / std::max(1.0, CostToGoTable::bytes_for(world, 1)) / kMaxTables));
   std::set<int> over_budget;  // goals that fell back to the plain bound
-  std::vector<double> terms;
-  if constexpr (kLoadAware<Policy>)
-    if (uses_tables) terms = bs_major_terms(world, policy);
+  const int threads = resolve_threads(options.threads);
+  const double weight = 1.0 + options.suboptimality;
   struct TableSlot {
     std::unique_ptr<CostToGoTable> table;
     int changed_until = 0;  // traffic added since the last update lies before this step
+    bool stale_ok = false;  // EPS mode: the last search with it was cheap enough
   };
   std::map<int, TableSlot> tables;
   const int total = static_cast<int>(scenario.uavs.size());
@@ -163,7 +150,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     require_reachable(h, nodes[k], horizon, spec, k);
 
     const SearchQuery query{nodes[k].start, nodes[k].goal, spec.departure, horizon,
-                            scenario.motion.allow_wait};
+                            scenario.motion.allow_wait, weight};
     const CostToGoTable* table = nullptr;
     if constexpr (kLoadAware<Policy>) {
       const int goal = nodes[k].goal;
@@ -178,9 +165,11 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       }
       if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
         slot = tables.emplace(goal, TableSlot{}).first;
-        slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, policy.gamma(),
-                                                             load, reserve_layers);
+        slot->second.table = std::make_unique<CostToGoTable>(world, goal, policy.term_scale(), policy.gamma(),
+                                                             load, threads, options.parallel_min_cells);
         ++out.table_builds;
+      } else if (slot != tables.end() && slot->second.changed_until > 0 && slot->second.stale_ok) {
+        ++out.tables_skipped;
       } else if (slot != tables.end() && slot->second.changed_until > 0) {
         slot->second.table->update(load, slot->second.changed_until);
         slot->second.changed_until = 0;
@@ -202,7 +191,15 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     for (std::size_t s = 1; s < r.nodes.size(); ++s)
       p.length_m += world.move_length(world.move_between(r.nodes[s - 1], r.nodes[s]));
     p.cost = r.cost;
+    p.bound = r.bound;
     p.expansions = r.expansions;
+    if constexpr (kLoadAware<Policy>) {
+      auto slot = tables.find(nodes[k].goal);
+      if (slot != tables.end())
+        slot->second.stale_ok =
+            options.suboptimality > 0 &&
+            static_cast<double>(r.expansions) <= kLazyExpansionsPerStep * static_cast<double>(r.nodes.size());
+    }
     p.nodes = std::move(r.nodes);
     p.serving = std::move(r.serving);
     out.expansions += p.expansions;
@@ -218,10 +215,45 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
 
 }  // namespace
 
+EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOptions& options) {
+  EngineMemory m;
+  m.world = static_cast<double>(world.bytes());
+  const int steps = time_steps_needed(world);
+  // Load per link and step, U_max and C_opt per BS and step, min C_opt per step.
+  m.load = 8.0 * steps * (static_cast<double>(world.link_count()) + 2.0 * world.bs_count() + 1.0);
+  if (uses_load_feedback(method) && options.use_tables) {
+    std::set<int> goals;
+    for (const auto& u : world.scenario().uavs) {
+      const int g = world.snap(u.goal);
+      if (g >= 0) goals.insert(g);
+    }
+    m.table_goals = static_cast<int>(std::min<std::size_t>(goals.size(), 8));
+    m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1) + CostToGoTable::fixed_bytes_for(world));
+  }
+  return m;
+}
+
 PlanResult plan(const World& world, Method method, const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (!(options.suboptimality >= 0) || !std::isfinite(options.suboptimality))
+    throw InputError("--suboptimality must be a number >= 0");
+  if (options.memory_budget_mb > 0) {
+    const EngineMemory need = engine_memory_bytes(world, method, options);
+    const double mb = 1024.0 * 1024.0;
+    if (need.total() > options.memory_budget_mb * mb) {
+      std::ostringstream msg;
+      msg.setf(std::ios::fixed);
+      msg.precision(1);
+      msg << method_name(method) << " needs about " << need.total() / (1024.0 * mb) << " GB (world "
+          << need.world / (1024.0 * mb) << " GB, tables of " << need.table_goals << " goals "
+          << need.tables / (1024.0 * mb) << " GB), more than --memory-mb " << options.memory_budget_mb
+          << "; raise --memory-mb, or use --no-tables (exact, slower)";
+      throw InputError(msg.str());
+    }
+  }
   PlanResult out;
   out.method = method;
+  out.suboptimality = options.suboptimality;
   LoadState load(world, time_steps_needed(world));
   with_policy(method, world, load, [&](const auto& policy) {
     plan_all(world, policy, load, uses_load_feedback(method), out, options);
@@ -254,22 +286,23 @@ HeuristicParts heuristic_parts(Method method, const World& world, const LoadStat
 namespace {
 template <class Policy>
 SearchResult plan_one_with(const World& world, const Policy& policy, const LoadState& load,
-                           int index, bool use_table) {
+                           int index, bool use_table, double suboptimality) {
   const auto nodes = validate_uavs(world);
   const auto& spec = world.scenario().uavs.at(index);
   const HeuristicParts parts = parts_for(world, policy, load.time_steps(), nodes[index].goal, use_table);
   SearchArena arena;
   return space_time_astar(world, policy, parts.view(),
                           SearchQuery{nodes[index].start, nodes[index].goal, spec.departure,
-                                      world.scenario().horizon(), world.scenario().motion.allow_wait},
+                                      world.scenario().horizon(), world.scenario().motion.allow_wait,
+                                      1.0 + suboptimality},
                           arena);
 }
 }  // namespace
 
 SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
-                      bool use_table) {
+                      bool use_table, double suboptimality) {
   return with_policy(method, world, load, [&](const auto& policy) {
-    return plan_one_with(world, policy, load, index, use_table);
+    return plan_one_with(world, policy, load, index, use_table, suboptimality);
   });
 }
 

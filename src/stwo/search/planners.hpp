@@ -63,15 +63,20 @@ class OpticalPolicy {
       : world_(w), load_(load), gamma_(w.scenario().cost.gamma) {}
   Serving serve(int node, int t) const {
     const double* copt = load_.c_opt_row(t);
+    const double least = load_.min_c_opt(t);
     int best = -1;
     double best_c = 0.0;
-    for (int b : world_.eligible(node))
+    for (int b : world_.eligible(node)) {
+      if (best >= 0 && best_c <= least) break;  // nothing can be strictly lower: exact
       if (best < 0 || copt[b] < best_c) best = b, best_c = copt[b];
+    }
     return {best, gamma_ * best_c};
   }
   double static_lower_bound(int) const { return 0.0; }
   double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
   double bs_term(int /*node*/, int /*bs*/) const { return 0.0; }
+  // bs_term(p, b) = term_scale() * C_sig(p, b) (0 * C_sig = 0: C_sig is finite).
+  double term_scale() const { return 0.0; }
   const LoadState& load() const { return load_; }
   double gamma() const { return gamma_; }
 
@@ -87,19 +92,31 @@ class StwoPolicy {
       : world_(w), load_(load), beta_(w.scenario().cost.beta), gamma_(w.scenario().cost.gamma) {}
   // Eq. (8): b* = argmin_b beta*C_sig(p, b) + gamma*C_opt(b, t); its value is
   // the node part of Eq. (7).
+  //
+  // Exact early exit: along eligible(node) C_sig is non-decreasing (RSRP
+  // descending, and x -> max(0, target - x) is monotone in floating point too),
+  // and gamma*C_opt(b, t) >= gamma*min_b' C_opt(b', t) = floor. Rounded
+  // products and sums are monotone, so once beta*C_sig(b) + floor >= best, every
+  // later BS's cost is >= best and none is strictly lower: the strict "<" scan
+  // would never have changed best. The result (BS and value) is the full scan's.
   Serving serve(int node, int t) const {
     const double* copt = load_.c_opt_row(t);
+    const double floor = gamma_ * load_.min_c_opt(t);
+    const auto list = world_.eligible(node);
     int best = -1;
     double best_c = 0.0;
-    for (int b : world_.eligible(node)) {
-      const double c = beta_ * world_.csig(node, b) + gamma_ * copt[b];
-      if (best < 0 || c < best_c) best = b, best_c = c;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const double sig = beta_ * world_.eligible_csig(node, k);
+      if (best >= 0 && sig + floor >= best_c) break;
+      const double c = sig + gamma_ * copt[list[k]];
+      if (best < 0 || c < best_c) best = list[k], best_c = c;
     }
     return {best, best_c};
   }
   double static_lower_bound(int node) const { return beta_ * world_.min_csig(node); }
   double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
   double bs_term(int node, int bs) const { return beta_ * world_.csig(node, bs); }
+  double term_scale() const { return beta_; }
   const LoadState& load() const { return load_; }
   double gamma() const { return gamma_; }
 
@@ -118,6 +135,9 @@ struct UavPlan {
   std::vector<int> serving;
   double length_m = 0;
   double cost = 0;
+  // A lower bound on this UAV's optimum under the load it saw, proven by its
+  // search (SearchResult::bound); cost <= (1 + suboptimality) * bound.
+  double bound = 0;
   std::int64_t expansions = 0;
 };
 
@@ -128,6 +148,8 @@ struct PlanResult {
   int table_builds = 0;   // exact cost-to-go tables built
   int table_updates = 0;  // incremental table updates
   bool table_fallback = false;  // some goal outgrew the table memory budget
+  int tables_skipped = 0;       // updates left out in the --suboptimality mode (stale but valid bounds)
+  double suboptimality = 0;     // the EPS the plan ran with (0: exact)
   double wall_ms = 0;
 };
 
@@ -142,7 +164,37 @@ struct PlanOptions {
   bool use_tables = true;
   // Memory the tables may take together; past it a goal falls back to the plain bound.
   double table_memory_mb = 3072;
+  // 0: exact (the default). EPS > 0: every UAV's cost is at most (1 + EPS)
+  // times its optimum under the load it saw (weighted A*, search.hpp), and a
+  // goal's table is brought up to date only when its last search needed more
+  // than kLazyExpansionsPerStep expansions per path step: a stale table is
+  // still a consistent lower bound (heuristic.hpp), the weight covers it.
+  double suboptimality = 0;
+  // Threads for the table layers (0: every core); results do not depend on it.
+  int threads = 0;
+  // Grids with fewer padded cells compute their layers on one thread.
+  std::size_t parallel_min_cells = CostToGoTable::kParallelMinCells;
+  // When > 0, plan() refuses (InputError, before any table is built) a plan
+  // whose engine_memory_bytes() exceed this many MiB.
+  double memory_budget_mb = 0;
 };
+
+inline constexpr double kLazyExpansionsPerStep = 4.0;
+
+// What the engine's large arrays need for planning the world's UAVs with
+// `method` and `options` (bytes): the compiled World (sparse radio lists,
+// masks), the load arrays, and for the load-aware methods one exact table per
+// distinct goal (at most 8 kept) at its largest (every time step but the
+// last). The search pages and open list grow with the search and are not
+// counted. For a memory estimator and the --memory-mb refusal.
+struct EngineMemory {
+  double world = 0;
+  double load = 0;
+  double tables = 0;
+  int table_goals = 0;
+  double total() const { return world + load + tables; }
+};
+EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOptions& options);
 
 // Plans every UAV of the world's scenario with `method`. Sequential methods see
 // the background plus the UAVs planned before (Alg. 1); the others plan each
@@ -172,7 +224,7 @@ HeuristicParts heuristic_parts(Method method, const World& world, const LoadStat
 // The search a plan runs for UAV `index` alone under `load` (tests and tools):
 // with use_table false, the plain bound only.
 SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
-                      bool use_table);
+                      bool use_table, double suboptimality = 0);
 
 // The node part of the step cost for `method` at (node, t) under `load`,
 // through the same policy objects the search uses.

@@ -71,6 +71,10 @@ class OpenList {
     std::uint64_t state;
   };
   void clear() { heap_.clear(); }
+  template <class F>
+  void for_each(F&& f) const {
+    for (const Item& item : heap_) f(item);
+  }
   bool empty() const { return heap_.empty(); }
   void push(const Item& item) {
     heap_.push_back(item);
@@ -120,6 +124,13 @@ struct SearchQuery {
   int departure = 0;
   int horizon = 0;
   bool allow_wait = false;
+  // f = g + weight * h. 1: exact A*. w > 1 (the --suboptimality mode, w = 1 +
+  // EPS): weighted A*, whose path costs at most w times the optimum. Proof:
+  // until the goal is popped, some state s of an optimal path is open with
+  // its optimal g*(s) (closed states whose g improves are reopened), so the
+  // goal's g = f_w(goal) <= f_w(s) = g*(s) + w h(s) <= w (g*(s) + h(s)) <= w C*
+  // (h admissible), up to the quantum of OpenList.
+  double weight = 1.0;
 };
 
 struct SearchResult {
@@ -127,6 +138,11 @@ struct SearchResult {
   std::vector<int> nodes;    // one per step, departure .. arrival
   std::vector<int> serving;  // serving BS per step
   double cost = 0.0;
+  // A proven lower bound on the optimum: min(cost, min over the open list of
+  // g + h). The optimal-path state s above is open with g*(s), and
+  // g*(s) + h(s) <= C*, so the minimum is <= C*. With weight 1 it is the
+  // cost (up to the quantum).
+  double bound = 0.0;
   std::int64_t expansions = 0;
 };
 
@@ -158,7 +174,8 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
   auto heuristic = [&](int node, int tau) { return h(node, q.departure + tau); };
   // f(start) sits mid-bucket, so the rounding noise of an exact heuristic
   // never carries an optimal path's f across a bucket boundary.
-  const double f_start = heuristic(q.start, 0);
+  const double w = q.weight;
+  const double f_start = w * heuristic(q.start, 0);
   const double quantum = 1e-11 * std::max(1.0, f_start);
   auto key = [&](double f) { return std::nearbyint((f - f_start) / quantum); };
 
@@ -168,7 +185,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
   {
     auto& e = arena.table.at(static_cast<std::uint64_t>(q.start));
     e = {0.0, stamp, static_cast<std::uint8_t>(kWait), 0};
-    arena.open.push({key(heuristic(q.start, 0)), 0.0, static_cast<std::uint64_t>(q.start)});
+    arena.open.push({key(w * heuristic(q.start, 0)), 0.0, static_cast<std::uint64_t>(q.start)});
   }
   const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
   std::uint64_t goal_state = 0;
@@ -203,10 +220,16 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       // keeps the result within one quantum of the optimum.
       if (e.stamp == stamp && e.g <= g) continue;
       e = {g, stamp, static_cast<std::uint8_t>(m), 0};
-      arena.open.push({key(g + heuristic(next, tau + 1)), g, state});
+      arena.open.push({key(g + w * heuristic(next, tau + 1)), g, state});
     }
   }
   if (!result.found) return result;
+  result.bound = result.cost;
+  arena.open.for_each([&](const OpenList::Item& item) {
+    const int node = static_cast<int>(item.state % n_nodes);
+    const int tau = static_cast<int>(item.state / n_nodes);
+    result.bound = std::min(result.bound, item.g + heuristic(node, tau));
+  });
 
   // Walk the parent moves back to the start, then name the serving BSs.
   const int arrival_tau = static_cast<int>(goal_state / n_nodes);
