@@ -1,6 +1,7 @@
 #include "stwo/search/heuristic.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "stwo/model/optical.hpp"
 #include "stwo/model/parallel.hpp"
@@ -84,16 +85,36 @@ int CostToGoTable::layers_for(const LoadState& load) {
   return std::min(load.quiet_from(), load.time_steps() - 1);
 }
 
-CostToGoTable::CostToGoTable(const World& world, int goal, double term_scale, double gamma,
-                             const LoadState& load, int threads, std::size_t parallel_min_cells)
-    : world_(&world),
-      goal_(goal),
+SlotTerms::SlotTerms(const World& world, double term_scale) {
+  const std::size_t stride = static_cast<std::size_t>(world.width()) + 2;
+  cells = stride * (static_cast<std::size_t>(world.height()) + 2);
+  for (int p = 0; p < world.node_count(); ++p)
+    if (world.passable(p)) slots = std::max(slots, static_cast<int>(world.eligible(p).size()));
+  term.assign(static_cast<std::size_t>(slots) * cells, std::numeric_limits<double>::infinity());
+  bs.assign(term.size(), 0);
+  row_slots.assign(cells / stride, 0);
+  for (int p = 0; p < world.node_count(); ++p) {
+    if (!world.passable(p)) continue;
+    const std::size_t row = static_cast<std::size_t>(world.node_j(p)) + 1;
+    const std::size_t cell = row * stride + static_cast<std::size_t>(world.node_i(p)) + 1;
+    const auto list = world.eligible(p);
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      term[k * cells + cell] = term_scale * world.eligible_csig(p, k);
+      bs[k * cells + cell] = list[k];
+    }
+    row_slots[row] = std::max<std::uint16_t>(row_slots[row], static_cast<std::uint16_t>(list.size()));
+  }
+}
+
+CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const SlotTerms> terms,
+                             double gamma, const LoadState& load, int threads, std::size_t parallel_min_cells)
+    : goal_(goal),
       width_(world.width()),
       height_(world.height()),
       stride_(static_cast<std::size_t>(world.width()) + 2),
       cells_((static_cast<std::size_t>(world.width()) + 2) * (static_cast<std::size_t>(world.height()) + 2)),
       bs_count_(world.bs_count()),
-      term_scale_(term_scale),
+      terms_(std::move(terms)),
       gamma_(gamma),
       allow_wait_(world.scenario().motion.allow_wait),
       threads_(std::max(1, threads)),
@@ -126,26 +147,32 @@ CostToGoTable::CostToGoTable(const World& world, int goal, double term_scale, do
   update(load, std::numeric_limits<int>::max());
 }
 
-// w(p) = min over eligible b of term_scale*C_sig(p, b) + oc[b], with the
-// early exit of StwoPolicy::serve (the same proof: the term is non-decreasing
-// along eligible(p), oc[b] >= oc_floor), so the value is the full minimum's.
+// w(p) = min over eligible b of term(b, p) + oc[b], slot by slot. Early
+// exit, exact: terms are non-decreasing along the slots and oc[b] >= oc_floor,
+// so once term(slot k) + oc_floor >= w for every cell of the row, no later
+// slot can lower any w (the same proof as StwoPolicy::serve); the minimum of
+// the rest is the full minimum.
+constexpr int kSlotsWithoutExitCheck = 6;
+
 void CostToGoTable::node_costs(std::size_t r, const double* oc, double oc_floor, double* w) const {
   const double inf = std::numeric_limits<double>::infinity();
   std::fill_n(w, stride_, inf);
-  if (r == 0 || r > static_cast<std::size_t>(height_)) return;
-  const int j = static_cast<int>(r) - 1;
-  for (int i = 0; i < width_; ++i) {
-    const int p = world_->node(i, j);
-    if (!world_->passable(p)) continue;
-    const auto list = world_->eligible(p);
-    double best = inf;
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const double term = term_scale_ * world_->eligible_csig(p, k);
-      if (term + oc_floor >= best) break;
-      const double v = term + oc[list[k]];
-      best = v < best ? v : best;
+  const SlotTerms& st = *terms_;
+  const std::size_t base = r * stride_;
+  const int depth = st.row_slots[r];
+  for (int k = 0; k < depth; ++k) {
+    const double* term = &st.term[static_cast<std::size_t>(k) * st.cells + base];
+    const std::uint16_t* bs = &st.bs[static_cast<std::size_t>(k) * st.cells + base];
+    // The check costs about a pass itself: worth it only for deep rows.
+    if (k >= kSlotsWithoutExitCheck) {
+      bool improvable = false;
+      for (std::size_t i = 0; i < stride_; ++i) improvable |= term[i] + oc_floor < w[i];
+      if (!improvable) break;
     }
-    w[static_cast<std::size_t>(i) + 1] = best;
+    for (std::size_t i = 0; i < stride_; ++i) {
+      const double v = term[i] + oc[bs[i]];
+      w[i] = v < w[i] ? v : w[i];
+    }
   }
 }
 

@@ -72,14 +72,33 @@ class LoadState;
 // the same exact early exit as StwoPolicy::serve, so there is no B x cells
 // array. Rows of a layer are split over `threads` threads; each cell's value
 // does not depend on the split.
+// The static part of the node cost, term(b, p) = term_scale * C_sig(p, b),
+// in "slots": slot k of a padded cell holds its k-th eligible BS (serving
+// order, so terms are non-decreasing in k) and that BS's term; +inf past the
+// cell's eligible count and in border and impassable cells. One layer of w is
+// then a few branch-free passes over slots, like a dense BS-major array but
+// only as deep as the most BSs eligible anywhere (rows stop at their own
+// deepest cell), and the passes stop early once no cell can still improve.
+// Shared by every goal's table.
+struct SlotTerms {
+  SlotTerms(const World& world, double term_scale);
+  std::size_t cells = 0;
+  int slots = 0;
+  std::vector<double> term;         // [slot][cell]
+  std::vector<std::uint16_t> bs;    // [slot][cell]
+  std::vector<std::uint16_t> row_slots;  // per padded row: the deepest cell's count
+  double bytes() const { return static_cast<double>(term.size()) * (sizeof(double) + sizeof(std::uint16_t)); }
+};
+
 class CostToGoTable {
  public:
   // The node cost is w(p, t) = min over eligible b of
   //   term_scale * C_sig(p, b) + gamma * C_opt(b, t)
-  // (term_scale = beta for STWO, 0 for Optical-only). Layers are computed on
-  // `threads` threads when the grid has at least `parallel_min_cells` cells.
-  CostToGoTable(const World& world, int goal, double term_scale, double gamma, const LoadState& load,
-                int threads = 1, std::size_t parallel_min_cells = kParallelMinCells);
+  // (term_scale = beta for STWO, 0 for Optical-only), its terms in `terms`.
+  // Layers are computed on `threads` threads when the grid has at least
+  // `parallel_min_cells` cells.
+  CostToGoTable(const World& world, int goal, std::shared_ptr<const SlotTerms> terms, double gamma,
+                const LoadState& load, int threads = 1, std::size_t parallel_min_cells = kParallelMinCells);
 
   static constexpr std::size_t kParallelMinCells = 1u << 17;
 
@@ -112,13 +131,13 @@ class CostToGoTable {
   void rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor, const double* j_next,
             double* j_out, double* buffers) const;
 
-  const World* world_;  // a pointer, so that tables stay movable
   int goal_;
   int width_, height_;
   std::size_t stride_, cells_;
   int t_flat_ = 0;
   int bs_count_;
-  double term_scale_, gamma_;
+  std::shared_ptr<const SlotTerms> terms_;
+  double gamma_;
   bool allow_wait_;
   int threads_;
   std::size_t parallel_min_cells_;

@@ -105,7 +105,9 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
                                   world.scenario().cost.alpha);
   parts.time_prefix = time_prefix(policy, steps);
   if constexpr (kLoadAware<Policy>)
-    if (with_table) parts.table.emplace(world, goal, policy.term_scale(), policy.gamma(), policy.load());
+    if (with_table)
+      parts.table.emplace(world, goal, std::make_shared<const SlotTerms>(world, policy.term_scale()),
+                          policy.gamma(), policy.load());
   return parts;
 }
 
@@ -131,6 +133,9 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   std::set<int> over_budget;  // goals that fell back to the plain bound
   const int threads = resolve_threads(options.threads);
   const double weight = 1.0 + options.suboptimality;
+  std::shared_ptr<const SlotTerms> terms;
+  if constexpr (kLoadAware<Policy>)
+    if (uses_tables) terms = std::make_shared<const SlotTerms>(world, policy.term_scale());
   struct TableSlot {
     std::unique_ptr<CostToGoTable> table;
     int changed_until = 0;  // traffic added since the last update lies before this step
@@ -165,7 +170,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       }
       if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
         slot = tables.emplace(goal, TableSlot{}).first;
-        slot->second.table = std::make_unique<CostToGoTable>(world, goal, policy.term_scale(), policy.gamma(),
+        slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, policy.gamma(),
                                                              load, threads, options.parallel_min_cells);
         ++out.table_builds;
       } else if (slot != tables.end() && slot->second.changed_until > 0 && slot->second.stale_ok) {
@@ -228,7 +233,11 @@ EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOp
       if (g >= 0) goals.insert(g);
     }
     m.table_goals = static_cast<int>(std::min<std::size_t>(goals.size(), 8));
-    m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1) + CostToGoTable::fixed_bytes_for(world));
+    int slots = 0;  // SlotTerms, shared by the tables
+    for (int p = 0; p < world.node_count(); ++p)
+      if (world.passable(p)) slots = std::max(slots, static_cast<int>(world.eligible(p).size()));
+    m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1) + CostToGoTable::fixed_bytes_for(world)) +
+               CostToGoTable::bytes_for(world, slots) * 10.0 / 8.0;
   }
   return m;
 }

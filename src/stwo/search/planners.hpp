@@ -185,7 +185,7 @@ inline constexpr double kLazyExpansionsPerStep = 4.0;
 // `method` and `options` (bytes): the compiled World (sparse radio lists,
 // masks), the load arrays, and for the load-aware methods one exact table per
 // distinct goal (at most 8 kept) at its largest (every time step but the
-// last). The search pages and open list grow with the search and are not
+// last) plus their shared SlotTerms. The search pages and open list grow with the search and are not
 // counted. For a memory estimator and the --memory-mb refusal.
 struct EngineMemory {
   double world = 0;
