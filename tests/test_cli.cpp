@@ -2,6 +2,8 @@
 // non-zero status and no output file; reruns are byte-identical; the default
 // scenario at N = 200 shows the paper's qualitative claims.
 #include <gtest/gtest.h>
+
+#include <set>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -313,6 +315,40 @@ TEST_F(Cli, GenerateWritesADeterministicPlannableCity) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--bs must be positive"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(path("c.json")));
+}
+
+TEST_F(Cli, GeneratePresetTakesOverridesAndSuboptimalityRecordsBounds) {
+  // The district preset, shrunk by explicit options (which override it).
+  const std::string args =
+      "generate --preset district --width 50 --height 40 --buildings 20 --bs 6 --uavs 15 --seed 3";
+  ASSERT_EQ(stwo(args + " --out d.json").status, 0);
+  const json d = json::parse(slurp(path("d.json")));
+  EXPECT_EQ(d["grid"]["width"], 50);
+  EXPECT_EQ(d["base_stations"].size(), 6u);
+  EXPECT_EQ(d["links"].size(), 12u);  // the preset's 6 AGGs kept
+  EXPECT_EQ(d["radio"]["rsrp_min_dbm"], -100.0);
+  EXPECT_FALSE(d.contains("uav_generator"));
+  std::set<std::pair<double, double>> goals;
+  int latest = 0;
+  for (const auto& u : d["uavs"]) {
+    goals.insert({u["goal"][0].get<double>(), u["goal"][1].get<double>()});
+    latest = std::max(latest, u["departure"].get<int>());
+  }
+  EXPECT_GE(goals.size(), 2u);
+  EXPECT_LE(goals.size(), 4u);
+  EXPECT_GT(latest, 0);
+  EXPECT_LE(latest, 600);
+  ASSERT_EQ(stwo("plan --scenario d.json --method stwo --suboptimality 0.1 --out r.json").status, 0);
+  const json r = json::parse(slurp(path("r.json")));
+  for (const auto& u : r["uavs"]) {
+    ASSERT_TRUE(u.contains("bound"));
+    EXPECT_LE(u["bound"].get<double>(), u["cost"].get<double>() * (1 + 1e-12));
+    EXPECT_LE(u["cost"].get<double>(), 1.1 * u["bound"].get<double>() * (1 + 1e-9));
+  }
+  EXPECT_EQ(r["stats"]["suboptimality"], 0.1);
+  EXPECT_EQ(stwo("generate --preset town --out x.json").status, 2);
+  EXPECT_EQ(stwo("plan --scenario d.json --suboptimality -1 --out y.json").status, 2);
+  EXPECT_FALSE(fs::exists(path("y.json")));
 }
 
 TEST_F(Cli, BadVaryIsRefusedBeforeAnyRun) {
