@@ -178,3 +178,28 @@ TEST(MemoryBudget, RefusesBeforePlanningWithTheNeed) {
   options.memory_budget_mb = need.total() / (1024.0 * 1024.0) * 2;
   EXPECT_EQ(plan(world, Method::Stwo, options).uavs.size(), s.uavs.size());
 }
+
+TEST(TruncatedTables, CutTablesKeepEveryCostExact) {
+  CityOptions o;
+  o.width = 40;
+  o.height = 40;
+  o.buildings = 8;
+  o.base_stations = 6;
+  o.uavs = 30;
+  o.goals = 2;
+  o.departure_window = 30;
+  o.bs_agg_gbps = 4;
+  o.seed = 9;
+  const Scenario s = generate_city(o);
+  const World world(s);
+  const PlanResult full = plan(world, Method::Stwo);
+  PlanOptions cut;
+  // Room for about 20 layers per goal: far fewer than the load spans.
+  cut.table_memory_mb = 2 * 20 * CostToGoTable::bytes_for(world, 1) / (1024.0 * 1024.0);
+  const PlanResult r = plan(world, Method::Stwo, cut);
+  EXPECT_TRUE(r.tables_truncated);
+  EXPECT_FALSE(full.tables_truncated);
+  ASSERT_EQ(r.uavs.size(), full.uavs.size());
+  for (std::size_t k = 0; k < r.uavs.size(); ++k)
+    ASSERT_NEAR(r.uavs[k].cost, full.uavs[k].cost, 1e-9 * full.uavs[k].cost) << "uav " << k;
+}

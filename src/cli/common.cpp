@@ -100,6 +100,10 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   try {
     PlanResult r = plan(world, method, options);
     progress.finish();
+    if (r.tables_truncated && !r.table_fallback)
+      std::cerr << "stwo: note: " << method_name(method)
+                << ": the cost-to-go tables were cut to fit --table-memory-mb; later steps use the "
+                   "flat bound (same optimality, slower)\n";
     if (r.table_fallback)
       std::cerr << "stwo: note: " << method_name(method)
                 << ": the exact cost-to-go tables outgrew --table-memory-mb; the plain heuristic "

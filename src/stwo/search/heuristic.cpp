@@ -107,7 +107,8 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
 }
 
 CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const SlotTerms> terms,
-                             double gamma, const LoadState& load, int threads, std::size_t parallel_min_cells)
+                             double gamma, const LoadState& load, int threads, std::size_t parallel_min_cells,
+                             int max_layers)
     : goal_(goal),
       width_(world.width()),
       height_(world.height()),
@@ -118,7 +119,8 @@ CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const
       gamma_(gamma),
       allow_wait_(world.scenario().motion.allow_wait),
       threads_(std::max(1, threads)),
-      parallel_min_cells_(parallel_min_cells) {
+      parallel_min_cells_(parallel_min_cells),
+      max_layers_(std::max(0, max_layers)) {
   const double inf = std::numeric_limits<double>::infinity();
   const double alpha = world.scenario().cost.alpha;
   alen_straight_ = alpha * world.move_length(0);
@@ -263,7 +265,7 @@ void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, do
 }
 
 void CostToGoTable::update(const LoadState& load, int changed_until) {
-  const int new_flat = layers_for(load);
+  const int new_flat = std::min(layers_for(load), max_layers_);
   // New layers replace what was flat there, so every layer below them is
   // recomputed too (top-down from the flat part), before any is read.
   const bool grew = new_flat > t_flat_;

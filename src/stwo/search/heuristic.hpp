@@ -96,9 +96,16 @@ class CostToGoTable {
   //   term_scale * C_sig(p, b) + gamma * C_opt(b, t)
   // (term_scale = beta for STWO, 0 for Optical-only), its terms in `terms`.
   // Layers are computed on `threads` threads when the grid has at least
-  // `parallel_min_cells` cells.
+  // `parallel_min_cells` cells. At most `max_layers` layers are kept (memory):
+  // from there on the flat part serves. Still exact: the flat part H_flat is
+  // the static cost to go under background load, a lower bound of every later
+  // cost to go (load only adds), consistent on its own (a shortest-path
+  // distance under step costs <= the real ones), and the last layer is
+  // computed from it by the same recurrence, so h stays consistent across
+  // the cut.
   CostToGoTable(const World& world, int goal, std::shared_ptr<const SlotTerms> terms, double gamma,
-                const LoadState& load, int threads = 1, std::size_t parallel_min_cells = kParallelMinCells);
+                const LoadState& load, int threads = 1, std::size_t parallel_min_cells = kParallelMinCells,
+                int max_layers = std::numeric_limits<int>::max());
 
   static constexpr std::size_t kParallelMinCells = 1u << 17;
 
@@ -141,6 +148,7 @@ class CostToGoTable {
   bool allow_wait_;
   int threads_;
   std::size_t parallel_min_cells_;
+  int max_layers_;
   double alen_straight_, alen_diagonal_;
   std::vector<double> diag_penalty_;  // [4][cell]: 0 or +inf (no corner cutting)
   std::vector<double> flat_;          // H_flat per cell

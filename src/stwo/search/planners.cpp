@@ -136,6 +136,16 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   std::shared_ptr<const SlotTerms> terms;
   if constexpr (kLoadAware<Policy>)
     if (uses_tables) terms = std::make_shared<const SlotTerms>(world, policy.term_scale());
+  // Each table keeps at most layer_cap layers, so that the tables of all
+  // goals fit the budget together (the flat part serves beyond: still exact).
+  int layer_cap = std::numeric_limits<int>::max();
+  if (uses_tables) {
+    std::set<int> goals;
+    for (const auto& n : nodes) goals.insert(n.goal);
+    const double per_layer = CostToGoTable::bytes_for(world, 1);
+    const double table_count = static_cast<double>(std::min(goals.size(), kMaxTables));
+    layer_cap = static_cast<int>(std::clamp(std::floor(budget / table_count / per_layer), 1.0, 1e9));
+  }
   struct TableSlot {
     std::unique_ptr<CostToGoTable> table;
     int changed_until = 0;  // traffic added since the last update lies before this step
@@ -160,7 +170,9 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     if constexpr (kLoadAware<Policy>) {
       const int goal = nodes[k].goal;
       auto slot = tables.find(goal);
-      const double table_bytes = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(load)) *
+      const int layers = std::min(CostToGoTable::layers_for(load), layer_cap);
+      if (uses_tables && CostToGoTable::layers_for(load) > layer_cap) out.tables_truncated = true;
+      const double table_bytes = CostToGoTable::bytes_for(world, layers) *
                                  static_cast<double>(tables.size() + (slot == tables.end()));
       if (uses_tables && table_bytes > budget && !over_budget.count(goal)) {
         over_budget.insert(goal);
@@ -171,7 +183,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
         slot = tables.emplace(goal, TableSlot{}).first;
         slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, policy.gamma(),
-                                                             load, threads, options.parallel_min_cells);
+                                                             load, threads, options.parallel_min_cells, layer_cap);
         ++out.table_builds;
       } else if (slot != tables.end() && slot->second.changed_until > 0 && slot->second.stale_ok) {
         ++out.tables_skipped;

@@ -148,6 +148,7 @@ struct PlanResult {
   int table_builds = 0;   // exact cost-to-go tables built
   int table_updates = 0;  // incremental table updates
   bool table_fallback = false;  // some goal outgrew the table memory budget
+  bool tables_truncated = false;  // some table kept fewer layers than its load spans (budget)
   int tables_skipped = 0;       // updates left out in the --suboptimality mode (stale but valid bounds)
   double suboptimality = 0;     // the EPS the plan ran with (0: exact)
   double wall_ms = 0;
