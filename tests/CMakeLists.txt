@@ -13,7 +13,9 @@ add_executable(stwo_tests
   test_sweep.cpp
   test_files.cpp
   test_geometry.cpp
-  test_import.cpp)
+  test_import.cpp
+  test_scale.cpp
+  test_suboptimality.cpp)
 target_link_libraries(stwo_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
 target_link_libraries(stwo_tests PRIVATE stwo_import)
 gtest_discover_tests(stwo_tests DISCOVERY_TIMEOUT 60)

@@ -149,6 +149,11 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
   cmd.add_option("--rounds", a.rounds, "nc: most negotiated-congestion rounds")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--suboptimality", a.suboptimality,
+                 "EPS >= 0: every UAV's cost within (1 + EPS) of its optimum given the load it saw "
+                 "(0: exact); the result records uavs[k].bound")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--no-tables", a.no_tables, "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
 }
 
@@ -164,10 +169,15 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
                      search.order + "\"");
   options.order = *order;
   options.nc_rounds = search.rounds;
+  options.suboptimality = search.suboptimality;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
   try {
     PlanResult r = plan(world, method, options);
     progress.finish();
+    if (r.tables_truncated && !r.table_fallback)
+      std::cerr << "stwo: note: " << method_name(method)
+                << ": the cost-to-go tables were cut to fit --table-memory-mb; later steps use the "
+                   "flat bound (same optimality, slower)\n";
     if (r.table_fallback)
       std::cerr << "stwo: note: method " << method_name(method)
                 << ": the exact cost-to-go tables outgrew --table-memory-mb; the plain heuristic "

@@ -67,6 +67,7 @@ struct SearchArgs {
   // --order: the sequential methods' planning order (this one changes results).
   std::string order = "given";
   int rounds = PlanOptions{}.nc_rounds;  // --rounds (nc)
+  double suboptimality = 0;
 };
 
 void add_search_options(CLI::App& cmd, SearchArgs& a);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 
 #include "stwo/io/scenario_io.hpp"
 
@@ -54,6 +55,7 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
                     {"length_m", u.length_m},
                     {"cost", u.cost},
                     {"expansions", u.expansions}});
+    if (result.suboptimality > 0) uavs.back()["bound"] = u.bound;
   }
   j["uavs"] = std::move(uavs);
   // The sequential planning order, when it is not the scenario's (--order):
@@ -76,6 +78,15 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
   json stats = {{"expansions", result.expansions}};
   if (include_timing) stats["wall_ms"] = result.wall_ms;
   if (!result.rounds.empty()) stats["rounds"] = rounds_to_json(result);
+  if (result.suboptimality > 0) {
+    // What the bounded mode certified: every cost <= (1 + EPS) * bound.
+    double worst = 1.0;
+    for (const auto& u : result.uavs)
+      if (u.bound > 0) worst = std::max(worst, u.cost / u.bound);
+    stats["suboptimality"] = result.suboptimality;
+    stats["certified_ratio_max"] = worst;
+    stats["table_updates_skipped"] = result.tables_skipped;
+  }
   j["stats"] = std::move(stats);
   return j;
 }

@@ -15,7 +15,8 @@ struct Point3 {
 bool segment_hits_box(const Point3& p, const Point3& q, const Building& box);
 
 // The one per-building LOS test: the box test for boxes, the exact
-// segment-prism test (stwo/model/geometry.hpp) for polygon footprints.
+// segment-prism test (stwo/model/geometry.hpp) for polygon footprints. BuildingGrid (los_grid.hpp)
+// buckets by x0..y1, which a polygon keeps as its bounding box.
 bool segment_hits_building(const Point3& p, const Point3& q, const Building& building);
 
 // True when any building blocks the straight UAV-BS segment (SPEC §1).

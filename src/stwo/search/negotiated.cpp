@@ -137,11 +137,8 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
   const StwoPolicy stwo(world, table_load);
   std::vector<double> static_part(world.node_count());
   for (int n = 0; n < world.node_count(); ++n) static_part[n] = stwo.static_lower_bound(n);
-  std::vector<double> terms(static_cast<std::size_t>(world.node_count()) * world.bs_count(),
-                            std::numeric_limits<double>::infinity());
-  for (int p = 0; p < world.node_count(); ++p)
-    if (world.passable(p))
-      for (int b : world.eligible(p)) terms[static_cast<std::size_t>(b) * world.node_count() + p] = stwo.bs_term(p, b);
+  // The same per-cell terms as STWO's tables: beta * C_sig per eligible BS.
+  const auto terms = std::make_shared<const SlotTerms>(world, stwo.term_scale());
   std::map<int, StaticCostToGo> to_go;
   struct Slot {
     std::unique_ptr<CostToGoTable> table;
@@ -171,8 +168,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
                              static_cast<double>(tables.size() + (slot == tables.end()));
         if (slot == tables.end() && bytes <= budget) {
           slot = tables.emplace(goal, Slot{}).first;
-          slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, s.cost.gamma, table_load,
-                                                               static_cast<std::size_t>(steps));
+          slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, s.cost.gamma, table_load);
         } else if (slot != tables.end() && slot->second.changed_until > 0) {
           slot->second.table->update(table_load, slot->second.changed_until);
           slot->second.changed_until = 0;
