@@ -1,5 +1,12 @@
 # Two commands on a fresh Debian 12 machine: `make run` and `make test`.
 BUILD   ?= build
+# ccache (when installed) shares objects between checkouts: paths below the
+# checkout are hashed relative to it.
+export CCACHE_BASEDIR ?= $(CURDIR)
+# Left out of `make sanitize`: the Python module (an ASan library cannot load
+# into a plain python3) and the full `reproduce` run (400 s under ASan; its
+# C++ paths are the sweep tests' paths).
+SANITIZE_SKIP ?= ^Hardening.ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed$$
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
@@ -42,10 +49,10 @@ reproduce: deps
 SANITIZE_BUILD ?= build-sanitize
 sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-	  -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_BENCH=OFF
+	  -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_BENCH=OFF -DSTWO_BUILD_PYTHON=OFF
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_SKIP)'
 
 # libFuzzer harnesses (fuzz/) built with clang-14 + ASan + UBSan in build-fuzz,
 # each run for FUZZ_SECONDS from its seed corpus (fuzz/corpus/<harness>/).
