@@ -10,11 +10,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw InputError(what); }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return short_number(v); }
 
 // The table README.md shows; the names match the patterns of the fields below.
 const std::vector<InputRange> kRanges = {
@@ -223,6 +219,12 @@ void check_topology(const Scenario& s) {
 }
 
 }  // namespace
+
+std::string short_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 const std::vector<InputRange>& input_ranges() { return kRanges; }
 

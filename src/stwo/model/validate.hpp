@@ -27,6 +27,9 @@ struct InputRange {
 };
 const std::vector<InputRange>& input_ranges();
 
+// A number as a message shows it (shortest `<<` form: 1e+308, not 300 digits).
+std::string short_number(double v);
+
 // Ranges of every number, unique BS/link/building names, link kinds and the
 // backhaul topology. Throws InputError naming the first bad field.
 void validate_scenario_input(const Scenario& s);

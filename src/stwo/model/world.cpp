@@ -19,11 +19,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw InputError(what); }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return short_number(v); }
 
 void require_positive(double v, const std::string& field) {
   if (!(v > 0.0) || !std::isfinite(v)) fail(field + " must be a positive number, got " + num(v));
