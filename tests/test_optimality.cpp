@@ -121,19 +121,28 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
   const Method method = GetParam();
   PlanOptions plain;
   plain.use_tables = false;  // the plain bound alone
+  PlanOptions regions;       // a region table for every UAV (region_table.hpp)
+  regions.cost_to_go = PlanOptions::CostToGo::Regions;
+  PlanOptions tables;        // goal tables only
+  tables.cost_to_go = PlanOptions::CostToGo::Tables;
+  int region_searches = 0;
   for (std::uint64_t seed = 200; seed < 200 + kScenarios / 2; ++seed) {
     const Scenario s = random_scenario(seed, options_for(seed));
     const World world(s);
     const Reference ref(s);
-    {
-      const PlanResult r = plan(world, method, plain);
+    for (const auto& [options, label] : {std::pair{plain, "plain heuristic"}, std::pair{regions, "region tables"},
+                                         std::pair{tables, "goal tables"}}) {
+      const PlanResult r = plan(world, method, options);
+      if (options.cost_to_go == PlanOptions::CostToGo::Regions) region_searches += r.region_tables;
       for (std::size_t k = 0; k < r.uavs.size(); ++k) {
         const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
         const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
-        ASSERT_TRUE(near(r.uavs[k].cost, best))
-            << "seed " << seed << " uav " << k << " (plain heuristic)";
+        ASSERT_TRUE(near(r.uavs[k].cost, best)) << "seed " << seed << " uav " << k << " (" << label << ")";
       }
     }
+  }
+  if (uses_load_feedback(method)) {
+    EXPECT_GE(region_searches, kScenarios / 2) << "regions were never used";
   }
 }
 
@@ -197,6 +206,36 @@ TEST(MidSize, TablesAgreeWithThePlainSearchOnAGeneratedCity) {
   o.seed = 11;
   const Scenario s = generate_city(o);
   for (Method m : {Method::Optical, Method::Stwo}) expect_plain_search_agrees(s, m);
+}
+
+TEST(MidSize, RegionTablesGiveTheTablesCostsWithAsFewExpansions) {
+  CityOptions o;
+  o.width = o.height = 60;
+  o.buildings = 8;
+  o.base_stations = 8;
+  o.aggregation_nodes = 3;
+  o.uavs = 30;
+  o.bs_agg_gbps = 5;
+  o.agg_core_gbps = 10;
+  o.goals = 3;
+  o.departure_window = 40;
+  o.seed = 5;
+  const World world(generate_city(o));
+  PlanOptions tables, regions;
+  tables.cost_to_go = PlanOptions::CostToGo::Tables;
+  regions.cost_to_go = PlanOptions::CostToGo::Regions;
+  for (Method m : {Method::Optical, Method::Stwo}) {
+    const PlanResult a = plan(world, m, tables), b = plan(world, m, regions);
+    EXPECT_EQ(b.region_tables, 30) << method_name(m);
+    EXPECT_GT(b.region_states, 0) << method_name(m);
+    for (std::size_t k = 0; k < a.uavs.size(); ++k) {
+      // Both exact under the same earlier load as long as the paths agree;
+      // where an earlier tie went the other way the loads differ: stop there.
+      EXPECT_TRUE(near(a.uavs[k].cost, b.uavs[k].cost)) << method_name(m) << " uav " << k;
+      EXPECT_LE(b.uavs[k].expansions, 2 * static_cast<std::int64_t>(b.uavs[k].nodes.size())) << method_name(m) << " uav " << k;
+      if (a.uavs[k].nodes != b.uavs[k].nodes) break;
+    }
+  }
 }
 
 TEST(MidSize, TablesAgreeWithThePlainSearchOnThePaperScenario) {

@@ -13,14 +13,15 @@ namespace {
 
 using nlohmann::json;
 
-int cmd_compare(const ScenarioOptions& so, const SearchArgs& search,
+int cmd_compare(const ScenarioOptions& so, const SearchArgs& given,
                 const std::vector<std::string>& method_names, const std::string& format,
                 bool with_bound) {
   const auto methods = parse_methods(method_names, "--methods");
+  const SearchArgs search = resolve_table_memory(given, so);
   ScenarioOptions with_workload = so;
   with_workload.workload.load_aware = std::any_of(methods.begin(), methods.end(), uses_load_feedback);
   with_workload.workload.use_tables = !search.no_tables;
-  with_workload.workload.table_memory_mb = search.table_memory_mb;
+  with_workload.workload.table_memory_mb = *search.table_memory_mb;
   with_workload.workload.results_kept = static_cast<int>(methods.size());
   with_workload.workload.writes_result = false;
   const auto loaded = load_world(with_workload);

@@ -11,14 +11,15 @@ namespace {
 
 using nlohmann::json;
 
-int cmd_plan(const ScenarioOptions& so, const SearchArgs& search, const std::string& method_text,
+int cmd_plan(const ScenarioOptions& so, const SearchArgs& given, const std::string& method_text,
              const std::string& out, bool no_timing) {
   const Method method = parse_methods({method_text}, "--method").front();
   refuse_same_file(out, so.file, "--scenario file");
+  const SearchArgs search = resolve_table_memory(given, so);
   ScenarioOptions with_workload = so;
   with_workload.workload.load_aware = uses_load_feedback(method);
   with_workload.workload.use_tables = !search.no_tables;
-  with_workload.workload.table_memory_mb = search.table_memory_mb;
+  with_workload.workload.table_memory_mb = *search.table_memory_mb;
   const auto loaded = load_world(with_workload);
   const World& world = *loaded;
   const PlanResult r = plan_with_progress(world, method, source_name(so), search);

@@ -139,8 +139,8 @@ std::vector<Method> parse_methods(const std::vector<std::string>& names, const s
 
 void add_search_options(CLI::App& cmd, SearchArgs& a) {
   cmd.add_option("--table-memory-mb", a.table_memory_mb,
-                 "Memory for the exact cost-to-go tables; past it the plain heuristic serves")
-      ->capture_default_str()
+                 "Memory for the exact cost-to-go tables; past it the plain heuristic serves "
+                 "(default: half of --memory-mb)")
       ->check(positive_mb());
   cmd.add_option("--order", a.order,
                  "Sequential planning order: given | longest-first | shortest-first | random:S "
@@ -155,14 +155,28 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--no-tables", a.no_tables, "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
+  cmd.add_option("--cost-to-go", a.cost_to_go,
+                 "Exact bound of the load-aware searches: auto (per UAV, the cheaper), tables (one per goal) or "
+                 "regions (one per UAV, over the states a path of at most the static path's cost can visit); "
+                 "all optimal")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "tables", "regions"}));
+}
+
+SearchArgs resolve_table_memory(SearchArgs search, const ScenarioOptions& so) {
+  if (!search.table_memory_mb) search.table_memory_mb = 0.5 * (so.memory_mb ? *so.memory_mb : default_memory_limit_mb());
+  return search;
 }
 
 PlanResult plan_with_progress(const World& world, Method method, const std::string& source,
                               const SearchArgs& search) {
   Progress progress("stwo: " + method_name(method));
   PlanOptions options;
-  options.table_memory_mb = search.table_memory_mb;
+  options.table_memory_mb = search.table_memory_mb.value_or(PlanOptions{}.table_memory_mb);
   options.use_tables = !search.no_tables;
+  options.cost_to_go = search.cost_to_go == "tables"    ? PlanOptions::CostToGo::Tables
+                       : search.cost_to_go == "regions" ? PlanOptions::CostToGo::Regions
+                                                        : PlanOptions::CostToGo::Auto;
   const auto order = parse_order(search.order);
   if (!order)
     throw UsageError("--order: expected given, longest-first, shortest-first or random:S, got \"" +

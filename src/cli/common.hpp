@@ -62,8 +62,10 @@ std::vector<Method> parse_methods(const std::vector<std::string>& names, const s
 
 // Search settings of plan and compare (they change effort, never results).
 struct SearchArgs {
-  double table_memory_mb = PlanOptions{}.table_memory_mb;
+  // --table-memory-mb; unset: half of --memory-mb (resolve_table_memory).
+  std::optional<double> table_memory_mb;
   bool no_tables = false;
+  std::string cost_to_go = "auto";
   // --order: the sequential methods' planning order (this one changes results).
   std::string order = "given";
   int rounds = PlanOptions{}.nc_rounds;  // --rounds (nc)
@@ -71,6 +73,9 @@ struct SearchArgs {
 };
 
 void add_search_options(CLI::App& cmd, SearchArgs& a);
+// The search settings with --table-memory-mb filled in: half of the memory
+// limit (--memory-mb, or 75 % of physical memory) when not given.
+SearchArgs resolve_table_memory(SearchArgs search, const ScenarioOptions& so);
 PlanResult plan_with_progress(const World& world, Method method, const std::string& source,
                               const SearchArgs& search);
 

@@ -78,6 +78,10 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
   json stats = {{"expansions", result.expansions}};
   if (include_timing) stats["wall_ms"] = result.wall_ms;
   if (!result.rounds.empty()) stats["rounds"] = rounds_to_json(result);
+  if (result.region_tables > 0) {
+    stats["region_tables"] = result.region_tables;
+    stats["region_states"] = result.region_states;
+  }
   if (result.suboptimality > 0) {
     // What the bounded mode certified: every cost <= (1 + EPS) * bound.
     double worst = 1.0;

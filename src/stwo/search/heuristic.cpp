@@ -264,15 +264,23 @@ void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, do
   j_out[padded(goal_)] = 0.0;
 }
 
-void CostToGoTable::update(const LoadState& load, int changed_until) {
+void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
   const int new_flat = std::min(layers_for(load), max_layers_);
   // New layers replace what was flat there, so every layer below them is
   // recomputed too (top-down from the flat part), before any is read.
   const bool grew = new_flat > t_flat_;
-  while (static_cast<int>(layers_.size()) < new_flat) layers_.emplace_back(new double[cells_]);
+  // A new layer starts as the flat part, a consistent lower bound in its own
+  // right (H_flat <= J everywhere), in case it lies below `from`.
+  while (static_cast<int>(layers_.size()) < new_flat) {
+    layers_.emplace_back(new double[cells_]);
+    std::copy(flat_.begin(), flat_.end(), layers_.back().get());
+  }
   t_flat_ = std::max(t_flat_, new_flat);
-  const int top = grew ? t_flat_ : std::min(changed_until, t_flat_);
-  for (int t = top - 1; t >= 0; --t) {
+  stale_until_ = std::max(stale_until_, grew ? t_flat_ : std::min(changed_until, t_flat_));
+  const int top = stale_until_;
+  const int bottom = std::clamp(from, 0, top);
+  stale_until_ = bottom;
+  for (int t = top - 1; t >= bottom; --t) {
     const double* j_next = t + 1 >= t_flat_ ? flat_.data() : layers_[static_cast<std::size_t>(t + 1)].get();
     layer(load, t, j_next, layers_[static_cast<std::size_t>(t)].get());
   }

@@ -119,9 +119,14 @@ class CostToGoTable {
   int goal() const { return goal_; }
   int t_flat() const { return t_flat_; }
 
-  // Brings the table to `load` after UAVs whose steps all lie before
-  // `changed_until` added traffic (pass a large value for a full rebuild).
-  void update(const LoadState& load, int changed_until);
+  // Brings the layers t >= `from` to `load` after UAVs whose steps all lie
+  // before `changed_until` added traffic (pass a large value for a full
+  // rebuild). Layers below `from` may stay stale: built under less load they
+  // are still lower bounds and still consistent with the fresh layers above
+  // (the recurrence is monotone in w and load only adds, so a stale J is <= the
+  // fresh one: J_old(p,t) <= c_old + J_old(q,t+1) <= c_new + J_new(q,t+1));
+  // a later update with a lower `from` recomputes them.
+  void update(const LoadState& load, int changed_until, int from = 0);
 
   double at(int node, int t) const {
     const std::size_t cell = cell_of_[node];
@@ -142,6 +147,7 @@ class CostToGoTable {
   int width_, height_;
   std::size_t stride_, cells_;
   int t_flat_ = 0;
+  int stale_until_ = 0;  // layers below it may predate the latest load
   int bs_count_;
   std::shared_ptr<const SlotTerms> terms_;
   double gamma_;

@@ -117,6 +117,41 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
   return parts;
 }
 
+// U for a region table: the cost, under the current load, of the path that
+// descends the static cost to go H from the start (a real path, so >= C*);
+// +inf when it does not arrive within the horizon.
+template <class Policy>
+double static_path_cost(const World& world, const Policy& policy, const StaticCostToGo& h,
+                        const std::vector<double>& static_part, int start, int departure, int horizon) {
+  const double alpha = world.scenario().cost.alpha;
+  double cost = 0.0;
+  int p = start;
+  for (int tau = 1; p != h.goal; ++tau) {
+    if (tau > horizon) return std::numeric_limits<double>::infinity();
+    int best = -1;
+    double best_c = std::numeric_limits<double>::infinity();
+    const std::uint8_t mask = world.move_mask(p);
+    for (int m = 0; m < kMoveCount; ++m) {
+      if (!(mask & (1u << m))) continue;
+      const int q = world.move_target(p, m);
+      // Fewer steps to go breaks ties, so the descent never circles on a plateau.
+      const double c = (alpha * world.move_length(m) + static_part[q]) + h.cost[q];
+      if (h.steps[q] < h.steps[p] ? c <= best_c : c < best_c) best = q, best_c = c;
+    }
+    if (best < 0 || best_c == std::numeric_limits<double>::infinity())
+      return std::numeric_limits<double>::infinity();
+    cost += alpha * world.move_length(world.move_between(p, best)) + policy.serve(best, departure + tau).cost;
+    p = best;
+  }
+  return cost;
+}
+
+// Work, in cell-layers, of a region table against a goal table (per state a
+// region state cost about 24 branch-free table cells, measured on the default).
+constexpr double kRegionWorkFactor = 24.0;
+constexpr double kRegionMinTableWork = 5e7;
+constexpr double kRegionStatesWithoutTable = 4e7;
+
 template <class Policy>
 void plan_all(const World& world, const Policy& policy, LoadState& load, bool sequential,
               PlanResult& out, const PlanOptions& options) {
@@ -158,6 +193,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     bool stale_ok = false;  // EPS mode: the last search with it was cheap enough
   };
   std::map<int, TableSlot> tables;
+  RegionTable region;  // reused by every UAV
   const int total = static_cast<int>(scenario.uavs.size());
   out.planning_order = planning_order(world, options.order);
   out.uavs.assign(total, UavPlan{});
@@ -176,6 +212,42 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     const SearchQuery query{nodes[k].start, nodes[k].goal, spec.departure, horizon,
                             scenario.motion.allow_wait, weight};
     const CostToGoTable* table = nullptr;
+    const RegionTable* region_view = nullptr;
+    if constexpr (kLoadAware<Policy>) {
+      const int goal = nodes[k].goal;
+      auto slot = tables.find(goal);
+      const double cells = (world.width() + 2.0) * (world.height() + 2.0);
+      const int layers = std::min(CostToGoTable::layers_for(load), layer_cap);
+      // The work the goal's table needs before this search (cell-layers);
+      // +inf when it is cut short of the load (it would be weak there).
+      double table_work = slot == tables.end() ? cells * layers
+                          : slot->second.changed_until > 0 && !slot->second.stale_ok
+                              ? cells * std::min(slot->second.changed_until, layers)
+                              : 0.0;
+      if (CostToGoTable::layers_for(load) > layer_cap || over_budget.count(goal) ||
+          (slot == tables.end() && tables.size() >= kMaxTables))
+        table_work = std::numeric_limits<double>::infinity();
+      // Auto tries a region only where the table's work is large, and gives
+      // up on it as soon as it grows past the table's work.
+      const bool forced = options.cost_to_go == PlanOptions::CostToGo::Regions;
+      if (uses_tables && (forced || (options.cost_to_go == PlanOptions::CostToGo::Auto &&
+                                     table_work > kRegionMinTableWork))) {
+        const double upper = static_path_cost(world, policy, h, static_part, nodes[k].start, spec.departure, horizon);
+        // Where the table cannot serve in full (cut to the budget), a region
+        // is still worth a few seconds of work.
+        const double against = table_work == std::numeric_limits<double>::infinity()
+                                   ? kRegionStatesWithoutTable
+                                   : table_work / kRegionWorkFactor;
+        const double cap = std::min(budget / RegionTable::kBytesPerState, forced ? 1e18 : against);
+        if (region.prepare(world, h, static_part, nodes[k].start, spec.departure, horizon, upper,
+                           static_cast<std::size_t>(cap))) {
+          region.fill(world, policy);
+          region_view = &region;
+          ++out.region_tables;
+          out.region_states += static_cast<double>(region.volume());
+        }
+      }
+    }
     if constexpr (kLoadAware<Policy>) {
       const int goal = nodes[k].goal;
       auto slot = tables.find(goal);
@@ -189,7 +261,9 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
         slot = tables.end();
         out.table_fallback = true;
       }
-      if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
+      if (region_view) {
+        // The goal's table stays as it is (stale tables remain valid bounds).
+      } else if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
         slot = tables.emplace(goal, TableSlot{}).first;
         slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, policy.gamma(),
                                                              load, threads, options.parallel_min_cells, layer_cap);
@@ -197,13 +271,13 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       } else if (slot != tables.end() && slot->second.changed_until > 0 && slot->second.stale_ok) {
         ++out.tables_skipped;
       } else if (slot != tables.end() && slot->second.changed_until > 0) {
-        slot->second.table->update(load, slot->second.changed_until);
+        slot->second.table->update(load, slot->second.changed_until, spec.departure);
         slot->second.changed_until = 0;
         ++out.table_updates;
       }
       if (slot != tables.end()) table = slot->second.table.get();
     }
-    const Heuristic heuristic{&h, &prefix, table};
+    const Heuristic heuristic{&h, &prefix, table, region_view};
     SearchResult r = space_time_astar(world, policy, heuristic, query, arena);
     if (!r.found)
       throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
@@ -221,7 +295,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     p.expansions = r.expansions;
     if constexpr (kLoadAware<Policy>) {
       auto slot = tables.find(nodes[k].goal);
-      if (slot != tables.end())
+      if (slot != tables.end() && !region_view)
         slot->second.stale_ok =
             options.suboptimality > 0 &&
             static_cast<double>(r.expansions) <= kLazyExpansionsPerStep * static_cast<double>(r.nodes.size());

@@ -152,6 +152,8 @@ struct PlanResult {
   bool table_fallback = false;  // some goal outgrew the table memory budget
   bool tables_truncated = false;  // some table kept fewer layers than its load spans (budget)
   int tables_skipped = 0;       // updates left out in the --suboptimality mode (stale but valid bounds)
+  int region_tables = 0;        // UAVs searched with a region table
+  double region_states = 0;     // their states, summed
   double suboptimality = 0;     // the EPS the plan ran with (0: exact)
   double wall_ms = 0;
   // Scenario indices in the order they were planned (uavs stay in scenario order).
@@ -177,6 +179,12 @@ struct PlanOptions {
   bool use_tables = true;
   // Memory the tables may take together; past it a goal falls back to the plain bound.
   double table_memory_mb = 3072;
+  // Which exact bound raises the heuristic of the load-aware methods: the
+  // per-goal tables, a per-UAV region table (region_table.hpp: work in
+  // proportion to the states a path of cost <= U can visit), or, Auto,
+  // whichever costs less work for this UAV. All three give optimal paths.
+  enum class CostToGo { Auto, Tables, Regions };
+  CostToGo cost_to_go = CostToGo::Auto;
   // Which UAV the sequential methods plan first (--order).
   PlanOrder order;
   // STWO-NC: most re-planning rounds (--rounds).

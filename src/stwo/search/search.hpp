@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "stwo/search/heuristic.hpp"
+#include "stwo/search/region_table.hpp"
 #include "stwo/model/world.hpp"
 
 namespace stwo {
@@ -147,16 +148,20 @@ struct SearchResult {
 };
 
 // h(p, t) of heuristic.hpp: the static-plus-time bound, raised to the exact
-// cost-to-go table where one is given (max of consistent bounds is consistent).
+// cost-to-go table where one is given (max of consistent bounds is consistent),
+// or to the UAV's region table (region_table.hpp: exact on an optimal path,
+// +inf where no path of cost <= U goes).
 struct Heuristic {
   const StaticCostToGo* to_go = nullptr;
   const std::vector<double>* time_prefix = nullptr;  // M(t), absolute time
   const CostToGoTable* table = nullptr;
+  const RegionTable* region = nullptr;
 
   int steps(int node) const { return to_go->steps[node]; }
   double operator()(int node, int t) const {
     const double simple =
         to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
+    if (region) return std::max(simple, region->at(node, t));
     return table ? std::max(simple, table->at(node, t)) : simple;
   }
 };
@@ -211,6 +216,9 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       if (m < kMoveCount && !(mask & (1u << m))) continue;
       const int next = world.move_target(node, m);
       if (tau + 1 + h.steps(next) > q.horizon) continue;  // cannot arrive in time
+      // +inf: no path of cost <= U passes there (a region table), never needed.
+      const double h_next = heuristic(next, tau + 1);
+      if (h_next == std::numeric_limits<double>::infinity()) continue;
       const Serving s = policy.serve(next, t_next);
       const double g = item.g + (alpha * world.move_length(m) + s.cost);
       const std::uint64_t state = layer + static_cast<std::uint64_t>(next);
@@ -220,7 +228,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       // keeps the result within one quantum of the optimum.
       if (e.stamp == stamp && e.g <= g) continue;
       e = {g, stamp, static_cast<std::uint8_t>(m), 0};
-      arena.open.push({key(g + w * heuristic(next, tau + 1)), g, state});
+      arena.open.push({key(g + w * h_next), g, state});
     }
   }
   if (!result.found) return result;
