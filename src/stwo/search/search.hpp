@@ -24,8 +24,12 @@ struct Serving {
   double cost = 0.0;
 };
 
-// g, parent move and closed flag per state id = tau * node_count + node,
-// stored in lazily allocated pages so that only touched regions cost memory.
+// g, parent move and closed flag per state (node, tau), stored in lazily
+// allocated pages so that only touched regions cost memory. A page is a
+// space-time tile of 8 x 8 nodes x 4 steps: a path crosses about one page per
+// few steps, where rows of consecutive node ids cost a page or more per step
+// on wide grids (first-touch page faults and cache misses dominated the
+// load-blind searches on 400 x 400 grids).
 class StateTable {
  public:
   struct Entry {
@@ -35,21 +39,41 @@ class StateTable {
     std::uint8_t closed;
   };
 
-  void reset(std::uint64_t state_count) {
-    const std::size_t pages = static_cast<std::size_t>((state_count >> kPageBits) + 1);
+  void reset(const World& world, int layers) {
+    if (world.width() != width_ || world.height() != height_) {
+      width_ = world.width();
+      height_ = world.height();
+      const int tiles_x = (width_ + kTile - 1) / kTile;
+      tiles_per_layer_ = static_cast<std::uint64_t>(tiles_x) * static_cast<std::uint64_t>((height_ + kTile - 1) / kTile);
+      tile_of_.resize(static_cast<std::size_t>(world.node_count()));
+      in_tile_.resize(tile_of_.size());
+      for (int n = 0; n < world.node_count(); ++n) {
+        const int i = world.node_i(n), j = world.node_j(n);
+        tile_of_[n] = static_cast<std::uint32_t>((j / kTile) * tiles_x + i / kTile);
+        in_tile_[n] = static_cast<std::uint8_t>((j % kTile) * kTile + i % kTile);
+      }
+      pages_.clear();
+    }
+    const std::size_t pages = static_cast<std::size_t>((static_cast<std::uint64_t>(layers) / kSteps + 1) * tiles_per_layer_);
     if (pages_.size() < pages) pages_.resize(pages);
     ++stamp_;
   }
   std::uint32_t stamp() const { return stamp_; }
-  Entry& at(std::uint64_t state) {
-    auto& page = pages_[state >> kPageBits];
+  Entry& at(int node, int tau) {
+    const std::uint64_t t = static_cast<std::uint64_t>(tau);
+    auto& page = pages_[(t / kSteps) * tiles_per_layer_ + tile_of_[static_cast<std::size_t>(node)]];
     if (!page) page.reset(new Entry[kPageSize]());  // zeroed: stamp 0 is never current
-    return page[state & (kPageSize - 1)];
+    return page[(t % kSteps) * kTile * kTile + in_tile_[static_cast<std::size_t>(node)]];
   }
 
  private:
-  static constexpr int kPageBits = 8;  // 256 states, 4 KiB: a path touches few
-  static constexpr std::uint64_t kPageSize = 1ull << kPageBits;
+  static constexpr int kTile = 8;             // nodes along x and y
+  static constexpr std::uint64_t kSteps = 4;  // time steps
+  static constexpr std::uint64_t kPageSize = kTile * kTile * kSteps;  // 256 entries, 4 KiB
+  int width_ = -1, height_ = -1;
+  std::uint64_t tiles_per_layer_ = 0;
+  std::vector<std::uint32_t> tile_of_;
+  std::vector<std::uint8_t> in_tile_;
   std::vector<std::unique_ptr<Entry[]>> pages_;
   std::uint32_t stamp_ = 0;
 };
@@ -184,11 +208,11 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
   const double quantum = 1e-11 * std::max(1.0, f_start);
   auto key = [&](double f) { return std::nearbyint((f - f_start) / quantum); };
 
-  arena.table.reset(n_nodes * static_cast<std::uint64_t>(q.horizon + 1));
+  arena.table.reset(world, q.horizon + 1);
   arena.open.clear();
   const std::uint32_t stamp = arena.table.stamp();
   {
-    auto& e = arena.table.at(static_cast<std::uint64_t>(q.start));
+    auto& e = arena.table.at(q.start, 0);
     e = {0.0, stamp, static_cast<std::uint8_t>(kWait), 0};
     arena.open.push({key(w * heuristic(q.start, 0)), 0.0, static_cast<std::uint64_t>(q.start)});
   }
@@ -196,11 +220,11 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
   std::uint64_t goal_state = 0;
   while (!arena.open.empty()) {
     const auto item = arena.open.pop();
-    auto& cur = arena.table.at(item.state);
-    if (cur.closed || item.g > cur.g) continue;  // stale heap entry
-    cur.closed = 1;
     const int node = static_cast<int>(item.state % n_nodes);
     const int tau = static_cast<int>(item.state / n_nodes);
+    auto& cur = arena.table.at(node, tau);
+    if (cur.closed || item.g > cur.g) continue;  // stale heap entry
+    cur.closed = 1;
     if (node == q.goal) {
       result.found = true;
       result.cost = item.g;
@@ -222,7 +246,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       const Serving s = policy.serve(next, t_next);
       const double g = item.g + (alpha * world.move_length(m) + s.cost);
       const std::uint64_t state = layer + static_cast<std::uint64_t>(next);
-      auto& e = arena.table.at(state);
+      auto& e = arena.table.at(next, tau + 1);
       // A closed state is reopened if a better g turns up. With a consistent
       // heuristic that happens only through the quantised ties of OpenList, and it
       // keeps the result within one quantum of the optimum.
@@ -247,7 +271,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
     const int node = static_cast<int>(state % n_nodes);
     result.nodes[tau] = node;
     if (tau == 0) break;
-    const int move = arena.table.at(state).move;
+    const int move = arena.table.at(node, tau).move;
     state = static_cast<std::uint64_t>(tau - 1) * n_nodes +
             static_cast<std::uint64_t>(node - (world.move_target(node, move) - node));
   }

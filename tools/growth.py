@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""Growth of plan time and peak memory against grid side, UAV count and BS count.
+
+Runs `stwo generate` and `stwo plan` (the CLI a user runs) for each point, timing the
+whole plan command and reading its peak resident set from /usr/bin/time. Writes one CSV row
+per (sweep, value, method) and prints the fitted growth exponent of each sweep (least squares
+of log time against log value). A run past --timeout is recorded as such, not fitted.
+
+    python3 tools/growth.py --stwo build/stwo --out docs/growth.csv
+"""
+import argparse, csv, json, math, os, subprocess, sys, tempfile, time
+
+SWEEPS = {
+    # name: (values, generate options for a value)
+    "side": ([100, 200, 300, 400],
+             lambda v: ["--width", str(v), "--height", str(v), "--buildings", str(v // 2), "--bs", "20",
+                        "--aggs", "6", "--uavs", "100", "--goals", "4", "--rsrp-min-dbm", "-100"]),
+    "uavs": ([100, 200, 400, 700, 1000],
+             lambda v: ["--width", "100", "--height", "100", "--buildings", "10", "--bs", "20", "--aggs", "6",
+                        "--uavs", str(v), "--goals", "4", "--rsrp-min-dbm", "-100"]),
+    "bs": ([5, 10, 25, 50, 100],
+           lambda v: ["--width", "100", "--height", "100", "--buildings", "10", "--bs", str(v), "--aggs",
+                      str(max(3, v // 3)), "--uavs", "100", "--goals", "4", "--rsrp-min-dbm", "-100"]),
+}
+
+
+def run_plan(stwo, scenario, method, timeout, extra):
+    out = scenario + "." + method + ".json"
+    cmd = ["/usr/bin/time", "-f", "%e %M", stwo, "plan", "--scenario", scenario, "--method", method,
+           "--out", out, "--no-timing"] + extra
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, None, None
+    if p.returncode != 0:
+        sys.exit(f"growth: {' '.join(cmd)} failed:\n{p.stderr}")
+    wall, rss_kb = p.stderr.strip().splitlines()[-1].split()
+    with open(out) as f:
+        stats = json.load(f)["stats"]
+    os.remove(out)
+    return float(wall), int(rss_kb) / 1024.0, stats.get("expansions")
+
+
+def fit(points):
+    pts = [(math.log(v), math.log(t)) for v, t in points if t]
+    if len(pts) < 2:
+        return None
+    mx = sum(x for x, _ in pts) / len(pts)
+    my = sum(y for _, y in pts) / len(pts)
+    sxx = sum((x - mx) ** 2 for x, _ in pts)
+    return sum((x - mx) * (y - my) for x, y in pts) / sxx
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--stwo", default="build/stwo")
+    ap.add_argument("--out", required=True, help="CSV to write")
+    ap.add_argument("--methods", default="vanilla,stwo")
+    ap.add_argument("--sweeps", default="side,uavs,bs")
+    ap.add_argument("--timeout", type=float, default=150)
+    ap.add_argument("--seed", default="1")
+    args = ap.parse_args()
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for sweep in args.sweeps.split(","):
+            values, options = SWEEPS[sweep]
+            for method in args.methods.split(","):
+                timed_out = False
+                for v in values:
+                    scenario = os.path.join(tmp, f"{sweep}-{v}.json")
+                    if not os.path.exists(scenario):
+                        subprocess.run([args.stwo, "generate", "--seed", args.seed, "--out", scenario] + options(v),
+                                       check=True, capture_output=True)
+                    if timed_out:  # a larger point of a sweep that already timed out
+                        wall = rss = exp = None
+                    else:
+                        wall, rss, exp = run_plan(args.stwo, scenario, method, args.timeout, [])
+                        timed_out = wall is None
+                    rows.append({"sweep": sweep, "value": v, "method": method,
+                                 "wall_s": "" if wall is None else f"{wall:.2f}",
+                                 "peak_mb": "" if rss is None else f"{rss:.0f}",
+                                 "expansions": "" if exp is None else exp,
+                                 "note": "" if wall is not None else f"over {args.timeout:.0f} s"})
+                    print(rows[-1], file=sys.stderr, flush=True)
+    with open(args.out, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    for sweep in args.sweeps.split(","):
+        for method in args.methods.split(","):
+            pts = [(r["value"], float(r["wall_s"])) for r in rows
+                   if r["sweep"] == sweep and r["method"] == method and r["wall_s"]]
+            e = fit(pts)
+            print(f"{sweep:5s} {method:8s} time ~ {sweep}^{e:.2f}" if e is not None else f"{sweep} {method}: too few points")
+
+
+if __name__ == "__main__":
+    main()
