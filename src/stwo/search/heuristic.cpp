@@ -90,6 +90,10 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
   cells = stride * (static_cast<std::size_t>(world.height()) + 2);
   for (int p = 0; p < world.node_count(); ++p)
     if (world.passable(p)) slots = std::max(slots, static_cast<int>(world.eligible(p).size()));
+  // BS-major (slot b = BS b, +inf where b is not eligible) when it costs at
+  // most twice the slots: a few BSs, or most of them eligible somewhere.
+  bs_major = world.bs_count() <= 2 * std::max(1, slots);
+  if (bs_major) slots = world.bs_count();
   term.assign(static_cast<std::size_t>(slots) * cells, std::numeric_limits<double>::infinity());
   bs.assign(term.size(), 0);
   row_slots.assign(cells / stride, 0);
@@ -99,10 +103,11 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
     const std::size_t cell = row * stride + static_cast<std::size_t>(world.node_i(p)) + 1;
     const auto list = world.eligible(p);
     for (std::size_t k = 0; k < list.size(); ++k) {
-      term[k * cells + cell] = term_scale * world.eligible_csig(p, k);
-      bs[k * cells + cell] = list[k];
+      const std::size_t slot = bs_major ? list[k] : k;
+      term[slot * cells + cell] = term_scale * world.eligible_csig(p, k);
+      bs[slot * cells + cell] = list[k];
     }
-    row_slots[row] = std::max<std::uint16_t>(row_slots[row], static_cast<std::uint16_t>(list.size()));
+    row_slots[row] = std::max<std::uint16_t>(row_slots[row], static_cast<std::uint16_t>(bs_major ? slots : static_cast<int>(list.size())));
   }
 }
 
@@ -162,11 +167,39 @@ void CostToGoTable::node_costs(std::size_t r, const double* oc, double oc_floor,
   const SlotTerms& st = *terms_;
   const std::size_t base = r * stride_;
   const int depth = st.row_slots[r];
-  for (int k = 0; k < depth; ++k) {
+  if (st.bs_major) {
+    for (int k = 0; k < depth; ++k) {
+      const double* term = &st.term[static_cast<std::size_t>(k) * st.cells + base];
+      const double c = oc[k];
+      for (std::size_t i = 0; i < stride_; ++i) {
+        const double v = term[i] + c;
+        w[i] = v < w[i] ? v : w[i];
+      }
+    }
+    return;
+  }
+  // The first slots cell by cell, the running minimum in a register (a pass
+  // per slot would store and reload w each time); the min over the same
+  // values in the same order, so the same w.
+  const int first = std::min(depth, kSlotsWithoutExitCheck);
+  {
+    const double* term = &st.term[base];
+    const std::uint16_t* bs = &st.bs[base];
+    for (std::size_t i = 0; i < stride_; ++i) {
+      double best = inf;
+      for (int k = 0; k < first; ++k) {
+        const std::size_t at = static_cast<std::size_t>(k) * st.cells + i;
+        const double v = term[at] + oc[bs[at]];
+        best = v < best ? v : best;
+      }
+      w[i] = best;
+    }
+  }
+  for (int k = first; k < depth; ++k) {
     const double* term = &st.term[static_cast<std::size_t>(k) * st.cells + base];
     const std::uint16_t* bs = &st.bs[static_cast<std::size_t>(k) * st.cells + base];
     // The check costs about a pass itself: worth it only for deep rows.
-    if (k >= kSlotsWithoutExitCheck) {
+    {
       bool improvable = false;
       for (std::size_t i = 0; i < stride_; ++i) improvable |= term[i] + oc_floor < w[i];
       if (!improvable) break;

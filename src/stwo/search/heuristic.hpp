@@ -80,10 +80,15 @@ class LoadState;
 // only as deep as the most BSs eligible anywhere (rows stop at their own
 // deepest cell), and the passes stop early once no cell can still improve.
 // Shared by every goal's table.
+// When the BS count is at most twice the deepest cell's, slot k holds BS k
+// instead (bs_major; +inf where k is not eligible): the min over the same
+// finite values, so the same w, but one broadcast C_opt per slot instead of a
+// gather (vectorised), and no early exit (terms are not sorted then).
 struct SlotTerms {
   SlotTerms(const World& world, double term_scale);
   std::size_t cells = 0;
   int slots = 0;
+  bool bs_major = false;
   std::vector<double> term;         // [slot][cell]
   std::vector<std::uint16_t> bs;    // [slot][cell]
   std::vector<std::uint16_t> row_slots;  // per padded row: the deepest cell's count
