@@ -1,6 +1,10 @@
 #include "stwo/search/heuristic.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <new>
+
+#include <sys/mman.h>
 #include <utility>
 
 #include "stwo/model/optical.hpp"
@@ -126,6 +130,8 @@ CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const
       threads_(std::max(1, threads)),
       parallel_min_cells_(parallel_min_cells),
       max_layers_(std::max(0, max_layers)) {
+  // About 8 MiB a chunk, at most 64 layers (small grids), at least one.
+  chunk_layers_ = static_cast<int>(std::clamp<std::size_t>((8u << 20) / (cells_ * sizeof(double)), 1, 64));
   const double inf = std::numeric_limits<double>::infinity();
   const double alpha = world.scenario().cost.alpha;
   alen_straight_ = alpha * world.move_length(0);
@@ -160,6 +166,7 @@ CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const
 // slot can lower any w (the same proof as StwoPolicy::serve); the minimum of
 // the rest is the full minimum.
 constexpr int kSlotsWithoutExitCheck = 6;
+constexpr std::size_t kHugePage = 2u << 20;
 
 void CostToGoTable::node_costs(std::size_t r, const double* oc, double oc_floor, double* w) const {
   const double inf = std::numeric_limits<double>::infinity();
@@ -302,21 +309,31 @@ void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
   // New layers replace what was flat there, so every layer below them is
   // recomputed too (top-down from the flat part), before any is read.
   const bool grew = new_flat > t_flat_;
-  // A new layer starts as the flat part, a consistent lower bound in its own
-  // right (H_flat <= J everywhere), in case it lies below `from`.
+  const int old_flat = t_flat_;
   while (static_cast<int>(layers_.size()) < new_flat) {
-    layers_.emplace_back(new double[cells_]);
-    std::copy(flat_.begin(), flat_.end(), layers_.back().get());
+    const std::size_t layer_bytes = cells_ * sizeof(double);
+    const std::size_t bytes = (static_cast<std::size_t>(chunk_layers_) * layer_bytes + kHugePage - 1) / kHugePage * kHugePage;
+    void* memory = std::aligned_alloc(kHugePage, bytes);
+    if (!memory) throw std::bad_alloc();
+    madvise(memory, bytes, MADV_HUGEPAGE);  // a hint; without it, plain pages
+    chunks_.emplace_back(static_cast<double*>(memory));
+    for (int k = 0; k < chunk_layers_; ++k) layers_.push_back(chunks_.back().get() + static_cast<std::size_t>(k) * cells_);
   }
   t_flat_ = std::max(t_flat_, new_flat);
   stale_until_ = std::max(stale_until_, grew ? t_flat_ : std::min(changed_until, t_flat_));
   const int top = stale_until_;
   const int bottom = std::clamp(from, 0, top);
   stale_until_ = bottom;
+  // New layers below `from` are not computed now: they start as the flat
+  // part, a consistent lower bound in its own right (H_flat <= J everywhere).
+  for (int t = old_flat; t < std::min(bottom, t_flat_); ++t)
+    std::copy(flat_.begin(), flat_.end(), layers_[static_cast<std::size_t>(t)]);
   for (int t = top - 1; t >= bottom; --t) {
-    const double* j_next = t + 1 >= t_flat_ ? flat_.data() : layers_[static_cast<std::size_t>(t + 1)].get();
-    layer(load, t, j_next, layers_[static_cast<std::size_t>(t)].get());
+    const double* j_next = t + 1 >= t_flat_ ? flat_.data() : layers_[static_cast<std::size_t>(t + 1)];
+    layer(load, t, j_next, layers_[static_cast<std::size_t>(t)]);
   }
 }
+
+void CostToGoTable::FreeChunk::operator()(double* p) const { std::free(p); }
 
 }  // namespace stwo

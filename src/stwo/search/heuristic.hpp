@@ -163,7 +163,15 @@ class CostToGoTable {
   double alen_straight_, alen_diagonal_;
   std::vector<double> diag_penalty_;  // [4][cell]: 0 or +inf (no corner cutting)
   std::vector<double> flat_;          // H_flat per cell
-  std::vector<std::unique_ptr<double[]>> layers_;  // [t][cell], t < t_flat_
+  // Layers live in chunks of several (huge pages where the kernel offers
+  // them: first-touch page faults of gigabytes of layers cost more than
+  // filling them); growing adds a chunk and never copies.
+  struct FreeChunk {
+    void operator()(double* p) const;
+  };
+  std::vector<std::unique_ptr<double, FreeChunk>> chunks_;
+  int chunk_layers_ = 1;
+  std::vector<double*> layers_;  // [t][cell], t < t_flat_
   std::vector<std::uint32_t> cell_of_;  // node -> padded cell
 };
 
