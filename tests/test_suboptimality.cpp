@@ -64,7 +64,7 @@ TEST_P(Bounded, CostWithinOnePlusEpsOfBruteForceAndBoundBelowIt) {
 INSTANTIATE_TEST_SUITE_P(AllMethods, Bounded, ::testing::ValuesIn(kAllMethods),
                          [](const auto& info) { return method_name(info.param); });
 
-TEST(Bounded, LazyTablesKeepTheGuaranteeOnAGeneratedCity) {
+TEST(Bounded, KeepsTheGuaranteeOnAGeneratedCity) {
   CityOptions o;
   o.width = 40;
   o.height = 40;
@@ -80,7 +80,6 @@ TEST(Bounded, LazyTablesKeepTheGuaranteeOnAGeneratedCity) {
   PlanOptions options;
   options.suboptimality = 0.05;
   const PlanResult r = plan(world, Method::Stwo, options);
-  EXPECT_GT(r.tables_skipped, 0) << "the lazy updates were never used";
   LoadState load(world, time_steps_needed(world));
   for (std::size_t k = 0; k < r.uavs.size(); ++k) {
     const SearchResult exact = plan_one(world, Method::Stwo, load, static_cast<int>(k), true);

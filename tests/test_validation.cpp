@@ -209,7 +209,7 @@ TEST(MemoryEstimate, CountsTheRadioTablesExactlyAndRefusesHugeInputs) {
 
   auto refused = [&](const Scenario& big, const std::string& term) {
     try {
-      require_memory(estimate_memory(big, w), 16384);
+      require_memory(estimate_memory(big, w), 8192);
     } catch (const InputError& e) {
       const std::string m = e.what();
       EXPECT_NE(m.find("needs about"), std::string::npos) << m;

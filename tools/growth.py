@@ -6,7 +6,7 @@ whole plan command and reading its peak resident set from /usr/bin/time. Writes 
 per (sweep, value, method) and prints the fitted growth exponent of each sweep (least squares
 of log time against log value). A run past --timeout is recorded as such, not fitted.
 
-    python3 tools/growth.py --stwo build/stwo --out docs/growth.csv
+    python3 tools/growth.py --stwo build/stwo --out docs/growth.csv --plot docs/growth.svg
 """
 import argparse, csv, json, math, os, subprocess, sys, tempfile, time
 
@@ -59,6 +59,7 @@ def main():
     ap.add_argument("--sweeps", default="side,uavs,bs")
     ap.add_argument("--timeout", type=float, default=150)
     ap.add_argument("--seed", default="1")
+    ap.add_argument("--plot", help="also draw the curves into this SVG/PNG (matplotlib)")
     args = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -92,6 +93,29 @@ def main():
                    if r["sweep"] == sweep and r["method"] == method and r["wall_s"]]
             e = fit(pts)
             print(f"{sweep:5s} {method:8s} time ~ {sweep}^{e:.2f}" if e is not None else f"{sweep} {method}: too few points")
+    if args.plot:
+        plot(rows, args.sweeps.split(","), args.methods.split(","), args.plot)
+
+
+def plot(rows, sweeps, methods, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    labels = {"side": "grid side (nodes)", "uavs": "UAVs", "bs": "base stations"}
+    fig, axes = plt.subplots(2, len(sweeps), figsize=(4 * len(sweeps), 6.5), squeeze=False)
+    for c, sweep in enumerate(sweeps):
+        for method in methods:
+            pts = [r for r in rows if r["sweep"] == sweep and r["method"] == method and r["wall_s"]]
+            xs = [r["value"] for r in pts]
+            axes[0][c].loglog(xs, [float(r["wall_s"]) for r in pts], "o-", label=method)
+            axes[1][c].loglog(xs, [float(r["peak_mb"]) for r in pts], "o-", label=method)
+        axes[0][c].set_title(f"against {labels.get(sweep, sweep)}")
+        axes[1][c].set_xlabel(labels.get(sweep, sweep))
+    axes[0][0].set_ylabel("plan command, wall s")
+    axes[1][0].set_ylabel("peak resident MB")
+    axes[0][0].legend()
+    fig.tight_layout()
+    fig.savefig(path)
 
 
 if __name__ == "__main__":

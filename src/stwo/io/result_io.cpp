@@ -89,7 +89,6 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
       if (u.bound > 0) worst = std::max(worst, u.cost / u.bound);
     stats["suboptimality"] = result.suboptimality;
     stats["certified_ratio_max"] = worst;
-    stats["table_updates_skipped"] = result.tables_skipped;
   }
   j["stats"] = std::move(stats);
   return j;

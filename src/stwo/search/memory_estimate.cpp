@@ -122,16 +122,23 @@ MemoryEstimate estimate_memory(const Scenario& s, const Workload& w) {
     const double touched = std::min(states * 16, expansions * 9 * 4096);
     add("search arrays", jobs * (pointer_array + touched + expansions * 9 * 24));
     if (w.load_aware && w.use_tables) {
-      // CostToGoTable, at most 8 (one per distinct goal): terms_ [BS][cell],
-      // diag_penalty_ [4][cell], flat_ [cell], cell_of_ [node], and its own
-      // background Dijkstra; bs_major_terms [BS][node] once. The layers
-      // [t][cell] grow to at most --table-memory-mb together (planners.cpp
-      // falls back to the plain bound past it).
+      // CostToGoTable, at most 8 (one per distinct goal): diag_penalty_
+      // [4][cell], flat_ [cell], cell_of_ [node], and its own background
+      // Dijkstra; the shared SlotTerms (term double + BS uint16 per slot and
+      // cell, at most BS slots) once. The layers [t][cell] grow to at most
+      // --table-memory-mb together (planners.cpp cuts them there), plus one
+      // 8 MiB chunk per table.
       const double tables = std::min(8.0, distinct_goals);
-      const double fixed = tables * (bss * cells * kDouble + 5 * cells * kDouble + nodes * (kInt + kDouble + 60)) +
-                           nodes * bss * kDouble;
+      const double fixed = tables * (5 * cells * kDouble + nodes * (kInt + kDouble + 60) + 8.0 * 1024 * 1024) +
+                           bss * cells * (kDouble + 2);
       const double layers = std::min(w.table_memory_mb * 1024 * 1024, tables * time_steps * cells * kDouble);
       add("cost-to-go tables", jobs * (fixed + layers));
+      // RegionTable (region_table.hpp), one at a time: compact index, S and
+      // a heap per node, and at most 12-byte states for a 24th of a full
+      // table's cell-layers, 4e7 (planners.cpp's caps) or the table budget.
+      const double region_states =
+          std::min({4e7, cells * time_steps / 24, w.table_memory_mb * 1024 * 1024 / 12}) * 12;
+      add("region table", jobs * (nodes * (kInt + kDouble + 16) + region_states));
     }
   }
   // Plans: nodes and serving BS (int each) per step, per result kept; the

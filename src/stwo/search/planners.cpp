@@ -190,7 +190,6 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   struct TableSlot {
     std::unique_ptr<CostToGoTable> table;
     int changed_until = 0;  // traffic added since the last update lies before this step
-    bool stale_ok = false;  // EPS mode: the last search with it was cheap enough
   };
   std::map<int, TableSlot> tables;
   RegionTable region;  // reused by every UAV
@@ -220,10 +219,9 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       const int layers = std::min(CostToGoTable::layers_for(load), layer_cap);
       // The work the goal's table needs before this search (cell-layers);
       // +inf when it is cut short of the load (it would be weak there).
-      double table_work = slot == tables.end() ? cells * layers
-                          : slot->second.changed_until > 0 && !slot->second.stale_ok
-                              ? cells * std::min(slot->second.changed_until, layers)
-                              : 0.0;
+      double table_work = slot == tables.end()             ? cells * layers
+                          : slot->second.changed_until > 0 ? cells * std::min(slot->second.changed_until, layers)
+                                                           : 0.0;
       if (CostToGoTable::layers_for(load) > layer_cap || over_budget.count(goal) ||
           (slot == tables.end() && tables.size() >= kMaxTables))
         table_work = std::numeric_limits<double>::infinity();
@@ -268,8 +266,6 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
         slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, policy.gamma(),
                                                              load, threads, options.parallel_min_cells, layer_cap);
         ++out.table_builds;
-      } else if (slot != tables.end() && slot->second.changed_until > 0 && slot->second.stale_ok) {
-        ++out.tables_skipped;
       } else if (slot != tables.end() && slot->second.changed_until > 0) {
         slot->second.table->update(load, slot->second.changed_until, spec.departure);
         slot->second.changed_until = 0;
@@ -293,13 +289,6 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     p.cost = r.cost;
     p.bound = r.bound;
     p.expansions = r.expansions;
-    if constexpr (kLoadAware<Policy>) {
-      auto slot = tables.find(nodes[k].goal);
-      if (slot != tables.end() && !region_view)
-        slot->second.stale_ok =
-            options.suboptimality > 0 &&
-            static_cast<double>(r.expansions) <= kLazyExpansionsPerStep * static_cast<double>(r.nodes.size());
-    }
     p.nodes = std::move(r.nodes);
     p.serving = std::move(r.serving);
     out.expansions += p.expansions;

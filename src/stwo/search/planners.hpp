@@ -151,7 +151,6 @@ struct PlanResult {
   int table_updates = 0;  // incremental table updates
   bool table_fallback = false;  // some goal outgrew the table memory budget
   bool tables_truncated = false;  // some table kept fewer layers than its load spans (budget)
-  int tables_skipped = 0;       // updates left out in the --suboptimality mode (stale but valid bounds)
   int region_tables = 0;        // UAVs searched with a region table
   double region_states = 0;     // their states, summed
   double suboptimality = 0;     // the EPS the plan ran with (0: exact)
@@ -196,10 +195,10 @@ struct PlanOptions {
                      const UavPlan&)>
       on_replan;
   // 0: exact (the default). EPS > 0: every UAV's cost is at most (1 + EPS)
-  // times its optimum under the load it saw (weighted A*, search.hpp), and a
-  // goal's table is brought up to date only when its last search needed more
-  // than kLazyExpansionsPerStep expansions per path step: a stale table is
-  // still a consistent lower bound (heuristic.hpp), the weight covers it.
+  // times its optimum under the load it saw (weighted A*, search.hpp). The
+  // tables are kept up to date as in the exact mode: skipping updates (a
+  // stale table is still a valid bound) made district-size runs slower, the
+  // searches it left weakly guided costing more than the updates saved.
   double suboptimality = 0;
   // Threads for the table layers (0: every core); results do not depend on it.
   int threads = 0;
@@ -210,7 +209,6 @@ struct PlanOptions {
   double memory_budget_mb = 0;
 };
 
-inline constexpr double kLazyExpansionsPerStep = 4.0;
 
 // What the engine's large arrays need for planning the world's UAVs with
 // `method` and `options` (bytes): the compiled World (sparse radio lists,
