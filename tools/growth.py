@@ -54,14 +54,22 @@ def fit(points):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--stwo", default="build/stwo")
-    ap.add_argument("--out", required=True, help="CSV to write")
+    ap.add_argument("--out", help="CSV to write (required unless --from-csv)")
     ap.add_argument("--methods", default="vanilla,stwo")
     ap.add_argument("--sweeps", default="side,uavs,bs")
     ap.add_argument("--timeout", type=float, default=150)
     ap.add_argument("--seed", default="1")
     ap.add_argument("--plot", help="also draw the curves into this SVG/PNG (matplotlib)")
+    ap.add_argument("--from-csv", help="read the rows from this CSV instead of running (to re-fit or re-plot)")
     args = ap.parse_args()
     rows = []
+    if not args.out and not args.from_csv:
+        ap.error("--out is required")
+    if args.from_csv:
+        with open(args.from_csv) as f:
+            rows = [dict(r, value=int(r["value"])) for r in csv.DictReader(f)]
+        report(rows, args)
+        return
     with tempfile.TemporaryDirectory() as tmp:
         for sweep in args.sweeps.split(","):
             values, options = SWEEPS[sweep]
@@ -87,6 +95,10 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
+    report(rows, args)
+
+
+def report(rows, args):
     for sweep in args.sweeps.split(","):
         for method in args.methods.split(","):
             pts = [(r["value"], float(r["wall_s"])) for r in rows

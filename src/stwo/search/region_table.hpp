@@ -132,4 +132,33 @@ void RegionTable::fill(const World& world, const Policy& policy) {
   filled_ = true;
 }
 
+// U for a region table: the cost, under the current load, of the path that
+// descends the static cost to go H from the start (a real path, so >= C*);
+// +inf when it does not arrive within the horizon.
+template <class Policy>
+double static_path_cost(const World& world, const Policy& policy, const StaticCostToGo& h,
+                        const std::vector<double>& static_part, int start, int departure, int horizon) {
+  const double alpha = world.scenario().cost.alpha;
+  double cost = 0.0;
+  int p = start;
+  for (int tau = 1; p != h.goal; ++tau) {
+    if (tau > horizon) return std::numeric_limits<double>::infinity();
+    int best = -1;
+    double best_c = std::numeric_limits<double>::infinity();
+    const std::uint8_t mask = world.move_mask(p);
+    for (int m = 0; m < kMoveCount; ++m) {
+      if (!(mask & (1u << m))) continue;
+      const int q = world.move_target(p, m);
+      // Fewer steps to go breaks ties, so the descent never circles on a plateau.
+      const double c = (alpha * world.move_length(m) + static_part[q]) + h.cost[q];
+      if (h.steps[q] < h.steps[p] ? c <= best_c : c < best_c) best = q, best_c = c;
+    }
+    if (best < 0 || best_c == std::numeric_limits<double>::infinity())
+      return std::numeric_limits<double>::infinity();
+    cost += alpha * world.move_length(world.move_between(p, best)) + policy.serve(best, departure + tau).cost;
+    p = best;
+  }
+  return cost;
+}
+
 }  // namespace stwo
