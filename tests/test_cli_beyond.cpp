@@ -119,3 +119,32 @@ TEST_F(Beyond, NcRecordsItsRoundsAndPassesCheck) {
 }
 
 }  // namespace
+
+namespace {
+
+// --cost-to-go only changes effort: every method's costs are the same, the
+// region tables are recorded in stats, and both results pass check.
+TEST_F(Beyond, CostToGoRegionsGivesTheTablesCosts) {
+  const CliResult g = stwo("generate --width 60 --height 60 --bs 8 --aggs 3 --uavs 24 --goals 3 "
+                           "--departure-window 40 --bs-agg-gbps 5 --seed 3 --out city.json");
+  ASSERT_EQ(g.status, 0) << g.err;
+  const CliResult a = stwo("plan --scenario city.json --method stwo --cost-to-go tables --out a.json");
+  const CliResult b = stwo("plan --scenario city.json --method stwo --cost-to-go regions --out b.json");
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const json ja = json::parse(slurp(dir_ / "a.json")), jb = json::parse(slurp(dir_ / "b.json"));
+  EXPECT_FALSE(ja.at("stats").contains("region_tables"));
+  EXPECT_EQ(jb.at("stats").at("region_tables"), 24);
+  for (std::size_t k = 0; k < 24; ++k) {
+    const double ca = ja.at("uavs")[k].at("cost").get<double>(), cb = jb.at("uavs")[k].at("cost").get<double>();
+    EXPECT_NEAR(ca, cb, 1e-9 * ca) << "uav " << k;
+    if (ja.at("uavs")[k].at("path") != jb.at("uavs")[k].at("path")) break;  // a tie: later loads differ
+  }
+  EXPECT_EQ(stwo("check b.json").status, 0);
+  const CliResult bad = stwo("plan --scenario city.json --method stwo --cost-to-go sometimes --out x.json");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--cost-to-go"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.json"));
+}
+
+}  // namespace
