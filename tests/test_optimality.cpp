@@ -194,32 +194,28 @@ TEST(Extremes, HugeWeightsKeepTheSearchExact) {
   }
 }
 
-TEST(MidSize, TablesAgreeWithThePlainSearchOnAGeneratedCity) {
+// A generated city whose 5 / 10 Gbps links congest under a few dozen UAVs.
+CityOptions congested_city(int side, int buildings_and_bss, int uavs, std::uint64_t seed) {
   CityOptions o;
-  o.width = o.height = 40;
-  o.buildings = 6;
-  o.base_stations = 6;
+  o.width = o.height = side;
+  o.buildings = o.base_stations = buildings_and_bss;
   o.aggregation_nodes = 3;
-  o.uavs = 24;
+  o.uavs = uavs;
   o.bs_agg_gbps = 5;
   o.agg_core_gbps = 10;
-  o.seed = 11;
-  const Scenario s = generate_city(o);
+  o.seed = seed;
+  return o;
+}
+
+TEST(MidSize, TablesAgreeWithThePlainSearchOnAGeneratedCity) {
+  const Scenario s = generate_city(congested_city(40, 6, 24, 11));
   for (Method m : {Method::Optical, Method::Stwo}) expect_plain_search_agrees(s, m);
 }
 
 TEST(MidSize, RegionTablesGiveTheTablesCostsWithAsFewExpansions) {
-  CityOptions o;
-  o.width = o.height = 60;
-  o.buildings = 8;
-  o.base_stations = 8;
-  o.aggregation_nodes = 3;
-  o.uavs = 30;
-  o.bs_agg_gbps = 5;
-  o.agg_core_gbps = 10;
+  CityOptions o = congested_city(60, 8, 30, 5);
   o.goals = 3;
   o.departure_window = 40;
-  o.seed = 5;
   const World world(generate_city(o));
   PlanOptions tables, regions;
   tables.cost_to_go = PlanOptions::CostToGo::Tables;
