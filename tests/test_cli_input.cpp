@@ -166,6 +166,11 @@ TEST_F(CliInput, MessagesNameTheFileAndReadSensibly) {
   r = stwo("plan --method stwo --uavs 2 --table-memory-mb 0.001 --out out.json");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("stwo: note: method stwo: the exact cost-to-go tables outgrew"), std::string::npos) << r.err;
+  // Said up front too, with the size they may need.
+  EXPECT_NE(r.err.find("stwo: note: method stwo: the exact cost-to-go tables of 1 goal may need up to"),
+            std::string::npos)
+      << r.err;
+  EXPECT_LT(r.err.find("may need up to"), r.err.find("outgrew")) << r.err;
   EXPECT_EQ(r.err.find("note: stwo:"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("out.json.tmp")));
 }

@@ -185,11 +185,21 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   options.nc_rounds = search.rounds;
   options.suboptimality = search.suboptimality;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
+  if (uses_load_feedback(method) && options.use_tables && options.cost_to_go != PlanOptions::CostToGo::Regions) {
+    // Said before the work, not after it: a cut table can make a run hours long.
+    const EngineMemory need = engine_memory_bytes(world, method, options);
+    if (need.tables > options.table_memory_mb * 1024.0 * 1024.0)
+      std::cerr << "stwo: note: method " << method_name(method) << ": the exact cost-to-go tables of "
+                << count(need.table_goals, "goal") << " may need up to " << human_bytes(need.tables)
+                << " (every step of the horizon), more than --table-memory-mb ("
+                << human_bytes(options.table_memory_mb * 1024.0 * 1024.0)
+                << "); past it they are cut and later steps use the flat bound (still optimal, much slower)\n";
+  }
   try {
     PlanResult r = plan(world, method, options);
     progress.finish();
     if (r.tables_truncated && !r.table_fallback)
-      std::cerr << "stwo: note: " << method_name(method)
+      std::cerr << "stwo: note: method " << method_name(method)
                 << ": the cost-to-go tables were cut to fit --table-memory-mb; later steps use the "
                    "flat bound (same optimality, slower)\n";
     if (r.table_fallback)
