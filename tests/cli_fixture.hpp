@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "temp_dir.hpp"
+
 namespace stwo_testing {
 
 namespace fs = std::filesystem;
@@ -32,21 +34,16 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-class CliFixture : public ::testing::Test {
+class CliFixture : public TempDirTest {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/stwo-cli-input-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun stwo(const std::string& args) {
+  // Runs a shell command line in the test's directory, stdin empty, stdout
+  // and stderr captured.
+  CliRun shell(const std::string& cmd) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = std::string("cd '") + dir_.string() + "' && '" + STWO_BINARY + "' " + args +
-                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const std::string full = "cd '" + dir_.string() + "' && (" + cmd + ") >'" + out.string() + "' 2>'" +
+                             err.string() + "' </dev/null";
     const auto t0 = std::chrono::steady_clock::now();
-    const int raw = std::system(cmd.c_str());
+    const int raw = std::system(full.c_str());
     CliRun r;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -54,7 +51,8 @@ class CliFixture : public ::testing::Test {
     r.err = slurp(err);
     return r;
   }
-  fs::path path(const std::string& name) const { return dir_ / name; }
+  // The real binary with `args`.
+  CliRun stwo(const std::string& args) { return shell(std::string("'") + STWO_BINARY + "' " + args); }
   void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
   nlohmann::json default_scenario_json() {
     const CliRun r = stwo("scenario --uavs 4 --out base.json");
@@ -73,7 +71,6 @@ class CliFixture : public ::testing::Test {
     EXPECT_FALSE(fs::exists(path("out.json")));
   }
 
-  fs::path dir_;
 };
 
 }  // namespace stwo_testing

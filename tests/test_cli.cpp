@@ -3,17 +3,14 @@
 // scenario at N = 200 shows the paper's qualitative claims.
 #include <gtest/gtest.h>
 
-#include <set>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <set>
 #include <string>
 
+#include "cli_fixture.hpp"
 #include "csv_testing.hpp"
 
 namespace fs = std::filesystem;
@@ -21,48 +18,14 @@ using nlohmann::json;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using stwo_testing::CliRun;
+using stwo_testing::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
+class Cli : public stwo_testing::CliFixture {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/stwo-cli-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun stwo(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = std::string("cd '") + dir_.string() + "' && '" + STWO_BINARY + "' " + args +
-                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-    const int raw = std::system(cmd.c_str());
-    CliRun r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-  fs::path path(const std::string& name) const { return dir_ / name; }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-  }
-  json default_scenario_json() {
-    const CliRun r = stwo("scenario --uavs 4 --out base.json");
-    EXPECT_EQ(r.status, 0) << r.err;
-    return json::parse(slurp(path("base.json")));
-  }
-  // Runs `plan` on a scenario and expects a refusal naming `needle`, with no output.
+  // Runs `plan` on a scenario and expects a refusal (exit 1 or 2) naming
+  // `needle`, with no output and no temporary left (the fixture's own
+  // expect_refused wants exit 1 exactly).
   void expect_refused(const json& scenario, const std::string& needle, const std::string& extra = "") {
     write("bad.json", scenario.dump());
     const CliRun r = stwo("plan --scenario bad.json --method stwo --out out.json " + extra);
@@ -74,8 +37,6 @@ class Cli : public ::testing::Test {
     for (const auto& e : fs::directory_iterator(dir_))
       EXPECT_EQ(e.path().filename().string().find("out.json.tmp"), std::string::npos);
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Cli, HelpAndVersion) {

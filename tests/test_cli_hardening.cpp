@@ -9,6 +9,7 @@
 
 #include "cli_testing.hpp"
 #include "csv_testing.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using stwo::test::ProcessResult;
@@ -16,27 +17,17 @@ using stwo::test::slurp_file;
 
 namespace {
 
-class Hardening : public ::testing::Test {
+class Hardening : public stwo_testing::TempDirTest {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/stwo-hard-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   ProcessResult stwo(std::vector<std::string> args, const std::map<std::string, std::string>& env = {},
                      const std::string& binary = STWO_BINARY) {
     args.insert(args.begin(), binary);
     return stwo::test::run_process(args, dir_, env);
   }
-  fs::path path(const std::string& name) const { return dir_ / name; }
   void write(const fs::path& p, const std::string& text) const { std::ofstream(p, std::ios::binary) << text; }
   std::string runs(const std::string& sweep) const {
     return stwo::test::without_timing(slurp_file(path(sweep) / "runs.csv"));
   }
-
-  fs::path dir_;
 };
 
 // A stand-in for tools/report.py: records the directory it was given.

@@ -1,51 +1,30 @@
 // `stwo sweep --shard auto` through the real binary: the Slurm variables pick
 // the same jobs as the explicit shard, and their absence is one clear error.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
+#include "cli_fixture.hpp"
 #include "csv_testing.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using stwo_testing::slurp;
 
-class CliShardAuto : public ::testing::Test {
+class CliShardAuto : public stwo_testing::CliFixture {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/stwo-shard-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Runs the binary with `env` ("NAME=value ...", passed through env(1)) and
   // every SLURM_ARRAY_* variable of the test's own environment removed.
   int stwo(const std::string& env, const std::string& args, std::string* err = nullptr) {
-    const fs::path err_file = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + dir_.string() +
-                            "' && env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_MIN -u SLURM_ARRAY_TASK_COUNT "
-                            "-u SLURM_ARRAY_TASK_STEP " + env + " '" + STWO_BINARY + "' " + args +
-                            " >/dev/null 2>'" + err_file.string() + "' </dev/null";
-    const int raw = std::system(cmd.c_str());
-    if (err) *err = slurp(err_file);
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    const stwo_testing::CliRun r =
+        shell("env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_MIN -u SLURM_ARRAY_TASK_COUNT "
+              "-u SLURM_ARRAY_TASK_STEP " + env + " '" + STWO_BINARY + "' " + args);
+    if (err) *err = r.err;
+    return r.status;
   }
-
-  fs::path dir_;
 };
 
 const char* kSweep = "sweep --vary uavs=3,4,5 --methods vanilla,signal --threads 1";

@@ -10,24 +10,17 @@
 #include "stwo/io/files.hpp"
 #include "stwo/model/scenario.hpp"
 #include "stwo/sweep/sweep.hpp"
+#include "temp_dir.hpp"
 
 using namespace stwo;
 namespace fs = std::filesystem;
 
 namespace {
 
-class Files : public ::testing::Test {
+class Files : public stwo_testing::TempDirTest {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/stwo-files-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   int entries() const { return static_cast<int>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator())); }
-
-  fs::path dir_;
 };
 
 TEST_F(Files, AtomicWriteNeverFollowsAPlantedSymlink) {

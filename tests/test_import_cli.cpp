@@ -3,8 +3,6 @@
 // without header): counts, heights by source, coordinates against cs2cs,
 // the geo block back to lon/lat, bad input refused, and the result plans.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -15,42 +13,21 @@
 #include <sstream>
 #include <string>
 
+#include "cli_fixture.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using stwo_testing::CliRun;
+using stwo_testing::slurp;
 
-struct CmdRun {
-  int status = -1;
-  std::string out, err;
-};
-
-class Import : public ::testing::Test {
+class Import : public stwo_testing::CliFixture {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/stwo-import-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CmdRun shell(const std::string& cmd) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string full = "cd '" + dir_.string() + "' && (" + cmd + ") >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-    const int raw = std::system(full.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-  }
-  CmdRun stwo(const std::string& args) { return shell(std::string("'") + STWO_BINARY + "' " + args); }
   static std::string data(const std::string& name) { return std::string(STWO_IMPORT_DATA) + "/" + name; }
   json imported(const std::string& args, const std::string& out = "s.json") {
-    const CmdRun r = stwo("import " + args + " --out " + out);
+    const CliRun r = stwo("import " + args + " --out " + out);
     EXPECT_EQ(r.status, 0) << r.err;
     return json::parse(slurp(dir_ / out));
   }
@@ -64,7 +41,7 @@ class Import : public ::testing::Test {
   std::pair<double, double> cs2cs(const std::string& from, const std::string& to, double a, double b) {
     char line[200];
     std::snprintf(line, sizeof line, "echo '%.10f %.10f' | cs2cs -f %%.10f %s %s", a, b, from.c_str(), to.c_str());
-    const CmdRun r = shell(line);
+    const CliRun r = shell(line);
     EXPECT_EQ(r.status, 0) << r.err;
     std::istringstream in(r.out);
     double x = NAN, y = NAN;
@@ -74,18 +51,17 @@ class Import : public ::testing::Test {
   }
   // Runs import, expects refusal naming `needle`, one line, no output file.
   void expect_refused(const std::string& args, const std::string& needle, int status = 1) {
-    const CmdRun r = stwo("import " + args + " --out out.json");
+    const CliRun r = stwo("import " + args + " --out out.json");
     EXPECT_EQ(r.status, status) << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "out.json"));
   }
 
-  fs::path dir_;
 };
 
 TEST_F(Import, GeoJsonCountsHeightsAndSummary) {
-  const CmdRun r = stwo("import --buildings " + data("district.geojson") + " --sites " + data("cells.csv") + " --out s.json");
+  const CliRun r = stwo("import --buildings " + data("district.geojson") + " --sites " + data("cells.csv") + " --out s.json");
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* line : {"35 features read, 30 buildings imported", "1 a line", "1 a point", "1 building=no",
                            "1 fewer than 3 distinct points", "1 no building tag", "1 self-intersecting",
@@ -144,7 +120,7 @@ TEST_F(Import, EveryFormatGivesTheSameBuildings) {
   EXPECT_EQ(geojson["buildings"], gpkg["buildings"]);
   EXPECT_EQ(geojson["base_stations"], gpkg["base_stations"]);  // header line optional
   // The Shapefile is in UTM 33N and keeps only height and building.
-  const CmdRun r = stwo("import --buildings " + data("district_utm.shp") + " --sites " + data("cells.csv") + " --out c.json");
+  const CliRun r = stwo("import --buildings " + data("district_utm.shp") + " --sites " + data("cells.csv") + " --out c.json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("33 features read, 29 buildings imported"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("13 default, 16 height"), std::string::npos) << r.err;
@@ -166,7 +142,7 @@ TEST_F(Import, EveryFormatGivesTheSameBuildings) {
 }
 
 TEST_F(Import, OsmXmlThroughTheMultipolygonsLayer) {
-  const CmdRun r = stwo("import --buildings " + data("district.osm") + " --sites " + data("cells.csv") + " --out s.json");
+  const CliRun r = stwo("import --buildings " + data("district.osm") + " --sites " + data("cells.csv") + " --out s.json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("5 features read, 3 buildings imported"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("node/140: skipped (a point)"), std::string::npos) << r.err;
@@ -199,16 +175,16 @@ TEST_F(Import, ImportedCityPlansWithEveryMethodAndChecks) {
   ASSERT_EQ(s["uavs"].size(), 8u);
   imported(args, "again.json");
   EXPECT_EQ(slurp(dir_ / "s.json"), slurp(dir_ / "again.json"));  // deterministic
-  const CmdRun c = stwo("compare --scenario s.json --format json");
+  const CliRun c = stwo("compare --scenario s.json --format json");
   ASSERT_EQ(c.status, 0) << c.err;
   EXPECT_EQ(json::parse(c.out)["results"].size(), 4u);
   for (const char* m : {"vanilla", "signal", "optical", "stwo"}) {
-    const CmdRun p = stwo(std::string("plan --scenario s.json --method ") + m + " --out r.json");
+    const CliRun p = stwo(std::string("plan --scenario s.json --method ") + m + " --out r.json");
     ASSERT_EQ(p.status, 0) << m << ": " << p.err;
-    const CmdRun k = stwo("check r.json");
+    const CliRun k = stwo("check r.json");
     EXPECT_EQ(k.status, 0) << m << ": " << k.out << k.err;
   }
-  const CmdRun d = shell(std::string("python3 '") + STWO_TOOLS_DIR + "/draw_scenario.py' s.json s.svg");
+  const CliRun d = shell(std::string("python3 '") + STWO_TOOLS_DIR + "/draw_scenario.py' s.json s.svg");
   ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_NE(slurp(dir_ / "s.svg").find("<path"), std::string::npos);  // polygons drawn as paths
 }
