@@ -80,6 +80,17 @@ struct RandomOptions {
   bool polygons = false;  // buildings as random footprints with holes and raised parts
 };
 
+// Options that cycle with the seed's bits: waits, departures, background
+// load and an attach floor (every combination in 16 seeds).
+inline RandomOptions cycled_options(std::uint64_t seed) {
+  RandomOptions o;
+  o.allow_wait = seed % 2 == 1;
+  o.departures = (seed / 2) % 2 == 1;
+  o.background = (seed / 4) % 2 == 1;
+  o.attach_floor = (seed / 8) % 2 == 1;
+  return o;
+}
+
 // A small random city. UAV start and goal points are passable and connected
 // within the horizon (regenerated until they are).
 inline Scenario random_scenario(std::uint64_t seed, const RandomOptions& o) {

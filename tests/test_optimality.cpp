@@ -14,12 +14,9 @@ using namespace stwo::test;
 
 namespace {
 
+// The cycled options and random weights: every combination in 32 seeds.
 RandomOptions options_for(std::uint64_t seed) {
-  RandomOptions o;
-  o.allow_wait = seed % 2 == 1;
-  o.departures = (seed / 2) % 2 == 1;
-  o.background = (seed / 4) % 2 == 1;
-  o.attach_floor = (seed / 8) % 2 == 1;
+  RandomOptions o = cycled_options(seed);
   o.random_weights = (seed / 16) % 2 == 1;
   return o;
 }

@@ -17,15 +17,6 @@ using namespace stwo::test;
 
 namespace {
 
-RandomOptions options_for(std::uint64_t seed) {
-  RandomOptions o;
-  o.allow_wait = seed % 2 == 1;
-  o.departures = (seed / 2) % 2 == 1;
-  o.background = (seed / 4) % 2 == 1;
-  o.attach_floor = (seed / 8) % 2 == 1;
-  return o;
-}
-
 constexpr double kTol = 1e-9;
 
 }  // namespace
@@ -39,7 +30,7 @@ TEST_P(Bounded, CostWithinOnePlusEpsOfBruteForceAndBoundBelowIt) {
     PlanOptions options;
     options.suboptimality = eps;
     for (std::uint64_t seed = 0; seed < 24; ++seed) {
-      const Scenario s = random_scenario(seed + 1000, options_for(seed));
+      const Scenario s = random_scenario(seed + 1000, cycled_options(seed));
       const World world(s);
       const Reference ref(s);
       const PlanResult r = plan(world, method, options);
@@ -93,7 +84,7 @@ TEST(Bounded, KeepsTheGuaranteeOnAGeneratedCity) {
 TEST(EarlyExit, ServingEqualsTheFullScanBitForBit) {
   int checks = 0;
   for (std::uint64_t seed = 0; seed < 16; ++seed) {
-    const Scenario s = random_scenario(seed + 2000, options_for(seed));
+    const Scenario s = random_scenario(seed + 2000, cycled_options(seed));
     const World world(s);
     const PlanResult r = plan(world, Method::Vanilla);  // congests: a varied load
     LoadState load(world, time_steps_needed(world));
