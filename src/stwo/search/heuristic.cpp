@@ -99,7 +99,7 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
   bs_major = world.bs_count() <= 2 * std::max(1, slots);
   if (bs_major) slots = world.bs_count();
   term.assign(static_cast<std::size_t>(slots) * cells, std::numeric_limits<double>::infinity());
-  bs.assign(term.size(), 0);
+  if (!bs_major) bs.assign(term.size(), 0);  // BS-major slots are their BS
   row_slots.assign(cells / stride, 0);
   for (int p = 0; p < world.node_count(); ++p) {
     if (!world.passable(p)) continue;
@@ -109,7 +109,7 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::size_t slot = bs_major ? list[k] : k;
       term[slot * cells + cell] = term_scale * world.eligible_csig(p, k);
-      bs[slot * cells + cell] = list[k];
+      if (!bs_major) bs[slot * cells + cell] = list[k];
     }
     row_slots[row] = std::max<std::uint16_t>(row_slots[row], static_cast<std::uint16_t>(bs_major ? slots : static_cast<int>(list.size())));
   }

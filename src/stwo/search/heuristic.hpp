@@ -92,7 +92,7 @@ struct SlotTerms {
   std::vector<double> term;         // [slot][cell]
   std::vector<std::uint16_t> bs;    // [slot][cell]
   std::vector<std::uint16_t> row_slots;  // per padded row: the deepest cell's count
-  double bytes() const { return static_cast<double>(term.size()) * (sizeof(double) + sizeof(std::uint16_t)); }
+  double bytes() const { return static_cast<double>(term.size()) * sizeof(double) + static_cast<double>(bs.size()) * sizeof(std::uint16_t); }
 };
 
 class CostToGoTable {

@@ -19,7 +19,6 @@ void RegionTable::clear() {
   by_layer_.clear();
   j_.clear();
   volume_ = 0;
-  filled_ = false;
 }
 
 bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,

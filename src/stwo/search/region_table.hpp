@@ -49,8 +49,6 @@ class RegionTable {
   void fill(const World& world, const Policy& policy);
 
   std::size_t volume() const { return volume_; }
-  std::size_t cells() const { return nodes_.size(); }
-  bool ready() const { return filled_; }
 
   double at(int node, int t) const {
     const std::int32_t c = compact_[static_cast<std::size_t>(node)];
@@ -69,7 +67,6 @@ class RegionTable {
 
   int departure_ = 0;
   int goal_ = -1;
-  bool filled_ = false;
   std::size_t volume_ = 0;
   std::vector<std::int32_t> compact_;        // node -> region cell, -1 outside (node_count)
   std::vector<double> s_;                    // S per node during prepare (node_count)
@@ -129,7 +126,6 @@ void RegionTable::fill(const World& world, const Policy& policy) {
       a_wait_[c] = (0.0 + w) + j;
     }
   }
-  filled_ = true;
 }
 
 // U for a region table: the cost, under the current load, of the path that
