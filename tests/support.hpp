@@ -199,6 +199,7 @@ class Reference {
   // U_l(t) from the background and the given earlier plans.
   struct Loads {
     std::vector<std::vector<double>> gbps;  // [link][t]
+    double own_gbps = 0;                    // cost.count_own_traffic: the planned UAV's rate
   };
   Loads loads(const std::vector<UavPlan>& earlier, int steps) const {
     Loads L;
@@ -214,7 +215,7 @@ class Reference {
     double u = 0;
     for (const auto& name : s_.base_stations[b].backhaul)
       for (std::size_t l = 0; l < s_.links.size(); ++l)
-        if (s_.links[l].name == name) u = std::max(u, L.gbps[l][t] / s_.links[l].capacity_gbps);
+        if (s_.links[l].name == name) u = std::max(u, (L.gbps[l][t] + L.own_gbps) / s_.links[l].capacity_gbps);
     return u + s_.cost.k * std::pow(std::max(0.0, u - s_.cost.theta), 2);
   }
   // Node part of the step cost into (i, j) at t, and the serving BS, per SPEC §3.
@@ -244,6 +245,20 @@ class Reference {
     return {best_cost, best};
   }
 
+  // With a handover cost the serving BS is a choice (SPEC §12): every
+  // eligible BS for the load-aware methods, the rule's for the others.
+  std::vector<std::pair<double, int>> choices(Method m, const Loads& L, int i, int j, int t) const {
+    if (!uses_load_feedback(m)) return {node_cost(m, L, i, j, t)};
+    std::vector<std::pair<double, int>> out;
+    for (int b = 0; b < static_cast<int>(s_.base_stations.size()); ++b) {
+      if (!eligible(i, j, b)) continue;
+      const double csig = std::max(0.0, s_.radio.rsrp_target_dbm - rsrp(i, j, b));
+      const double opt = s_.cost.gamma * copt(L, b, t);
+      out.push_back({m == Method::Optical ? opt : s_.cost.beta * csig + opt, b});
+    }
+    return out;
+  }
+
   std::string describe(Method m, const Loads& L, int i, int j, int t) const {
     std::string out;
     for (int b = 0; b < static_cast<int>(s_.base_stations.size()); ++b) {
@@ -258,34 +273,46 @@ class Reference {
     return out;
   }
 
-  // Plain Dijkstra over (i, j, tau), tau = 0..horizon; the goal is absorbing.
-  // `horizon` overrides the scenario's (for cost-to-go from a later state).
+  // Plain Dijkstra over (i, j, tau), tau = 0..horizon, and with a handover
+  // cost over (i, j, tau, serving BS) (the start's BS by the method's rule);
+  // the goal is absorbing. `horizon` overrides the scenario's (for cost-to-go
+  // from a later state).
   double brute_force_cost(Method m, const std::vector<UavPlan>& earlier, const UavSpec& u,
                           int horizon = -1) const {
     const double res = s_.grid.resolution_m;
-    const int W = s_.grid.width, H = s_.grid.height, T = horizon >= 0 ? horizon : s_.horizon();
+    const int W = s_.grid.width, Hg = s_.grid.height, T = horizon >= 0 ? horizon : s_.horizon();
     const int si = static_cast<int>(std::round(u.start.x / res)), sj = static_cast<int>(std::round(u.start.y / res));
     const int gi = static_cast<int>(std::round(u.goal.x / res)), gj = static_cast<int>(std::round(u.goal.y / res));
-    const Loads L = loads(uses_load_feedback(m) ? earlier : std::vector<UavPlan>{}, u.departure + T + 2);
-    auto id = [&](int i, int j, int tau) { return (static_cast<std::size_t>(tau) * H + j) * W + i; };
-    std::vector<double> dist(static_cast<std::size_t>(W) * H * (T + 1), std::numeric_limits<double>::infinity());
-    std::vector<double> cost_cache(dist.size(), -1.0);  // node cost per state, computed once
-    std::vector<int> free_cache(static_cast<std::size_t>(W) * H, -1);
+    Loads L = loads(uses_load_feedback(m) ? earlier : std::vector<UavPlan>{}, u.departure + T + 2);
+    if (uses_load_feedback(m) && s_.cost.count_own_traffic) L.own_gbps = u.rate_mbps / 1000.0;
+    const double H = s_.cost.handover_cost;
+    const int B = H > 0 ? static_cast<int>(s_.base_stations.size()) : 1;
+    auto id = [&](int i, int j, int tau, int b) {
+      return ((static_cast<std::size_t>(tau) * Hg + j) * W + i) * B + b;
+    };
+    std::vector<double> dist(static_cast<std::size_t>(W) * Hg * (T + 1) * B, std::numeric_limits<double>::infinity());
+    std::vector<int> free_cache(static_cast<std::size_t>(W) * Hg, -1);
+    // Node costs (and serving BSs) per (i, j, tau), computed once.
+    std::vector<std::vector<std::pair<double, int>>> option_cache(static_cast<std::size_t>(W) * Hg * (T + 1));
     auto free = [&](int i, int j) {
-      if (i < 0 || j < 0 || i >= W || j >= H) return false;
+      if (i < 0 || j < 0 || i >= W || j >= Hg) return false;
       int& f = free_cache[static_cast<std::size_t>(j) * W + i];
       if (f < 0) f = passable(i, j);
       return f == 1;
     };
     using Item = std::pair<double, std::size_t>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-    dist[id(si, sj, 0)] = 0;
-    open.push({0, id(si, sj, 0)});
+    const int b0 = H > 0 ? node_cost(m, L, si, sj, u.departure).second : 0;
+    dist[id(si, sj, 0, b0)] = 0;
+    open.push({0, id(si, sj, 0, b0)});
     while (!open.empty()) {
       auto [d, s] = open.top();
       open.pop();
       if (d > dist[s]) continue;
-      const int i = static_cast<int>(s % W), j = static_cast<int>((s / W) % H), tau = static_cast<int>(s / (static_cast<std::size_t>(W) * H));
+      const int b = static_cast<int>(s % B);
+      const std::size_t cell = s / B;
+      const int i = static_cast<int>(cell % W), j = static_cast<int>((cell / W) % Hg),
+                tau = static_cast<int>(cell / (static_cast<std::size_t>(W) * Hg));
       if (i == gi && j == gj) return d;
       if (tau == T) continue;
       for (int di = -1; di <= 1; ++di)
@@ -295,12 +322,17 @@ class Reference {
           if (!free(ni, nj)) continue;
           if (di != 0 && dj != 0 && !(free(i + di, j) && free(i, j + dj))) continue;
           const double len = (di != 0 && dj != 0) ? res * std::sqrt(2.0) : (di != 0 || dj != 0) ? res : 0.0;
-          const std::size_t n2 = id(ni, nj, tau + 1);
-          if (cost_cache[n2] < 0) cost_cache[n2] = node_cost(m, L, ni, nj, u.departure + tau + 1).first;
-          const double c = s_.cost.alpha * len + cost_cache[n2];
-          if (d + c < dist[n2]) {
-            dist[n2] = d + c;
-            open.push({d + c, n2});
+          const int t = u.departure + tau + 1;
+          auto& options = option_cache[(static_cast<std::size_t>(tau + 1) * Hg + nj) * W + ni];
+          if (options.empty()) options = H > 0 ? choices(m, L, ni, nj, t) : std::vector{node_cost(m, L, ni, nj, t)};
+          for (const auto& [node_part, bs] : options) {
+            const int nb = H > 0 ? bs : 0;
+            const double c = s_.cost.alpha * len + node_part + (H > 0 && bs != b ? H : 0.0);
+            const std::size_t n2 = id(ni, nj, tau + 1, nb);
+            if (d + c < dist[n2]) {
+              dist[n2] = d + c;
+              open.push({d + c, n2});
+            }
           }
         }
     }

@@ -8,6 +8,7 @@
 #include <queue>
 
 #include "stwo/eval/evaluate.hpp"
+#include "stwo/model/world.hpp"
 #include "stwo/search/negotiated.hpp"
 #include "support.hpp"
 
@@ -44,6 +45,66 @@ double brute_force(const World& w, const UavSpec& u, const std::function<double(
     }
   }
   return std::numeric_limits<double>::infinity();
+}
+
+// The same over (node, tau, BS) with a handover cost H: any eligible BS
+// serves, a change costs H more, the start's BS is the negotiated argmin.
+double brute_force_handover(const World& w, const UavSpec& u, const std::function<double(int, int, int)>& cost_of,
+                            int start_bs) {
+  const int start = w.snap(u.start), goal = w.snap(u.goal), T = w.scenario().horizon();
+  const int n = w.node_count(), B = w.bs_count();
+  const double H = w.scenario().cost.handover_cost;
+  std::vector<double> dist(static_cast<std::size_t>(n) * (T + 1) * B, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[static_cast<std::size_t>(start) * B + start_bs] = 0;
+  open.push({0, static_cast<std::size_t>(start) * B + start_bs});
+  while (!open.empty()) {
+    auto [d, s] = open.top();
+    open.pop();
+    if (d > dist[s]) continue;
+    const int b = static_cast<int>(s % B), p = static_cast<int>(s / B % n), tau = static_cast<int>(s / B / n);
+    if (p == goal) return d;
+    if (tau == T) continue;
+    for (int m = 0; m <= (w.scenario().motion.allow_wait ? kWait : kMoveCount - 1); ++m) {
+      if (m < kMoveCount && !(w.move_mask(p) & (1u << m))) continue;
+      const int q = m == kWait ? p : w.move_target(p, m);
+      for (int b2 : w.eligible(q)) {
+        const std::size_t s2 = (static_cast<std::size_t>(tau + 1) * n + q) * B + b2;
+        const double c = d + (w.scenario().cost.alpha * w.move_length(m) + cost_of(q, b2, u.departure + tau + 1) +
+                              (b2 != b ? H : 0.0));
+        if (c < dist[s2]) dist[s2] = c, open.push({c, s2});
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(Negotiated, EveryReplanIsExactWithAHandoverCost) {
+  int replans = 0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    Scenario s = random_scenario(540 + seed, {.departures = seed % 2 == 1, .background = true});
+    s.cost.handover_cost = seed < 4 ? 5.0 : 80.0;
+    const World w(s);
+    PlanOptions options;
+    options.nc_rounds = 2;
+    options.on_replan = [&](int k, const LoadState& others, double present,
+                            const std::vector<std::vector<double>>& history, const UavPlan& p) {
+      const double rate = s.uavs[k].rate_mbps;
+      const int start_bs = negotiated_serve(w, others, rate, present, history, w.snap(s.uavs[k].start),
+                                            s.uavs[k].departure).bs;
+      const double best = brute_force_handover(w, s.uavs[k], [&](int q, int b, int t) {
+        return negotiated_choice_cost(w, others, rate, present, history, q, b, t);
+      }, start_bs);
+      ASSERT_TRUE(near(p.cost, best)) << "seed " << seed << " uav " << k << ": " << p.cost << " vs " << best;
+      ++replans;
+    };
+    const PlanResult r = plan(w, Method::Nc, options);
+    const Evaluation ev = evaluate_plans(w, Method::Nc, r.uavs);
+    ASSERT_TRUE(ev.problems.empty()) << ev.problems.front();
+    for (std::size_t k = 0; k < r.uavs.size(); ++k) EXPECT_TRUE(near(ev.costs[k], r.uavs[k].cost)) << seed;
+  }
+  EXPECT_GT(replans, 40);
 }
 
 TEST(Negotiated, EveryReplanIsExactUnderTheCostItStates) {

@@ -26,6 +26,9 @@ void add_scenario_options(CLI::App& cmd, ScenarioOptions& o) {
   cmd.add_option("--bs-agg-gbps", o.bs_agg_gbps, "Capacity of every bs_agg link, Gbps");
   cmd.add_option("--horizon", o.horizon, "Most steps a UAV may take (motion.horizon)");
   cmd.add_flag("--allow-wait", o.allow_wait, "Let UAVs wait in place (motion.allow_wait)");
+  cmd.add_option("--handover-cost", o.handover_cost,
+                 "Cost added per change of serving BS (cost.handover_cost; the serving BS becomes a choice)");
+  cmd.add_flag("--own-traffic", o.own_traffic, "Count each UAV's own rate in the load it plans against (cost.count_own_traffic)");
   cmd.add_flag("--strict", o.strict, "Treat warnings (unknown fields, an unused uav_generator.count) as errors");
   cmd.add_option("--memory-mb", o.memory_mb, "Refuse runs estimated to need more memory (default: 75 % of physical)")
       ->check(positive_mb());
@@ -99,6 +102,8 @@ std::unique_ptr<World> compile_world(Scenario s, const ScenarioOptions& o, const
   if (o.bs_agg_gbps && !(*o.bs_agg_gbps > 0 && std::isfinite(*o.bs_agg_gbps)))
     throw UsageError("--bs-agg-gbps must be a positive number");
   if (o.horizon && *o.horizon <= 0) throw UsageError("--horizon must be positive");
+  if (o.handover_cost && !(*o.handover_cost >= 0 && std::isfinite(*o.handover_cost)))
+    throw UsageError("--handover-cost must be a number >= 0");
   try {
     const bool regenerate = o.uavs || o.seed;
     if (regenerate && !s.uav_generator)
@@ -111,6 +116,8 @@ std::unique_ptr<World> compile_world(Scenario s, const ScenarioOptions& o, const
     if (o.agg_core_gbps) apply_sweep_param(s, "agg_core_gbps", *o.agg_core_gbps);
     if (o.bs_agg_gbps) apply_sweep_param(s, "bs_agg_gbps", *o.bs_agg_gbps);
     if (o.allow_wait) s.motion.allow_wait = true;
+    if (o.handover_cost) apply_sweep_param(s, "handover_cost", *o.handover_cost);
+    if (o.own_traffic) s.cost.count_own_traffic = true;
     if (regenerate) s.uavs.clear();  // drawn below, after the memory check
     check_memory(s, o.workload, o.memory_mb);
     if (regenerate) regenerate_uavs(s);

@@ -35,6 +35,8 @@ struct ScenarioOptions {
   std::optional<double> bs_agg_gbps;
   std::optional<int> horizon;
   bool allow_wait = false;
+  std::optional<double> handover_cost;  // --handover-cost (cost.handover_cost)
+  bool own_traffic = false;             // --own-traffic (cost.count_own_traffic)
   bool strict = false;               // --strict: warnings (unknown fields, ...) are errors
   std::optional<double> memory_mb;   // --memory-mb; unset: 75 % of physical memory
   Workload workload;                 // what the command does, for the memory estimate

@@ -63,6 +63,11 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
       for (int b : u.serving) in_range = in_range && b >= 0 && b < world.bs_count();
       if (in_range) final_load.add_traffic(u.departure, u.serving, u.rate_mbps);
     }
+  // Beyond the paper (SPEC §12): with a handover cost the serving BS is a
+  // choice (any the method's search may pick, the rule's at the start), and
+  // each change of BS costs H; with own traffic each UAV's U includes its rate.
+  const double handover = scenario.cost.handover_cost;
+  const bool own_traffic = scenario.cost.count_own_traffic && uses_load_feedback(method) && !negotiated;
   ev.costs.assign(uavs.size(), 0.0);
   ev.lengths_m.assign(uavs.size(), 0.0);
   for (std::size_t pos = 0; pos < uavs.size(); ++pos) {
@@ -88,6 +93,7 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
         shaped = false;
       }
     all_shaped = all_shaped && shaped;
+    if (own_traffic) load.set_own_rate(u.rate_mbps);
     if (shaped) {
       if (u.nodes.front() != nodes[k].start) problem("path does not begin at the start node");
       if (u.nodes.back() != nodes[k].goal) problem("path does not end at the goal node");
@@ -110,6 +116,13 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
           srv = {u.serving[s], own_traffic_cost(world, final_load, u.nodes[s], u.serving[s], t)};
         } else {
           srv = serve_for(method, world, load, u.nodes[s], t);
+          if (handover > 0 && s > 0) {
+            // A choice, not the rule: it must be one the search may make.
+            if (const auto c = choice_cost(method, world, load, u.nodes[s], t, u.serving[s]))
+              srv = {u.serving[s], *c};
+            else
+              problem(step + ": serving BS " + bs_label(world, u.serving[s]) + " is not one the method may serve from there");
+          }
         }
         if (srv.bs != u.serving[s])
           problem(step + ": serving BS " + bs_label(world, u.serving[s]) + " is not the method's choice " +
@@ -121,7 +134,8 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
           continue;
         }
         length += world.move_length(m);
-        cost += alpha * world.move_length(m) + srv.cost;
+        const double change = u.serving[s] != u.serving[s - 1] ? handover : 0.0;
+        cost += alpha * world.move_length(m) + (srv.cost + change);
       }
     }
     ev.costs[k] = cost;

@@ -23,7 +23,8 @@ const json& scenario_fields() {
     "uavs": [{"id": null, "start": null, "goal": null, "rate_mbps": null, "departure": null}],
     "uav_generator": {"count": null, "seed": null, "start_region": null, "goal": null, "rate_mbps": null},
     "radio": {"p0_dbm": null, "block_loss_db": null, "rsrp_target_dbm": null, "rsrp_min_dbm": null},
-    "cost": {"alpha": null, "beta": null, "gamma": null, "theta": null, "k": null},
+    "cost": {"alpha": null, "beta": null, "gamma": null, "theta": null, "k": null,
+             "handover_cost": null, "count_own_traffic": null},
     "metrics": {"congestion_threshold": null, "hotspot_threshold": null},
     "motion": {"allow_wait": null, "horizon": null}
   })");

@@ -273,6 +273,9 @@ Scenario scenario_from_json(const json& j) {
     s.cost.gamma = number_or(*c, "cost", "gamma", s.cost.gamma);
     s.cost.theta = number_or(*c, "cost", "theta", s.cost.theta);
     s.cost.k = number_or(*c, "cost", "k", s.cost.k);
+    s.cost.handover_cost = number_or(*c, "cost", "handover_cost", s.cost.handover_cost);
+    if (const json* o = find(*c, "count_own_traffic"))
+      s.cost.count_own_traffic = as_bool(*o, "cost.count_own_traffic");
   }
   if (const json* m = find(j, "metrics")) {
     as_object(*m, "metrics");
@@ -324,6 +327,9 @@ json scenario_to_json(const Scenario& s) {
                 {"rsrp_min_dbm", s.radio.rsrp_min_dbm ? json(*s.radio.rsrp_min_dbm) : json(nullptr)}};
   j["cost"] = {{"alpha", s.cost.alpha}, {"beta", s.cost.beta}, {"gamma", s.cost.gamma},
                {"theta", s.cost.theta}, {"k", s.cost.k}};
+  // Written only when set, so that files of the paper's model keep their shape.
+  if (s.cost.handover_cost != 0) j["cost"]["handover_cost"] = s.cost.handover_cost;
+  if (s.cost.count_own_traffic) j["cost"]["count_own_traffic"] = true;
   j["metrics"] = {{"congestion_threshold", s.metrics.congestion_threshold},
                   {"hotspot_threshold", s.metrics.hotspot_threshold}};
   j["motion"] = {{"allow_wait", s.motion.allow_wait}, {"horizon", s.horizon()}};

@@ -34,6 +34,14 @@ class LoadState {
   // First step from which no UAV traffic has been added: C_opt is constant after it.
   int quiet_from() const { return quiet_from_; }
 
+  // SPEC §12 cost.count_own_traffic: the per-(t, BS) tables (U_max, C_opt,
+  // min C_opt, background C_opt) as if `rate_mbps` more flowed on every link
+  // of each BS's path, i.e. the cost the planned UAV itself adds. load_mbps()
+  // and utilization() stay the traffic alone. 0 (the default) is the paper's
+  // model, bit for bit (x + 0.0 == x).
+  void set_own_rate(double rate_mbps);
+  double own_rate() const { return own_rate_mbps_; }
+
   // Adds `rate_mbps` of traffic on the backhaul path of `serving_bs[s]` at
   // step `departure + s`, for every step s of a path (Alg. 1, line 15).
   void add_traffic(int departure, const std::vector<int>& serving_bs, double rate_mbps);
@@ -43,12 +51,17 @@ class LoadState {
     return static_cast<std::size_t>(link) * time_steps_ + t;
   }
   void refresh(int t);
+  // Eq. (5) for BS b over the link loads load_of(l), plus the own rate.
+  template <class F>
+  double u_max_over(int b, F&& load_of) const;
 
   const World& world_;
   int time_steps_;
   int bs_count_;
   std::vector<double> capacity_mbps_;
   std::vector<double> load_;
+  std::vector<double> background_mbps_;
+  double own_rate_mbps_ = 0.0;
   std::vector<double> umax_;
   std::vector<double> copt_;
   std::vector<double> min_copt_;

@@ -91,6 +91,12 @@ struct CostParams {
   double gamma = 1800.0;
   double theta = 0.8;
   double k = 16.0;
+  // SPEC §12 (beyond the paper): added at every step whose serving BS differs
+  // from the previous step's; > 0 makes the serving BS part of the search state.
+  double handover_cost = 0.0;
+  // SPEC §12: U includes the planned UAV's own rate, so every airborne step
+  // costs its marginal load.
+  bool count_own_traffic = false;
 };
 
 struct MetricParams {

@@ -26,7 +26,7 @@ const std::vector<InputRange> kRanges = {
     {"p0", "radio.p0_dbm", -300, 300, "dBm", "RSRP at 1 m; keeps every RSRP finite"},
     {"block_loss", "radio.block_loss_db", 0, 1000, "dB", "a loss, so not negative"},
     {"rsrp_level", "radio.rsrp_target_dbm, radio.rsrp_min_dbm", -500, 500, "dBm", "comparable with RSRP values"},
-    {"weight", "cost.alpha, cost.beta, cost.gamma, cost.k", 0, 1e18, "",
+    {"weight", "cost.alpha, cost.beta, cost.gamma, cost.k, cost.handover_cost", 0, 1e18, "",
      "18 orders of magnitude between terms; path costs stay far below overflow"},
     {"theta", "cost.theta", 0, 1000, "", "a utilisation threshold"},
     {"threshold", "metrics.congestion_threshold, metrics.hotspot_threshold", 0, 1000, "", "utilisation thresholds"},
@@ -106,6 +106,7 @@ void check_numbers(const Scenario& s) {
   check_range(s.cost.beta, "cost.beta", "weight");
   check_range(s.cost.gamma, "cost.gamma", "weight");
   check_range(s.cost.k, "cost.k", "weight");
+  check_range(s.cost.handover_cost, "cost.handover_cost", "weight");
   check_range(s.cost.theta, "cost.theta", "theta");
   check_range(s.metrics.congestion_threshold, "metrics.congestion_threshold", "threshold");
   check_range(s.metrics.hotspot_threshold, "metrics.hotspot_threshold", "threshold");

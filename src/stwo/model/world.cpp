@@ -88,7 +88,7 @@ void validate_static(const Scenario& s) {
   const auto& c = s.cost;
   for (auto [v, f] : {std::pair{c.alpha, "cost.alpha"}, std::pair{c.beta, "cost.beta"},
                       std::pair{c.gamma, "cost.gamma"}, std::pair{c.theta, "cost.theta"},
-                      std::pair{c.k, "cost.k"}})
+                      std::pair{c.k, "cost.k"}, std::pair{c.handover_cost, "cost.handover_cost"}})
     if (!(v >= 0.0) || !std::isfinite(v)) fail(std::string(f) + " must be >= 0, got " + num(v));
   require_finite(s.metrics.congestion_threshold, "metrics.congestion_threshold");
   require_finite(s.metrics.hotspot_threshold, "metrics.hotspot_threshold");
@@ -227,6 +227,7 @@ void World::compute_radio(int threads) {
   for (auto& sl : slices) {
     for (std::uint32_t c : sl.count) {
       elig_start_[n + 1] = elig_start_[n] + c;
+      max_eligible_ = std::max(max_eligible_, static_cast<int>(c));
       ++n;
     }
     elig_bs_.insert(elig_bs_.end(), sl.bs.begin(), sl.bs.end());

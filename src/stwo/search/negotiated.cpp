@@ -33,6 +33,14 @@ class NegotiatedPolicy {
                    const std::vector<std::vector<double>>& history)
       : world_(w), others_(others), rate_(rate), present_(present), history_(history) {}
   Serving serve(int node, int t) const { return negotiated_serve(world_, others_, rate_, present_, history_, node, t); }
+  // With a handover cost (search.hpp): every eligible BS.
+  template <class F>
+  void for_each_choice(int node, int t, F&& f) const {
+    const auto list = world_.eligible(node);
+    for (std::size_t k = 0; k < list.size(); ++k)
+      f(static_cast<int>(k), static_cast<int>(list[k]),
+        negotiated_choice_cost(world_, others_, rate_, present_, history_, node, list[k], t));
+  }
 
  private:
   const World& world_;
@@ -53,11 +61,13 @@ Candidate assess(const World& world, std::vector<UavPlan> uavs) {
   for (const auto& u : uavs) all.add_traffic(u.departure, u.serving, u.rate_mbps);
   Candidate c;
   const double alpha = world.scenario().cost.alpha;
+  const double handover = world.scenario().cost.handover_cost;
   for (auto& u : uavs) {
     u.cost = 0;
     for (std::size_t s = 1; s < u.nodes.size(); ++s)
       u.cost += alpha * world.move_length(world.move_between(u.nodes[s - 1], u.nodes[s])) +
-                own_traffic_cost(world, all, u.nodes[s], u.serving[s], u.departure + static_cast<int>(s));
+                (own_traffic_cost(world, all, u.nodes[s], u.serving[s], u.departure + static_cast<int>(s)) +
+                 (u.serving[s] != u.serving[s - 1] ? handover : 0.0));
     c.total_cost += u.cost;
   }
   c.metrics = compute_metrics(world, uavs);
@@ -71,20 +81,24 @@ auto rank(const Candidate& c) {
 
 }  // namespace
 
+double negotiated_choice_cost(const World& world, const LoadState& others, double rate_mbps, double present_factor,
+                       const std::vector<std::vector<double>>& history, int node, int b, int t) {
+  const auto& cost = world.scenario().cost;
+  const double u = own_u_max(world, others, rate_mbps, b, t);
+  double hist = 0.0;
+  if (!history.empty())
+    for (int l : world.backhaul(b)) hist = std::max(hist, history[l][t]);
+  return cost.beta * world.csig(node, b) +
+         cost.gamma * (optical_cost(u, cost.theta, cost.k) + present_factor * std::max(0.0, u - 1.0) + hist);
+}
+
 Serving negotiated_serve(const World& world, const LoadState& others, double rate_mbps,
                          double present_factor, const std::vector<std::vector<double>>& history,
                          int node, int t) {
-  const auto& cost = world.scenario().cost;
   int best = -1;
   double best_c = 0.0;
   for (int b : world.eligible(node)) {
-    const double u = own_u_max(world, others, rate_mbps, b, t);
-    double hist = 0.0;
-    if (!history.empty())
-      for (int l : world.backhaul(b)) hist = std::max(hist, history[l][t]);
-    const double c = cost.beta * world.csig(node, b) +
-                     cost.gamma * (optical_cost(u, cost.theta, cost.k) +
-                                   present_factor * std::max(0.0, u - 1.0) + hist);
+    const double c = negotiated_choice_cost(world, others, rate_mbps, present_factor, history, node, b, t);
     if (best < 0 || c < best_c) best = b, best_c = c;
   }
   return {best, best_c};
@@ -179,7 +193,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       const std::vector<double> prefix = prefix_sums(per_step);
       const NegotiatedPolicy policy(world, load, old.rate_mbps, present, history);
       const SearchQuery query{nodes[k].start, goal, old.departure, s.horizon(), s.motion.allow_wait};
-      SearchResult r = space_time_astar(world, policy, Heuristic{&it->second, &prefix, table}, query, arena);
+      SearchResult r = plan_search(world, policy, Heuristic{&it->second, &prefix, table}, query, arena);
       if (!r.found) throw InputError("nc: a re-plan found no path (internal error)");
       UavPlan p = old;
       p.arrival = p.departure + static_cast<int>(r.nodes.size()) - 1;

@@ -42,6 +42,10 @@ Serving negotiated_serve(const World& world, const LoadState& others, double rat
                          double present_factor, const std::vector<std::vector<double>>& history,
                          int node, int t);
 
+// The same for one eligible BS b (what negotiated_serve minimises over b).
+double negotiated_choice_cost(const World& world, const LoadState& others, double rate_mbps, double present_factor,
+                              const std::vector<std::vector<double>>& history, int node, int b, int t);
+
 // The own-traffic STWO node part for the UAV's chosen BS `bs` under the final
 // load `all` (which includes the UAV): what a result's cost reports.
 double own_traffic_cost(const World& world, const LoadState& all, int node, int bs, int t);

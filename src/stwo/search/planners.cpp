@@ -103,6 +103,18 @@ std::vector<double> time_prefix(const Policy& policy, int steps) {
   return prefix_sums(per_step);
 }
 
+// M_b(t) per BS: prefix sums of the choices' time parts (stay_bound.hpp).
+template <class Policy>
+std::vector<std::vector<double>> stay_time_prefix(const World& world, const Policy& policy, int steps) {
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(world.bs_count()));
+  std::vector<double> per_step(static_cast<std::size_t>(steps));
+  for (int b = 0; b < world.bs_count(); ++b) {
+    for (int t = 0; t < steps; ++t) per_step[static_cast<std::size_t>(t)] = policy.choice_time(b, t);
+    out[static_cast<std::size_t>(b)] = prefix_sums(per_step);
+  }
+  return out;
+}
+
 template <class Policy>
 HeuristicParts parts_for(const World& world, const Policy& policy, int steps, int goal,
                          bool with_table) {
@@ -145,6 +157,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   std::set<int> over_budget;  // goals that fell back to the plain bound
   const int threads = resolve_threads(options.threads);
   const double weight = 1.0 + options.suboptimality;
+  const bool own_traffic = sequential && scenario.cost.count_own_traffic;
   std::shared_ptr<const SlotTerms> terms;
   if constexpr (kLoadAware<Policy>)
     if (uses_tables) terms = std::make_shared<const SlotTerms>(world, policy.term_scale());
@@ -164,6 +177,12 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   };
   std::map<int, TableSlot> tables;
   RegionTable region;  // reused by every UAV
+  // Handover: a stay bound per goal (stay_bound.hpp) and M_b per BS, redone
+  // whenever the load changes.
+  const bool handover = scenario.cost.handover_cost > 0;
+  std::map<int, StayBound> stay;
+  std::vector<std::vector<double>> stay_time;
+  bool stay_time_stale = true;
   const int total = static_cast<int>(scenario.uavs.size());
   out.planning_order = planning_order(world, options.order);
   out.uavs.assign(total, UavPlan{});
@@ -184,6 +203,17 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     const CostToGoTable* table = nullptr;
     const RegionTable* region_view = nullptr;
     if constexpr (kLoadAware<Policy>) {
+      // SPEC §12 count_own_traffic: this UAV plans against U with its own rate
+      // added. A new rate can lower costs, which the tables' "load only grows"
+      // (stale layers stay valid bounds) does not cover: they are rebuilt.
+      if (own_traffic && load.own_rate() != spec.rate_mbps) {
+        load.set_own_rate(spec.rate_mbps);
+        tables.clear();
+        prefix = time_prefix(policy, load.time_steps());
+        stay_time_stale = true;
+      }
+    }
+    if constexpr (kLoadAware<Policy>) {
       const int goal = nodes[k].goal;
       auto slot = tables.find(goal);
       const double cells = (world.width() + 2.0) * (world.height() + 2.0);
@@ -199,7 +229,9 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       // Auto tries a region only where the table's work is large, and gives
       // up on it as soon as it grows past the table's work.
       const bool forced = options.cost_to_go == PlanOptions::CostToGo::Regions;
-      if (uses_tables && (forced || (options.cost_to_go == PlanOptions::CostToGo::Auto &&
+      // A region's U is a path's cost without handovers, not an upper bound
+      // of the handover-aware optimum: regions need handover_cost = 0.
+      if (uses_tables && scenario.cost.handover_cost == 0 && (forced || (options.cost_to_go == PlanOptions::CostToGo::Auto &&
                                      table_work > kRegionMinTableWork))) {
         const double upper = static_path_cost(world, policy, h, static_part, nodes[k].start, spec.departure, horizon);
         // Where the table cannot serve in full (cut to the budget), a region
@@ -244,8 +276,21 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       }
       if (slot != tables.end()) table = slot->second.table.get();
     }
-    const Heuristic heuristic{&h, &prefix, table, region_view};
-    SearchResult r = space_time_astar(world, policy, heuristic, query, arena);
+    Heuristic heuristic{&h, &prefix, table, region_view};
+    if (handover) {
+      auto st = stay.find(nodes[k].goal);
+      if (st == stay.end())
+        st = stay.emplace(nodes[k].goal, StayBound(world, h, scenario.cost.handover_cost, [&](int n, auto&& f) {
+                                                     policy.for_each_static_choice(n, f);
+                                                   })).first;
+      if (stay_time_stale) {
+        stay_time = stay_time_prefix(world, policy, load.time_steps());
+        stay_time_stale = false;
+      }
+      heuristic.stay = &st->second;
+      heuristic.stay_time = &stay_time;
+    }
+    SearchResult r = plan_search(world, policy, heuristic, query, arena);
     if (!r.found)
       throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
                        std::to_string(horizon));
@@ -267,6 +312,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       load.add_traffic(p.departure, p.serving, p.rate_mbps);  // Alg. 1, line 15
       for (auto& [goal, slot] : tables) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
       prefix = time_prefix(policy, load.time_steps());
+      stay_time_stale = true;
     }
     out.uavs[k] = std::move(p);
     if (options.on_progress) options.on_progress(planned + 1, total);
@@ -356,7 +402,7 @@ SearchResult plan_one_with(const World& world, const Policy& policy, const LoadS
   const auto& spec = world.scenario().uavs.at(index);
   const HeuristicParts parts = parts_for(world, policy, load.time_steps(), nodes[index].goal, use_table);
   SearchArena arena;
-  return space_time_astar(world, policy, parts.view(),
+  return plan_search(world, policy, parts.view(),
                           SearchQuery{nodes[index].start, nodes[index].goal, spec.departure,
                                       world.scenario().horizon(), world.scenario().motion.allow_wait,
                                       1.0 + suboptimality},
@@ -373,6 +419,17 @@ SearchResult plan_one(const World& world, Method method, const LoadState& load, 
 
 Serving serve_for(Method method, const World& world, const LoadState& load, int node, int t) {
   return with_policy(method, world, load, [&](const auto& policy) { return policy.serve(node, t); });
+}
+
+std::optional<double> choice_cost(Method method, const World& world, const LoadState& load, int node, int t,
+                                  int bs) {
+  std::optional<double> cost;
+  with_policy(method, world, load, [&](const auto& policy) {
+    policy.for_each_choice(node, t, [&](int, int b, double c) {
+      if (b == bs) cost = c;
+    });
+  });
+  return cost;
 }
 
 }  // namespace stwo

@@ -33,6 +33,17 @@ class VanillaPolicy {
  public:
   explicit VanillaPolicy(const World& w) : world_(w) {}
   Serving serve(int node, int /*t*/) const { return {world_.best_rsrp_bs(node), 0.0}; }
+  // The serving BSs a handover-aware search may pick (search.hpp): the rule's only.
+  template <class F>
+  void for_each_choice(int node, int t, F&& f) const {
+    f(0, serve(node, t).bs, 0.0);
+  }
+  // The choices' node costs split into static_b(p) + time_b(t) (stay_bound.hpp).
+  template <class F>
+  void for_each_static_choice(int node, F&& f) const {
+    f(world_.best_rsrp_bs(node), 0.0);
+  }
+  double choice_time(int /*bs*/, int /*t*/) const { return 0.0; }
   double static_lower_bound(int) const { return 0.0; }
   double time_lower_bound(int) const { return 0.0; }
 
@@ -47,6 +58,17 @@ class SignalPolicy {
     const int b = world_.best_rsrp_bs(node);
     return {b, beta_ * world_.csig(node, b)};
   }
+  template <class F>
+  void for_each_choice(int node, int t, F&& f) const {
+    const Serving s = serve(node, t);
+    f(0, s.bs, s.cost);  // slot 0: the strongest BS
+  }
+  template <class F>
+  void for_each_static_choice(int node, F&& f) const {
+    const Serving s = serve(node, 0);
+    f(s.bs, s.cost);
+  }
+  double choice_time(int /*bs*/, int /*t*/) const { return 0.0; }
   double static_lower_bound(int node) const { return beta_ * world_.min_csig(node); }
   double time_lower_bound(int) const { return 0.0; }
 
@@ -74,6 +96,18 @@ class OpticalPolicy {
     }
     return {best, gamma_ * best_c};
   }
+  // Every eligible BS, with the node cost serve() gives it.
+  template <class F>
+  void for_each_choice(int node, int t, F&& f) const {
+    const double* copt = load_.c_opt_row(t);
+    const auto list = world_.eligible(node);
+    for (std::size_t k = 0; k < list.size(); ++k) f(static_cast<int>(k), static_cast<int>(list[k]), gamma_ * copt[list[k]]);
+  }
+  template <class F>
+  void for_each_static_choice(int node, F&& f) const {
+    for (int b : world_.eligible(node)) f(b, 0.0);
+  }
+  double choice_time(int bs, int t) const { return gamma_ * load_.c_opt(bs, t); }
   double static_lower_bound(int) const { return 0.0; }
   double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
   double bs_term(int /*node*/, int /*bs*/) const { return 0.0; }
@@ -115,6 +149,20 @@ class StwoPolicy {
     }
     return {best, best_c};
   }
+  // Every eligible BS, with the node cost serve() gives it (the same expression).
+  template <class F>
+  void for_each_choice(int node, int t, F&& f) const {
+    const double* copt = load_.c_opt_row(t);
+    const auto list = world_.eligible(node);
+    for (std::size_t k = 0; k < list.size(); ++k)
+      f(static_cast<int>(k), static_cast<int>(list[k]), beta_ * world_.eligible_csig(node, k) + gamma_ * copt[list[k]]);
+  }
+  template <class F>
+  void for_each_static_choice(int node, F&& f) const {
+    const auto list = world_.eligible(node);
+    for (std::size_t k = 0; k < list.size(); ++k) f(static_cast<int>(list[k]), beta_ * world_.eligible_csig(node, k));
+  }
+  double choice_time(int bs, int t) const { return gamma_ * load_.c_opt(bs, t); }
   double static_lower_bound(int node) const { return beta_ * world_.min_csig(node); }
   double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
   double bs_term(int node, int bs) const { return beta_ * world_.csig(node, bs); }
@@ -258,5 +306,11 @@ SearchResult plan_one(const World& world, Method method, const LoadState& load, 
 // The node part of the step cost for `method` at (node, t) under `load`,
 // through the same policy objects the search uses.
 Serving serve_for(Method method, const World& world, const LoadState& load, int node, int t);
+
+// With a handover cost: the node cost of serving (node, t) from `bs`, one of
+// the choices the method's search may make there (for_each_choice), or
+// nullopt when it may not serve from `bs` there.
+std::optional<double> choice_cost(Method method, const World& world, const LoadState& load, int node, int t,
+                                  int bs);
 
 }  // namespace stwo

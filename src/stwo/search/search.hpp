@@ -10,10 +10,12 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "stwo/search/heuristic.hpp"
 #include "stwo/search/region_table.hpp"
+#include "stwo/search/stay_bound.hpp"
 #include "stwo/model/world.hpp"
 
 namespace stwo {
@@ -24,12 +26,14 @@ struct Serving {
   double cost = 0.0;
 };
 
-// g, parent move and closed flag per state (node, tau), stored in lazily
+// g, parent move and closed flag per state (node, tau[, slot]), stored in lazily
 // allocated pages so that only touched regions cost memory. A page is a
 // space-time tile of 8 x 8 nodes x 4 steps: a path crosses about one page per
 // few steps, where rows of consecutive node ids cost a page or more per step
 // on wide grids (first-touch page faults and cache misses dominated the
-// load-blind searches on 400 x 400 grids).
+// load-blind searches on 400 x 400 grids). With a handover cost a state also
+// names its serving BS (a slot of the node's eligible list): `slots` entries
+// per (node, tau), side by side.
 class StateTable {
  public:
   struct Entry {
@@ -37,10 +41,12 @@ class StateTable {
     std::uint32_t stamp;  // valid for the current search iff == stamp_
     std::uint8_t move;    // move that reached this state
     std::uint8_t closed;
+    std::uint8_t parent_slot = 0;  // serving slot of the state it was reached from
   };
 
-  void reset(const World& world, int layers) {
-    if (world.width() != width_ || world.height() != height_) {
+  void reset(const World& world, int layers, int slots = 1) {
+    if (world.width() != width_ || world.height() != height_ || slots != slots_) {
+      slots_ = slots;
       width_ = world.width();
       height_ = world.height();
       const int tiles_x = (width_ + kTile - 1) / kTile;
@@ -59,11 +65,13 @@ class StateTable {
     ++stamp_;
   }
   std::uint32_t stamp() const { return stamp_; }
-  Entry& at(int node, int tau) {
+  Entry& at(int node, int tau, int slot = 0) {
     const std::uint64_t t = static_cast<std::uint64_t>(tau);
     auto& page = pages_[(t / kSteps) * tiles_per_layer_ + tile_of_[static_cast<std::size_t>(node)]];
-    if (!page) page.reset(new Entry[kPageSize]());  // zeroed: stamp 0 is never current
-    return page[(t % kSteps) * kTile * kTile + in_tile_[static_cast<std::size_t>(node)]];
+    const std::uint64_t slots = static_cast<std::uint64_t>(slots_);
+    if (!page) page.reset(new Entry[kPageSize * slots]());  // zeroed: stamp 0 is never current
+    return page[((t % kSteps) * kTile * kTile + in_tile_[static_cast<std::size_t>(node)]) * slots +
+                static_cast<std::uint64_t>(slot)];
   }
 
  private:
@@ -71,6 +79,7 @@ class StateTable {
   static constexpr std::uint64_t kSteps = 4;  // time steps
   static constexpr std::uint64_t kPageSize = kTile * kTile * kSteps;  // 256 entries, 4 KiB
   int width_ = -1, height_ = -1;
+  int slots_ = 1;
   std::uint64_t tiles_per_layer_ = 0;
   std::vector<std::uint32_t> tile_of_;
   std::vector<std::uint8_t> in_tile_;
@@ -180,8 +189,15 @@ struct Heuristic {
   const std::vector<double>* time_prefix = nullptr;  // M(t), absolute time
   const CostToGoTable* table = nullptr;
   const RegionTable* region = nullptr;
+  // With a handover cost: the stay bound of the UAV's goal and M_b per BS.
+  const StayBound* stay = nullptr;
+  const std::vector<std::vector<double>>* stay_time = nullptr;
 
   int steps(int node) const { return to_go->steps[node]; }
+  // h(p, t, b) from h0 = (*this)(p, t) (stay_bound.hpp); h0 without a stay bound.
+  double serving(double h0, int node, int t, int bs) const {
+    return stay ? stay->raise(h0, node, t, bs, *stay_time) : h0;
+  }
   double operator()(int node, int t) const {
     const double simple =
         to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
@@ -193,38 +209,78 @@ struct Heuristic {
 // Exact A*: with a consistent heuristic the first goal state popped is a
 // minimum-cost path (Alg. 1, lines 3-14). The heuristic's M(t) must cover
 // departure + horizon.
-template <class Policy>
+//
+// Handover (SPEC §12, cost.handover_cost = H > 0): the state is (node, tau,
+// serving BS) and the policy's for_each_choice lists the BSs the method may
+// serve from at (p, t) with their node costs (every eligible BS for the
+// load-aware methods, the strongest for the others); a step whose BS differs
+// from the state's pays H more. The start state's BS is the method's rule
+// (serve()). h stays consistent: it is a lower bound of the cost without H
+// under the cheapest choice at every step, and H >= 0 only adds.
+template <class Policy, bool kHandover = false>
 SearchResult space_time_astar(const World& world, const Policy& policy, const Heuristic& h,
                               const SearchQuery& q, SearchArena& arena) {
   SearchResult result;
   const std::uint64_t n_nodes = static_cast<std::uint64_t>(world.node_count());
   const double alpha = world.scenario().cost.alpha;
+  const double handover = world.scenario().cost.handover_cost;
+  // States are ((tau * nodes) + node) * slots + slot; one slot without handover.
+  const int slots = kHandover ? std::max(1, world.max_eligible()) : 1;
+  const std::uint64_t n_slots = static_cast<std::uint64_t>(slots);
   if (h.steps(q.start) > q.horizon) return result;
   auto heuristic = [&](int node, int tau) { return h(node, q.departure + tau); };
+  auto slot_of = [&](int node, int bs) {
+    const auto list = world.eligible(node);
+    return static_cast<int>(std::find(list.begin(), list.end(), bs) - list.begin());
+  };
+  // h of a state; with handover its serving BS's stay bound raises it.
+  auto state_h = [&](int node, int tau, int slot) {
+    const double h0 = heuristic(node, tau);
+    if constexpr (kHandover)
+      return h.serving(h0, node, q.departure + tau, world.eligible(node)[static_cast<std::size_t>(slot)]);
+    return h0;
+  };
+  const int start_slot = kHandover ? slot_of(q.start, policy.serve(q.start, q.departure).bs) : 0;
   // f(start) sits mid-bucket, so the rounding noise of an exact heuristic
   // never carries an optimal path's f across a bucket boundary.
   const double w = q.weight;
-  const double f_start = w * heuristic(q.start, 0);
+  const double f_start = w * state_h(q.start, 0, start_slot);
   const double quantum = 1e-11 * std::max(1.0, f_start);
   auto key = [&](double f) { return std::nearbyint((f - f_start) / quantum); };
 
-  arena.table.reset(world, q.horizon + 1);
+  arena.table.reset(world, q.horizon + 1, slots);
   arena.open.clear();
   const std::uint32_t stamp = arena.table.stamp();
   {
-    auto& e = arena.table.at(q.start, 0);
+    auto& e = arena.table.at(q.start, 0, start_slot);
     e = {0.0, stamp, static_cast<std::uint8_t>(kWait), 0};
-    arena.open.push({key(w * heuristic(q.start, 0)), 0.0, static_cast<std::uint64_t>(q.start)});
+    arena.open.push({key(f_start), 0.0,
+                     static_cast<std::uint64_t>(q.start) * n_slots + static_cast<std::uint64_t>(start_slot)});
   }
   const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
   std::uint64_t goal_state = 0;
+  struct Choice {
+    int slot, bs;
+    double g;
+  };
+  std::vector<Choice> choices(kHandover ? static_cast<std::size_t>(slots) : 0);
   while (!arena.open.empty()) {
     const auto item = arena.open.pop();
-    const int node = static_cast<int>(item.state % n_nodes);
-    const int tau = static_cast<int>(item.state / n_nodes);
-    auto& cur = arena.table.at(node, tau);
+    const int slot = static_cast<int>(item.state % n_slots);
+    const int node = static_cast<int>(item.state / n_slots % n_nodes);
+    const int tau = static_cast<int>(item.state / n_slots / n_nodes);
+    auto& cur = arena.table.at(node, tau, slot);
     if (cur.closed || item.g > cur.g) continue;  // stale heap entry
     cur.closed = 1;
+    if constexpr (kHandover) {
+      // Dominated since it was pushed (see the push below): not expanded.
+      bool dominated = false;
+      for (int c = 0; c < slots && !dominated; ++c) {
+        const auto& e = arena.table.at(node, tau, c);
+        dominated = c != slot && e.stamp == stamp && e.g + handover <= item.g;
+      }
+      if (dominated) continue;
+    }
     if (node == q.goal) {
       result.found = true;
       result.cost = item.g;
@@ -236,6 +292,17 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
     const int t_next = q.departure + tau + 1;
     const std::uint8_t mask = world.move_mask(node);
     const std::uint64_t layer = static_cast<std::uint64_t>(tau + 1) * n_nodes;
+    const int serving_bs = kHandover ? world.eligible(node)[static_cast<std::size_t>(slot)] : -1;
+    // A closed state is reopened if a better g turns up. With a consistent
+    // heuristic that happens only through the quantised ties of OpenList, and it
+    // keeps the result within one quantum of the optimum.
+    auto relax = [&](int next, int next_slot, double g, int m, double h_next) {
+      auto& e = arena.table.at(next, tau + 1, next_slot);
+      if (e.stamp == stamp && e.g <= g) return;
+      e = {g, stamp, static_cast<std::uint8_t>(m), 0, static_cast<std::uint8_t>(slot)};
+      arena.open.push({key(g + w * h_next), g,
+                       (layer + static_cast<std::uint64_t>(next)) * n_slots + static_cast<std::uint64_t>(next_slot)});
+    };
     for (int m = 0; m <= last_move; ++m) {
       if (m < kMoveCount && !(mask & (1u << m))) continue;
       const int next = world.move_target(node, m);
@@ -243,42 +310,77 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       // +inf: no path of cost <= U passes there (a region table), never needed.
       const double h_next = heuristic(next, tau + 1);
       if (h_next == std::numeric_limits<double>::infinity()) continue;
-      const Serving s = policy.serve(next, t_next);
-      const double g = item.g + (alpha * world.move_length(m) + s.cost);
-      const std::uint64_t state = layer + static_cast<std::uint64_t>(next);
-      auto& e = arena.table.at(next, tau + 1);
-      // A closed state is reopened if a better g turns up. With a consistent
-      // heuristic that happens only through the quantised ties of OpenList, and it
-      // keeps the result within one quantum of the optimum.
-      if (e.stamp == stamp && e.g <= g) continue;
-      e = {g, stamp, static_cast<std::uint8_t>(m), 0};
-      arena.open.push({key(g + w * h_next), g, state});
+      if constexpr (kHandover) {
+        // Dominance, exact: a state (p, t, b) with g_b >= g_c + H for another
+        // slot c at (p, t) is never needed. Any continuation from it pays at
+        // most H less on its first step than the same continuation from c
+        // (e(c, b'') <= e(b, b'') + H, the steps after are the same), so c's
+        // best completion costs no more than b's.
+        int count = 0;
+        double least = std::numeric_limits<double>::infinity();
+        for (int c = 0; c < slots; ++c) {
+          const auto& e = arena.table.at(next, tau + 1, c);
+          if (e.stamp == stamp) least = std::min(least, e.g);
+        }
+        policy.for_each_choice(next, t_next, [&](int next_slot, int bs, double node_cost) {
+          const double extra = bs == serving_bs ? 0.0 : handover;
+          const double g = item.g + (alpha * world.move_length(m) + (node_cost + extra));
+          choices[static_cast<std::size_t>(count++)] = {next_slot, bs, g};
+          least = std::min(least, g);
+        });
+        for (int c = 0; c < count; ++c) {
+          const Choice& choice = choices[static_cast<std::size_t>(c)];
+          if (choice.g < least + handover)
+            relax(next, choice.slot, choice.g, m, h.serving(h_next, next, t_next, choice.bs));
+        }
+      } else {
+        const Serving s = policy.serve(next, t_next);
+        relax(next, 0, item.g + (alpha * world.move_length(m) + s.cost), m, h_next);
+      }
     }
   }
   if (!result.found) return result;
   result.bound = result.cost;
   arena.open.for_each([&](const OpenList::Item& item) {
-    const int node = static_cast<int>(item.state % n_nodes);
-    const int tau = static_cast<int>(item.state / n_nodes);
-    result.bound = std::min(result.bound, item.g + heuristic(node, tau));
+    const int node = static_cast<int>(item.state / n_slots % n_nodes);
+    const int tau = static_cast<int>(item.state / n_slots / n_nodes);
+    result.bound = std::min(result.bound, item.g + state_h(node, tau, static_cast<int>(item.state % n_slots)));
   });
 
-  // Walk the parent moves back to the start, then name the serving BSs.
-  const int arrival_tau = static_cast<int>(goal_state / n_nodes);
+  // Walk the parent moves (and slots) back to the start, then name the serving BSs.
+  const int arrival_tau = static_cast<int>(goal_state / n_slots / n_nodes);
   result.nodes.resize(arrival_tau + 1);
-  std::uint64_t state = goal_state;
-  for (int tau = arrival_tau; tau >= 0; --tau) {
-    const int node = static_cast<int>(state % n_nodes);
-    result.nodes[tau] = node;
-    if (tau == 0) break;
-    const int move = arena.table.at(node, tau).move;
-    state = static_cast<std::uint64_t>(tau - 1) * n_nodes +
-            static_cast<std::uint64_t>(node - (world.move_target(node, move) - node));
-  }
   result.serving.resize(result.nodes.size());
-  for (std::size_t tau = 0; tau < result.nodes.size(); ++tau)
-    result.serving[tau] = policy.serve(result.nodes[tau], q.departure + static_cast<int>(tau)).bs;
+  int node = static_cast<int>(goal_state / n_slots % n_nodes);
+  int slot = static_cast<int>(goal_state % n_slots);
+  for (int tau = arrival_tau; tau >= 0; --tau) {
+    result.nodes[tau] = node;
+    if constexpr (kHandover) result.serving[tau] = world.eligible(node)[static_cast<std::size_t>(slot)];
+    if (tau == 0) break;
+    const auto& e = arena.table.at(node, tau, slot);
+    node = node - (world.move_target(node, e.move) - node);
+    slot = e.parent_slot;
+  }
+  if constexpr (!kHandover)
+    for (std::size_t tau = 0; tau < result.nodes.size(); ++tau)
+      result.serving[tau] = policy.serve(result.nodes[tau], q.departure + static_cast<int>(tau)).bs;
   return result;
+}
+
+// The search a scenario asks for: with cost.handover_cost > 0 the serving BS
+// is part of the state (at most 256 eligible BSs per node, the width of a
+// parent slot), else the plain (node, t) search.
+template <class Policy>
+SearchResult plan_search(const World& world, const Policy& policy, const Heuristic& h,
+                         const SearchQuery& q, SearchArena& arena) {
+  if (world.scenario().cost.handover_cost > 0) {
+    if (world.max_eligible() > 256)
+      throw InputError("cost.handover_cost: a node has " + std::to_string(world.max_eligible()) +
+                       " eligible BSs, more than the 256 a handover-aware search can tell apart; "
+                       "raise radio.rsrp_min_dbm");
+    return space_time_astar<Policy, true>(world, policy, h, q, arena);
+  }
+  return space_time_astar(world, policy, h, q, arena);
 }
 
 }  // namespace stwo

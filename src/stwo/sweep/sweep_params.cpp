@@ -22,7 +22,8 @@ bool is_integer_param(const std::string& name) { return name == "uavs" || name =
 const std::vector<std::string>& sweep_parameter_names() {
   static const std::vector<std::string> names = {
       "uavs", "rate_mbps", "agg_core_gbps", "bs_agg_gbps", "alpha", "beta",
-      "gamma", "theta",     "k",             "rsrp_min_dbm", "horizon"};
+      "gamma", "theta",     "k",             "rsrp_min_dbm", "horizon",
+      "handover_cost"};
   return names;
 }
 
@@ -80,6 +81,8 @@ void apply_sweep_param(Scenario& s, const std::string& name, double v) {
     s.cost.k = v;
   } else if (name == "rsrp_min_dbm") {
     s.radio.rsrp_min_dbm = v;
+  } else if (name == "handover_cost") {
+    s.cost.handover_cost = v;
   } else if (name == "horizon") {
     s.motion.horizon = static_cast<int>(v);
   } else {
