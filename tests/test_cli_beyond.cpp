@@ -1,7 +1,10 @@
 // The beyond-the-paper commands and options (issue 11) through the real binary.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -118,6 +121,73 @@ TEST_F(Beyond, CostToGoRegionsGivesTheTablesCosts) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--cost-to-go"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "x.json"));
+}
+
+}  // namespace
+
+namespace {
+
+int handovers_of(const json& result) { return result.at("metrics").at("handovers").get<int>(); }
+
+// --handover-cost and --own-traffic reach the scenario the result embeds, so
+// `check` re-evaluates under the same costs; bad values are refused.
+TEST_F(Beyond, HandoverCostAndOwnTrafficPlanAndPassCheck) {
+  ASSERT_EQ(stwo("plan --uavs 20 --method stwo --out paper.json").status, 0);
+  const CliRun h = stwo("plan --uavs 20 --method stwo --handover-cost 200 --out h.json");
+  ASSERT_EQ(h.status, 0) << h.err;
+  const json jp = json::parse(slurp(dir_ / "paper.json")), jh = json::parse(slurp(dir_ / "h.json"));
+  EXPECT_EQ(jh.at("scenario").at("cost").at("handover_cost"), 200.0);
+  EXPECT_LT(handovers_of(jh), handovers_of(jp));
+  const CliRun ch = stwo("check h.json");
+  EXPECT_EQ(ch.status, 0) << ch.out << ch.err;
+
+  const CliRun o = stwo("plan --uavs 20 --method optical --own-traffic --out o.json");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const json jo = json::parse(slurp(dir_ / "o.json"));
+  EXPECT_EQ(jo.at("scenario").at("cost").at("count_own_traffic"), true);
+  EXPECT_EQ(stwo("check o.json").status, 0);
+  EXPECT_FALSE(jp.at("scenario").at("cost").contains("handover_cost"));  // the paper's files keep their shape
+
+  EXPECT_EQ(stwo("plan --uavs 20 --method stwo --handover-cost -1 --out x.json").status, 2);
+  json bad = jp.at("scenario");
+  bad["cost"]["handover_cost"] = "high";
+  std::ofstream(dir_ / "bad.json") << bad.dump();
+  const CliRun b = stwo("plan --scenario bad.json --method stwo --out x.json");
+  EXPECT_EQ(b.status, 1);
+  EXPECT_NE(b.err.find("cost.handover_cost"), std::string::npos) << b.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.json"));
+}
+
+}  // namespace
+
+namespace {
+
+// tools/report.py writes issue 11's table from the beyond/ sweeps that
+// `reproduce` runs (made here by hand, small): one row per variant, each gap
+// its PeakLoad minus the bound.
+TEST_F(Beyond, ReportAddsTheBeyondTable) {
+  ASSERT_EQ(stwo("sweep --vary uavs=10 --methods stwo --out rep/uavs").status, 0);
+  ASSERT_EQ(stwo("sweep --vary uavs=10 --methods vanilla,signal,stwo,nc --out rep/beyond/methods").status, 0);
+  ASSERT_EQ(stwo("sweep --vary uavs=10 --vary count_own_traffic=1 --methods stwo --out rep/beyond/own").status, 0);
+  ASSERT_EQ(stwo("sweep --vary uavs=10 --vary handover_cost=50,200 --methods stwo --out rep/beyond/handover").status, 0);
+  const CliRun b = stwo("bound --uavs 10 --seed 1");
+  ASSERT_EQ(b.status, 0) << b.err;
+  const double z = json::parse(b.out).at("peak_load_lower_bound").get<double>();
+  std::ofstream(dir_ / "rep/beyond/bound.csv") << "seed,peak_load_lower_bound,at_step\n1," << z << ",0\n";
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = "'" + python + "' '" STWO_TOOLS_DIR "/report.py' '" + (dir_ / "rep").string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string report = slurp(dir_ / "rep" / "REPORT.md");
+  EXPECT_NE(report.find("## Beyond the paper (issue 11)"), std::string::npos) << report;
+  for (const char* row : {"| STWO-NC |", "| STWO + own traffic |", "| STWO + handover cost 50 |",
+                          "| STWO + handover cost 200 |"})
+    EXPECT_NE(report.find(row), std::string::npos) << row;
+  // The STWO row's gap is its PeakLoad minus the bound.
+  const auto at = report.find("| STWO | ");
+  ASSERT_NE(at, std::string::npos);
+  double peak = 0, gap = 0;
+  ASSERT_EQ(std::sscanf(report.c_str() + at, "| STWO | %lf | %lf |", &peak, &gap), 2);
+  EXPECT_NEAR(gap, peak - 100 * z, 0.011);
 }
 
 }  // namespace

@@ -40,11 +40,15 @@ TEST_F(Hardening, ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed) 
   write(path("tools") / "report.py", kRecordingReport);
   const std::string out = "dir'q $(touch pwned)";
   const std::map<std::string, std::string> env = {{"STWO_TOOLS_DIR", path("tools").string()}};
-  const std::vector<std::string> args = {"reproduce", "--seeds", "1", "--threads", "2", "--out", out};
+  const std::vector<std::string> args = {"reproduce", "--seeds", "1", "--threads", "2", "--beyond-uavs", "20", "--out", out};
   ProcessResult r = stwo(args, env);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(slurp_file(path(out) / "report-argv.txt").substr(0, out.size() + 1), out + "|");
   EXPECT_FALSE(fs::exists(path("pwned"))) << "a path must never reach a shell";
+  // Issue 11's part: its three sweeps and the bound of each seed.
+  for (const char* part : {"methods", "own", "handover"})
+    EXPECT_TRUE(fs::exists(path(out) / "beyond" / part / "summary.csv")) << part;
+  EXPECT_EQ(slurp_file(path(out) / "beyond" / "bound.csv").substr(0, 37), "seed,peak_load_lower_bound,at_step\n1,");
 
   // The sweeps are done now, so each rerun only runs the report step.
   write(path("tools") / "report.py", "import sys\nsys.exit(3)\n");

@@ -7,7 +7,8 @@ DIR holds the sweeps uavs/, rate/, capacity/ and ablation/, each with the
 summary.csv that `stwo sweep` writes. Writes DIR/fig2a.png ... DIR/fig4b.svg
 (mean over seeds with 95 % confidence bands, one colour per method) and
 DIR/REPORT.md (our Table II beside the paper's, the paper's headline
-reductions recomputed from ours).
+reductions recomputed from ours, and, when DIR/beyond/ is there, issue 11's
+table: NC, own traffic and handover costs against the PeakLoad bound).
 """
 import csv
 import os
@@ -194,12 +195,50 @@ def report(out, data, figs):
         "load stays above the threshold within the window t = 0..T_end, that is on the unknown "
         "start distribution and departure times, which we did not fit.",
         "",
-        "## Figures", ""]
+        ""]
+    lines += beyond_section(out)
+    lines += ["## Figures", ""]
     for f in figs:
         lines.append(f"- `{f}.png` / `{f}.svg`")
     lines.append("")
     with open(os.path.join(out, "REPORT.md"), "w") as fh:
         fh.write("\n".join(lines))
+
+
+def beyond_section(out):
+    """Issue 11's table from DIR/beyond/{methods,own,handover}/summary.csv and bound.csv."""
+    base = os.path.join(out, "beyond")
+    parts = [("methods", None), ("own", "count_own_traffic"), ("handover", "handover_cost")]
+    paths = [os.path.join(base, p, "summary.csv") for p, _ in parts] + [os.path.join(base, "bound.csv")]
+    if not all(os.path.exists(p) for p in paths):
+        return []
+    bounds = [float(r["peak_load_lower_bound"]) for r in load_summary(paths[-1])]
+    bound = sum(bounds) / len(bounds)
+    rows = []
+    for (part, param), path in zip(parts, paths):
+        for r in load_summary(path):
+            name = {"vanilla": "Vanilla A*", "signal": "Signal-Aware A*", "stwo": "STWO", "nc": "STWO-NC"}[r["method"]]
+            if param == "count_own_traffic":
+                name += " + own traffic"
+            elif param == "handover_cost":
+                name += f" + handover cost {float(r[param]):g}"
+            rows.append((name, r))
+    n, uavs = rows[0][1]["n"], rows[0][1]["uavs"]
+    lines = ["## Beyond the paper (issue 11)", "",
+             f"N = {float(uavs):g} on the default scenario, {n} seeds. The bound is `stwo bound`'s proven lower "
+             f"bound on the PeakLoad of every plan (mean {100 * bound:.2f} %); gap = PeakLoad − bound in points "
+             "(a mean gap of 0 means every seed's peak is optimal). STWO-NC is negotiated-congestion "
+             "re-planning from the STWO plan; own traffic counts each UAV's rate in the load it plans against; "
+             "a handover cost is charged per change of serving BS (the BS is then a choice of the search).", "",
+             "| method | PeakLoad % | gap (pt) | Cong % | AvgLen m | makespan | handovers | AvgRSRP dBm | time ms |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for name, r in rows:
+        peak = 100 * float(r["peak_load_mean"])
+        lines.append(f"| {name} | {peak:.2f} | {peak - 100 * bound:.2f} | {100 * float(r['congestion_ratio_mean']):.2f} | "
+                     f"{float(r['avg_length_m_mean']):.1f} | {float(r['makespan_mean']):.1f} | "
+                     f"{float(r['handovers_mean']):.0f} | {float(r['avg_rsrp_dbm_mean']):.2f} | "
+                     f"{float(r['wall_ms_mean']):.0f} |")
+    return lines + [""]
 
 
 def main(argv):

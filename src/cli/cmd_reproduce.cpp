@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include "stwo/io/files.hpp"
+#include "stwo/search/bound.hpp"
 #include "stwo/sweep/sweep.hpp"
 
 #include "common.hpp"
@@ -75,8 +77,40 @@ void run_report_builder(const std::string& tools, const std::string& out) {
                    " (its own messages are above)" + csvs);
 }
 
+// Issue 11's table (REPORT.md, "Beyond the paper") at N = `uavs`: the four
+// methods but Optical-only plus NC, STWO with own traffic and with handover
+// costs 50 and 200, and the PeakLoad bound of each seed (beyond/bound.csv).
+void run_beyond(const Scenario& base, int uavs, int seeds, int threads, const std::string& out) {
+  const std::string n = "uavs=" + std::to_string(uavs);
+  struct Part {
+    const char* dir;
+    std::vector<std::string> vary;
+    std::vector<Method> methods;
+  };
+  const Part parts[] = {
+      {"beyond/methods", {n}, {Method::Vanilla, Method::Signal, Method::Stwo, Method::Nc}},
+      {"beyond/own", {n, "count_own_traffic=1"}, {Method::Stwo}},
+      {"beyond/handover", {n, "handover_cost=50,200"}, {Method::Stwo}}};
+  for (const auto& part : parts) {
+    SweepSpec spec;
+    for (const auto& v : part.vary) spec.vary.push_back(parse_vary(v));
+    spec.seeds = seeds;
+    spec.methods = part.methods;
+    run_one_sweep(base, spec, out + "/" + part.dir, default_threads(threads), Shard{}, part.dir);
+  }
+  SweepSpec one;
+  one.vary.push_back(parse_vary(n));
+  one.seeds = seeds;
+  std::string csv = "seed,peak_load_lower_bound,at_step\n";
+  for (const SweepJob& job : sweep_jobs(one)) {
+    const PeakLoadBound b = peak_load_lower_bound(World(job_scenario(base, one, job)));
+    csv += std::to_string(job.seed) + "," + json(b.peak_load_lower_bound).dump() + "," + std::to_string(b.at_step) + "\n";
+  }
+  write_file_atomic(out + "/beyond/bound.csv", csv);
+}
+
 // The paper's evaluation: four sweeps, then figures and REPORT.md (tools/report.py).
-int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figures) {
+int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figures, int beyond_uavs) {
   if (seeds < 1) throw UsageError("--seeds must be >= 1");
   const Scenario base = load_world(ScenarioOptions{})->scenario();  // the paper's default, as REPORT.md says
   struct Part {
@@ -97,6 +131,7 @@ int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figure
     spec.methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
     run_one_sweep(base, spec, out + "/" + part.dir, default_threads(threads), Shard{}, part.dir);
   }
+  if (beyond_uavs > 0) run_beyond(base, beyond_uavs, seeds, threads, out);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "stwo: reproduce: sweeps took " << fixed(secs, 1) << " s\n";
   if (no_figures) return 0;
@@ -109,7 +144,7 @@ int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figure
 
 void add_reproduce_command(CLI::App& app, Action& action) {
   struct Args {
-    int seeds = 10, threads = 0;
+    int seeds = 10, threads = 0, beyond_uavs = 200;
     bool no_figures = false;
     std::string out;
   };
@@ -119,8 +154,12 @@ void add_reproduce_command(CLI::App& app, Action& action) {
   r->add_option("--seeds", a->seeds, "Seeds per point")->capture_default_str();
   r->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 1024));
   r->add_flag("--no-figures", a->no_figures, "Write the CSVs only");
+  r->add_option("--beyond-uavs", a->beyond_uavs,
+                "UAVs of the beyond-the-paper table (NC, own traffic, handover costs, the bound); 0 skips it")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   r->add_option("--out", a->out, "Output directory")->required();
-  r->callback([&action, a] { action = [a] { return cmd_reproduce(a->seeds, a->threads, a->out, a->no_figures); }; });
+  r->callback([&action, a] { action = [a] { return cmd_reproduce(a->seeds, a->threads, a->out, a->no_figures, a->beyond_uavs); }; });
 }
 
 }  // namespace stwo::cli

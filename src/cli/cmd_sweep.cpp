@@ -168,7 +168,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
   add_scenario_options(*sweep, *so);
   sweep->add_option("--vary", a->vary,
                     "PARAM=v1,v2,... (repeatable; uavs, rate_mbps, agg_core_gbps, bs_agg_gbps, alpha, "
-                    "beta, gamma, theta, k, rsrp_min_dbm, horizon, handover_cost)")
+                    "beta, gamma, theta, k, rsrp_min_dbm, horizon, handover_cost, count_own_traffic)")
       ->required();
   sweep->add_option("--seeds", a->seeds, "Seeds 1..K of the UAV generator")->capture_default_str();
   sweep->add_option("--methods", a->methods, "Comma-separated methods (default: all four)")->delimiter(',');

@@ -23,7 +23,7 @@ const std::vector<std::string>& sweep_parameter_names() {
   static const std::vector<std::string> names = {
       "uavs", "rate_mbps", "agg_core_gbps", "bs_agg_gbps", "alpha", "beta",
       "gamma", "theta",     "k",             "rsrp_min_dbm", "horizon",
-      "handover_cost"};
+      "handover_cost", "count_own_traffic"};
   return names;
 }
 
@@ -46,6 +46,8 @@ SweepParam parse_vary(const std::string& text) {
     const double v = std::strtod(item.c_str(), &end);
     if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v))
       fail("--vary " + text + ": \"" + item + "\" is not a number");
+    if (p.name == "count_own_traffic" && v != 0 && v != 1)
+      fail("--vary " + text + ": count_own_traffic takes 0 (off) or 1 (on), got \"" + item + "\"");
     if (is_integer_param(p.name) && (v != std::floor(v) || v < 1))
       fail("--vary " + text + ": " + p.name + " takes positive integers, got \"" + item + "\"");
     const bool positive = p.name == "rate_mbps" || p.name == "agg_core_gbps" || p.name == "bs_agg_gbps";
@@ -83,6 +85,8 @@ void apply_sweep_param(Scenario& s, const std::string& name, double v) {
     s.radio.rsrp_min_dbm = v;
   } else if (name == "handover_cost") {
     s.cost.handover_cost = v;
+  } else if (name == "count_own_traffic") {
+    s.cost.count_own_traffic = v != 0;
   } else if (name == "horizon") {
     s.motion.horizon = static_cast<int>(v);
   } else {
