@@ -46,7 +46,8 @@ struct PlanArgs {
 
 PlanArgs plan_args(std::optional<int> uavs, std::optional<long long> seed, std::optional<double> rate_mbps,
                    std::optional<double> agg_core_gbps, std::optional<double> bs_agg_gbps,
-                   std::optional<int> horizon, bool allow_wait, double table_memory_mb, bool tables) {
+                   std::optional<int> horizon, bool allow_wait, std::optional<double> handover_cost,
+                   bool own_traffic, double table_memory_mb, bool tables) {
   PlanArgs a;
   a.scenario.uavs = uavs;
   a.scenario.seed = seed;
@@ -55,6 +56,8 @@ PlanArgs plan_args(std::optional<int> uavs, std::optional<long long> seed, std::
   a.scenario.bs_agg_gbps = bs_agg_gbps;
   a.scenario.horizon = horizon;
   a.scenario.allow_wait = allow_wait;
+  a.scenario.handover_cost = handover_cost;
+  a.scenario.own_traffic = own_traffic;
   if (!(table_memory_mb > 0)) throw cli::UsageError("--table-memory-mb must be a positive number");
   a.search.table_memory_mb = table_memory_mb;
   a.search.no_tables = !tables;
@@ -253,16 +256,17 @@ PYBIND11_MODULE(_core, m) {
       [](const PyScenario& s, const std::vector<std::string>& methods, const std::string& option,
          std::optional<int> uavs,
          std::optional<long long> seed, std::optional<double> rate_mbps, std::optional<double> agg_core_gbps,
-         std::optional<double> bs_agg_gbps, std::optional<int> horizon, bool allow_wait, double table_memory_mb,
-         bool tables) {
+         std::optional<double> bs_agg_gbps, std::optional<int> horizon, bool allow_wait,
+         std::optional<double> handover_cost, bool own_traffic, double table_memory_mb, bool tables) {
         return plan_methods(s, methods, option,
                             plan_args(uavs, seed, rate_mbps, agg_core_gbps, bs_agg_gbps, horizon, allow_wait,
-                                      table_memory_mb, tables));
+                                      handover_cost, own_traffic, table_memory_mb, tables));
       },
       py::arg("scenario"), py::arg("methods"), py::arg("option") = "--methods", py::kw_only(),
       py::arg("uavs") = py::none(),
       py::arg("seed") = py::none(), py::arg("rate_mbps") = py::none(), py::arg("agg_core_gbps") = py::none(),
       py::arg("bs_agg_gbps") = py::none(), py::arg("horizon") = py::none(), py::arg("allow_wait") = false,
+      py::arg("handover_cost") = py::none(), py::arg("own_traffic") = false,
       py::arg("table_memory_mb") = stwo::PlanOptions{}.table_memory_mb, py::arg("tables") = true,
       py::call_guard<py::gil_scoped_release>(),
       "Plans the scenario with each method on one compiled World, the GIL released.");

@@ -45,7 +45,7 @@ def default_scenario(uavs=None, seed=None):
 
 # plan()'s and compare()'s options: `stwo plan`'s overrides and search settings.
 OPTIONS = ("uavs", "seed", "rate_mbps", "agg_core_gbps", "bs_agg_gbps", "horizon", "allow_wait",
-           "table_memory_mb", "tables")
+           "handover_cost", "own_traffic", "table_memory_mb", "tables")
 
 
 def _scenario(scenario):
@@ -68,6 +68,7 @@ def plan(scenario, method="stwo", **options):
       rate_mbps=R           every UAV's rate
       agg_core_gbps=C, bs_agg_gbps=C   every link of that kind
       horizon=H, allow_wait=True       motion.horizon, motion.allow_wait
+      handover_cost=H, own_traffic=True cost.handover_cost, cost.count_own_traffic
       table_memory_mb=M     memory for the exact cost-to-go tables (default 3072)
       tables=False          plain heuristic only (--no-tables)
     """

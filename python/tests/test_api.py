@@ -78,6 +78,18 @@ def test_default_scenario_is_the_cli_scenario(cli, tmp_path):
     assert len(json.loads(stwo.default_scenario().to_json())["uavs"]) == 120  # the paper's N
 
 
+def test_handover_and_own_traffic_options_give_the_cli_bytes(cli, tmp_path):
+    r = stwo.plan(stwo.default_scenario(uavs=10), "stwo", handover_cost=120, own_traffic=True)
+    run = cli("plan", "--uavs", 10, "--method", "stwo", "--handover-cost", 120, "--own-traffic", "--no-timing",
+              "--out", "r.json")
+    assert run.returncode == 0, run.stderr
+    assert r.to_json() == (tmp_path / "r.json").read_text()
+    cost = json.loads(r.to_json())["scenario"]["cost"]
+    assert cost["handover_cost"] == 120 and cost["count_own_traffic"] is True
+    plain = stwo.plan(stwo.default_scenario(uavs=10), "stwo")
+    assert r.metrics["handovers"] < plain.metrics["handovers"]
+
+
 def test_options_change_the_plan():
     base = stwo.default_scenario(uavs=8)
     r = stwo.plan(base, "vanilla", rate_mbps=2000)
