@@ -67,6 +67,7 @@ add_library(stwo_core
   src/stwo/search/heuristic.cpp
   src/stwo/search/region_table.cpp
   src/stwo/search/planners.cpp
+  src/stwo/search/methods.cpp
   src/stwo/search/memory_estimate.cpp
   src/stwo/search/bound.cpp
   src/stwo/search/order.cpp

@@ -1,5 +1,7 @@
 #include "stwo/search/memory_estimate.hpp"
 
+#include "stwo/search/planners.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -162,6 +164,28 @@ void require_memory(const MemoryEstimate& estimate, double limit_mb) {
   limit << (limit_mb >= 100 ? std::round(limit_mb) : limit_mb);
   throw InputError("needs about " + estimate.describe() + ", more than --memory-mb " + limit.str() +
                    " allows; raise --memory-mb, or shrink the grid, horizon, BS or UAV count");
+}
+
+EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOptions& options) {
+  EngineMemory m;
+  m.world = static_cast<double>(world.bytes());
+  const int steps = time_steps_needed(world);
+  // Load per link and step, U_max and C_opt per BS and step, min C_opt per step.
+  m.load = 8.0 * steps * (static_cast<double>(world.link_count()) + 2.0 * world.bs_count() + 1.0);
+  if (uses_load_feedback(method) && options.use_tables) {
+    std::set<int> goals;
+    for (const auto& u : world.scenario().uavs) {
+      const int g = world.snap(u.goal);
+      if (g >= 0) goals.insert(g);
+    }
+    m.table_goals = static_cast<int>(std::min<std::size_t>(goals.size(), 8));
+    int slots = 0;  // SlotTerms, shared by the tables
+    for (int p = 0; p < world.node_count(); ++p)
+      if (world.passable(p)) slots = std::max(slots, static_cast<int>(world.eligible(p).size()));
+    m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1) + CostToGoTable::fixed_bytes_for(world)) +
+               CostToGoTable::bytes_for(world, slots) * 10.0 / 8.0;
+  }
+  return m;
 }
 
 }  // namespace stwo

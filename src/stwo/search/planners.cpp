@@ -15,37 +15,6 @@
 
 namespace stwo {
 
-std::string method_name(Method m) {
-  switch (m) {
-    case Method::Vanilla: return "vanilla";
-    case Method::Signal: return "signal";
-    case Method::Optical: return "optical";
-    case Method::Stwo: return "stwo";
-    case Method::Nc: return "nc";
-  }
-  return "?";
-}
-
-std::string method_label(Method m) {
-  switch (m) {
-    case Method::Vanilla: return "Vanilla A*";
-    case Method::Signal: return "Signal-Aware A*";
-    case Method::Optical: return "Sequential Optical-only A*";
-    case Method::Stwo: return "STWO";
-    case Method::Nc: return "STWO-NC";
-  }
-  return "?";
-}
-
-std::optional<Method> parse_method(const std::string& name) {
-  for (Method m : kAllMethods)
-    if (method_name(m) == name) return m;
-  if (name == method_name(Method::Nc)) return Method::Nc;
-  return std::nullopt;
-}
-
-bool uses_load_feedback(Method m) { return m == Method::Optical || m == Method::Stwo || m == Method::Nc; }
-
 int time_steps_needed(const World& world) {
   int latest = 0;
   for (const auto& u : world.scenario().uavs) latest = std::max(latest, u.departure);
@@ -320,28 +289,6 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
 }
 
 }  // namespace
-
-EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOptions& options) {
-  EngineMemory m;
-  m.world = static_cast<double>(world.bytes());
-  const int steps = time_steps_needed(world);
-  // Load per link and step, U_max and C_opt per BS and step, min C_opt per step.
-  m.load = 8.0 * steps * (static_cast<double>(world.link_count()) + 2.0 * world.bs_count() + 1.0);
-  if (uses_load_feedback(method) && options.use_tables) {
-    std::set<int> goals;
-    for (const auto& u : world.scenario().uavs) {
-      const int g = world.snap(u.goal);
-      if (g >= 0) goals.insert(g);
-    }
-    m.table_goals = static_cast<int>(std::min<std::size_t>(goals.size(), 8));
-    int slots = 0;  // SlotTerms, shared by the tables
-    for (int p = 0; p < world.node_count(); ++p)
-      if (world.passable(p)) slots = std::max(slots, static_cast<int>(world.eligible(p).size()));
-    m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1) + CostToGoTable::fixed_bytes_for(world)) +
-               CostToGoTable::bytes_for(world, slots) * 10.0 / 8.0;
-  }
-  return m;
-}
 
 PlanResult plan(const World& world, Method method, const PlanOptions& options) {
   if (method == Method::Nc) return plan_negotiated(world, options);
