@@ -105,6 +105,7 @@ add_library(stwo_cli_lib
   src/cli/app.cpp
   src/cli/common.cpp
   src/cli/progress.cpp
+  src/cli/geo_commands.cpp
   src/cli/cmd_scenario.cpp
   src/cli/cmd_plan.cpp
   src/cli/cmd_compare.cpp
@@ -112,10 +113,8 @@ add_library(stwo_cli_lib
   src/cli/cmd_generate.cpp
   src/cli/cmd_sweep.cpp
   src/cli/cmd_reproduce.cpp
-  src/cli/cmd_import.cpp
   src/cli/cmd_bound.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
-target_link_libraries(stwo_cli_lib PUBLIC stwo_import)
 # `stwo reproduce` runs the figure and report script from the source tree
 # (override with the STWO_TOOLS_DIR environment variable).
 target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
@@ -134,13 +133,18 @@ add_library(stwo_export
   src/stwo/report/report_data.cpp)
 target_link_libraries(stwo_export PUBLIC stwo_core PRIVATE PkgConfig::STWO_PROJ GDAL::GDAL)
 stwo_embed_report_assets(stwo_export)
-target_sources(stwo_cli_lib PRIVATE src/cli/cmd_export.cpp src/cli/cmd_report.cpp)
-target_link_libraries(stwo_cli_lib PUBLIC stwo_export)
 
+# Two binaries (src/cli/commands.hpp): stwo runs every command without loading
+# GDAL; for import, export and report it execs stwo-geo, which lands beside it.
+add_library(stwo_cli_geo src/cli/cmd_import.cpp src/cli/cmd_export.cpp src/cli/cmd_report.cpp)
+target_link_libraries(stwo_cli_geo PUBLIC stwo_cli_lib stwo_import stwo_export)
+add_executable(stwo-geo src/cli/main_geo.cpp)
+target_link_libraries(stwo-geo PRIVATE stwo_cli_geo)
 add_executable(stwo src/cli/main.cpp)
 target_link_libraries(stwo PRIVATE stwo_cli_lib)
-# The CLI binary lands at build/stwo whatever the generator's layout.
-set_target_properties(stwo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(stwo stwo-geo)
+# The CLI binaries land at build/stwo and build/stwo-geo whatever the generator's layout.
+set_target_properties(stwo stwo-geo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(STWO_FUZZ)
   add_subdirectory(fuzz)
@@ -158,10 +162,10 @@ if(STWO_BUILD_BENCH)
   endif()
 endif()
 
-# `make install` layout: bin/stwo and share/stwo/tools, where an installed
+# `make install` layout: bin/stwo, bin/stwo-geo and share/stwo/tools, where an installed
 # `stwo reproduce` finds report.py (README: STWO_TOOLS_DIR).
 include(GNUInstallDirs)
-install(TARGETS stwo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS stwo stwo-geo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stwo/tools FILES_MATCHING PATTERN "*.py")
 
 # The Python module (python/; skipped when pybind11 is not installed).

@@ -8,7 +8,7 @@
 
 namespace stwo::cli {
 
-int run(int argc, char** argv) {
+int run(int argc, char** argv, GeoCommands geo) {
   CLI::App app{"stwo: backhaul-aware multi-UAV path planning (STWO and its baselines)"};
   app.set_version_flag("--version", std::string("stwo ") + STWO_VERSION);
   app.require_subcommand(1);
@@ -24,10 +24,8 @@ int run(int argc, char** argv) {
   add_sweep_command(app, action);
   add_merge_command(app, action);
   add_reproduce_command(app, action);
-  add_export_command(app, action);
-  add_report_command(app, action);
-  add_import_command(app, action);
   add_bound_command(app, action);
+  geo(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,6 +6,7 @@
 #include "stwo/io/files.hpp"
 #include "stwo/io/result_file.hpp"
 
+#include "commands.hpp"
 #include "common.hpp"
 
 namespace stwo::cli {
@@ -43,7 +44,7 @@ int cmd_export(const ExportArgs& a) {
 
 void add_export_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<ExportArgs>();
-  auto* cmd = app.add_subcommand("export", "Export a result: ns2 (ns-3 mobility trace), csv, links-csv, geojson, kml");
+  auto* cmd = app.add_subcommand("export", geo_command_description("export"));
   cmd->add_option("result", a->result, "Result JSON written by `stwo plan`")->required();
   cmd->add_option("--format", a->format, "ns2 | csv | links-csv | geojson | kml")->required();
   cmd->add_option("--out", a->out, "Output file (written atomically)")->required();

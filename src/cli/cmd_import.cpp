@@ -7,6 +7,7 @@
 #include "stwo/io/import_scenario.hpp"
 #include "stwo/io/scenario_io.hpp"
 
+#include "commands.hpp"
 #include "common.hpp"
 
 namespace stwo::cli {
@@ -75,7 +76,7 @@ int cmd_import(ImportArgs a) {
 
 void add_import_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<ImportArgs>();
-  auto* c = app.add_subcommand("import", "Build a scenario from real building footprints and cell sites");
+  auto* c = app.add_subcommand("import", geo_command_description("import"));
   auto& o = a->o;
   c->add_option("--buildings", o.buildings, "Building footprints: any vector file GDAL reads (GeoJSON, Shapefile, "
                                             "GeoPackage, OSM .osm/.pbf)")->required();

@@ -5,6 +5,7 @@
 #include "stwo/io/result_file.hpp"
 #include "stwo/report/report.hpp"
 
+#include "commands.hpp"
 #include "common.hpp"
 
 namespace stwo::cli {
@@ -25,7 +26,7 @@ int cmd_report(const std::vector<std::string>& files, const std::string& out) {
 void add_report_command(CLI::App& app, Action& action) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
-  auto* cmd = app.add_subcommand("report", "Write an interactive, self-contained HTML report of one or more results");
+  auto* cmd = app.add_subcommand("report", geo_command_description("report"));
   cmd->add_option("results", *files, "Result JSON files of one scenario (e.g. one per method)")->required();
   cmd->add_option("--out", *out, "HTML file to write (atomically)")->required();
   cmd->callback([&action, files, out] { action = [files, out] { return cmd_report(*files, *out); }; });

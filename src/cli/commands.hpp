@@ -1,9 +1,31 @@
-// The `stwo` command line (SPEC §7): scenario, plan, compare, check, generate.
+// The `stwo` command line (SPEC §7). Two binaries share it: `stwo` holds every
+// command but the three that need GDAL and PROJ (import, export, report),
+// which it hands to `stwo-geo` beside it, so that the others do not load
+// GDAL's hundred shared libraries (about 0.1 s and 35 MB per run).
 #pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
 
 namespace stwo::cli {
 
+using Action = std::function<int()>;
+
+// Registers import, export and report on `app`: for real (stwo-geo), or as
+// entries of `stwo --help` that stwo never parses (it execs stwo-geo first).
+using GeoCommands = void (*)(CLI::App& app, Action& action);
+void add_geo_commands(CLI::App& app, Action& action);
+void list_geo_commands(CLI::App& app, Action& action);
+
+// The one-line help of each (shared by both binaries).
+const char* geo_command_description(const char* name);
+// True for the commands stwo-geo runs.
+bool is_geo_command(const char* name);
+// Replaces the process with stwo-geo (beside this binary) on the same
+// arguments; returns only on failure, with the exit status after a message.
+int exec_geo(char** argv);
+
 // Runs the CLI; returns the process exit status (0 ok, 1 bad input, 2 usage).
-int run(int argc, char** argv);
+int run(int argc, char** argv, GeoCommands geo);
 
 }  // namespace stwo::cli
