@@ -44,15 +44,19 @@ TEST_P(BeyondCosts, EveryUavCostEqualsBruteForceAndReEvaluates) {
     const Scenario s = scenario_for(seed);
     const World world(s);
     const Reference ref(s);
-    for (bool tables : {true, false}) {
+    // Tables, the plain bound, and every UAV on a region table (regions are
+    // not used with a handover cost: that run then uses the tables).
+    for (int mode : {0, 1, 2}) {
+      const bool tables = mode != 1;
       PlanOptions options;
       options.use_tables = tables;
+      if (mode == 2) options.cost_to_go = PlanOptions::CostToGo::Regions;
       const PlanResult r = plan(world, method, options);
       for (std::size_t k = 0; k < s.uavs.size(); ++k) {
         const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
         const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
         ASSERT_TRUE(near(r.uavs[k].cost, best))
-            << method_name(method) << " seed " << seed << " tables " << tables << " uav " << k << ": planner "
+            << method_name(method) << " seed " << seed << " mode " << mode << " uav " << k << ": planner "
             << r.uavs[k].cost << " vs brute force " << best;
         ++checked;
         rate_changes += k > 0 && s.uavs[k].rate_mbps != s.uavs[k - 1].rate_mbps;
@@ -64,7 +68,7 @@ TEST_P(BeyondCosts, EveryUavCostEqualsBruteForceAndReEvaluates) {
     with_handover += s.cost.handover_cost > 0;
     with_own += s.cost.count_own_traffic;
   }
-  EXPECT_GE(checked, 2 * 3 * kScenarios);
+  EXPECT_GE(checked, 3 * 3 * kScenarios);
   EXPECT_GT(with_handover, 0);
   EXPECT_GT(with_own, 0);
   if (uses_load_feedback(method)) {

@@ -191,3 +191,20 @@ TEST_F(Beyond, ReportAddsTheBeyondTable) {
 }
 
 }  // namespace
+
+namespace {
+
+// `stwo import|export|report` run in stwo-geo beside stwo: without it, one
+// clear message and exit 1; the other commands do not need it.
+TEST_F(Beyond, GeoCommandsNeedStwoGeoBesideStwo) {
+  fs::create_directories(dir_ / "lonely");
+  fs::copy_file(STWO_BINARY, dir_ / "lonely" / "stwo");
+  const CliRun r = shell("lonely/stwo export r.json --format csv --out x.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("stwo-geo, which cannot be started"), std::string::npos) << r.err;
+  EXPECT_EQ(shell("lonely/stwo bound --uavs 10").status, 0);
+  const CliRun help = shell("lonely/stwo --help");
+  EXPECT_NE(help.out.find("import"), std::string::npos) << help.out;  // listed all the same
+}
+
+}  // namespace

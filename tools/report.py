@@ -194,7 +194,6 @@ def report(out, data, figs):
         "ratios come out higher than the paper's because those shares depend on how long the "
         "load stays above the threshold within the window t = 0..T_end, that is on the unknown "
         "start distribution and departure times, which we did not fit.",
-        "",
         ""]
     lines += beyond_section(out)
     lines += ["## Figures", ""]

@@ -185,6 +185,12 @@ EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOp
     m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1) + CostToGoTable::fixed_bytes_for(world)) +
                CostToGoTable::bytes_for(world, slots) * 10.0 / 8.0;
   }
+  if (world.scenario().cost.handover_cost > 0) {
+    // Stay bounds (stay_bound.hpp): per goal, a double per node for each BS.
+    std::set<int> goals;
+    for (const auto& u : world.scenario().uavs) goals.insert(world.snap(u.goal));
+    m.tables += 8.0 * static_cast<double>(goals.size()) * world.bs_count() * world.node_count();
+  }
   return m;
 }
 

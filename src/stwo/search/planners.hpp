@@ -299,7 +299,9 @@ HeuristicParts heuristic_parts(Method method, const World& world, const LoadStat
                                bool with_table);
 
 // The search a plan runs for UAV `index` alone under `load` (tests and tools):
-// with use_table false, the plain bound only.
+// with use_table false, the plain bound only. It takes `load` as it is (the
+// caller sets its own rate for cost.count_own_traffic) and, with a handover
+// cost, searches without plan()'s stay bound (exact, with more effort).
 SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
                       bool use_table, double suboptimality = 0);
 

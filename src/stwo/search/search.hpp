@@ -277,7 +277,8 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       bool dominated = false;
       for (int c = 0; c < slots && !dominated; ++c) {
         const auto& e = arena.table.at(node, tau, c);
-        dominated = c != slot && e.stamp == stamp && e.g + handover <= item.g;
+        // Differences, not sums: an H below an ulp of g must not vanish in g + H.
+        dominated = c != slot && e.stamp == stamp && item.g - e.g >= handover;
       }
       if (dominated) continue;
     }
@@ -330,7 +331,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
         });
         for (int c = 0; c < count; ++c) {
           const Choice& choice = choices[static_cast<std::size_t>(c)];
-          if (choice.g < least + handover)
+          if (choice.g - least < handover)
             relax(next, choice.slot, choice.g, m, h.serving(h_next, next, t_next, choice.bs));
         }
       } else {
