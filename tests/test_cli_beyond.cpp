@@ -140,6 +140,11 @@ TEST_F(Beyond, HandoverCostAndOwnTrafficPlanAndPassCheck) {
   EXPECT_LT(handovers_of(jh), handovers_of(jp));
   const CliRun ch = stwo("check h.json");
   EXPECT_EQ(ch.status, 0) << ch.out << ch.err;
+  // Region tables ignore handovers: asked for, they give way to the goal tables, with a note.
+  const CliRun hr = stwo("plan --uavs 20 --method stwo --handover-cost 200 --cost-to-go regions --out hr.json");
+  ASSERT_EQ(hr.status, 0) << hr.err;
+  EXPECT_NE(hr.err.find("--cost-to-go regions is not used with cost.handover_cost > 0"), std::string::npos) << hr.err;
+  EXPECT_EQ(json::parse(slurp(dir_ / "hr.json")).at("uavs"), jh.at("uavs"));
 
   const CliRun o = stwo("plan --uavs 20 --method optical --own-traffic --out o.json");
   ASSERT_EQ(o.status, 0) << o.err;

@@ -192,6 +192,14 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   options.nc_rounds = search.rounds;
   options.suboptimality = search.suboptimality;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
+  const bool handover = world.scenario().cost.handover_cost > 0;
+  if (handover && options.cost_to_go == PlanOptions::CostToGo::Regions && uses_load_feedback(method) &&
+      options.use_tables) {
+    std::cerr << "stwo: note: method " << method_name(method)
+              << ": --cost-to-go regions is not used with cost.handover_cost > 0 (a region's bound ignores "
+                 "handovers); the goal tables serve instead\n";
+    options.cost_to_go = PlanOptions::CostToGo::Tables;
+  }
   if (uses_load_feedback(method) && options.use_tables && options.cost_to_go != PlanOptions::CostToGo::Regions) {
     // Said before the work, not after it: a cut table can make a run hours long.
     const EngineMemory need = engine_memory_bytes(world, method, options);

@@ -38,7 +38,11 @@ int exec_geo(char** argv) {
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::string geo = ec ? std::string("stwo-geo") : (self.parent_path() / "stwo-geo").string();
-  ::execv(geo.c_str(), argv);
+  // Beside this binary; without /proc, from PATH.
+  if (ec)
+    ::execvp(geo.c_str(), argv);
+  else
+    ::execv(geo.c_str(), argv);
   std::cerr << "stwo: error: `stwo " << argv[1] << "` runs " << geo << ", which cannot be started ("
             << std::strerror(errno) << "); install stwo-geo beside stwo\n";
   return 1;
