@@ -1,13 +1,13 @@
 // Sweeps: results independent of the thread count, shards + merge equal to
 // one run, resumption after an interrupted run, and the statistics.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "csv_testing.hpp"
+#include "temp_dir.hpp"
 #include "stwo/model/default_scenario.hpp"
 #include "stwo/io/files.hpp"
 #include "stwo/sweep/sweep.hpp"
@@ -19,19 +19,16 @@ namespace {
 
 using stwo::test::without_timing;
 
-class Sweep : public ::testing::Test {
+class Sweep : public stwo_testing::TempDirTest {
  protected:
   void SetUp() override {
-    char tmpl[] = "/tmp/stwo-sweep-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl), nullptr);
-    root_ = tmpl;
+    TempDirTest::SetUp();
     base_ = default_scenario();
     spec_.vary = {parse_vary("uavs=5,9"), parse_vary("rate_mbps=800,1500")};
     spec_.seeds = 2;
     spec_.methods = {Method::Vanilla, Method::Optical, Method::Stwo};
   }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string dir(const std::string& name) const { return (root_ / name).string(); }
+  std::string dir(const std::string& name) const { return path(name).string(); }
   std::string table(const std::string& d, const char* file) const {
     return read_text_file((fs::path(d) / file).string());
   }
@@ -40,7 +37,6 @@ class Sweep : public ::testing::Test {
     EXPECT_EQ(without_timing(table(a, "summary.csv")), without_timing(table(b, "summary.csv")));
   }
 
-  fs::path root_;
   Scenario base_;
   SweepSpec spec_;
 };

@@ -227,7 +227,7 @@ void World::compute_radio(int threads) {
   for (auto& sl : slices) {
     for (std::uint32_t c : sl.count) {
       elig_start_[n + 1] = elig_start_[n] + c;
-      max_eligible_ = std::max(max_eligible_, static_cast<int>(c));
+      if (!no_fly_[n]) max_eligible_ = std::max(max_eligible_, static_cast<int>(c));
       ++n;
     }
     elig_bs_.insert(elig_bs_.end(), sl.bs.begin(), sl.bs.end());

@@ -84,7 +84,7 @@ class World {
   double min_csig(int n) const { return coverage_hole(n) ? 0.0 : eligible_csig(n, 0); }
   // Eligible (node, BS) pairs in all: the size of the sparse radio lists.
   std::size_t eligible_pairs() const { return elig_bs_.size(); }
-  // The longest eligible list of any node.
+  // The longest eligible list of any passable node.
   int max_eligible() const { return max_eligible_; }
   // Bytes the compiled world's arrays take (for memory estimates).
   std::size_t bytes() const;

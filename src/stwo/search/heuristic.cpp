@@ -92,8 +92,7 @@ int CostToGoTable::layers_for(const LoadState& load) {
 SlotTerms::SlotTerms(const World& world, double term_scale) {
   const std::size_t stride = static_cast<std::size_t>(world.width()) + 2;
   cells = stride * (static_cast<std::size_t>(world.height()) + 2);
-  for (int p = 0; p < world.node_count(); ++p)
-    if (world.passable(p)) slots = std::max(slots, static_cast<int>(world.eligible(p).size()));
+  slots = world.max_eligible();
   // BS-major (slot b = BS b, +inf where b is not eligible) when it costs at
   // most twice the slots: a few BSs, or most of them eligible somewhere.
   bs_major = world.bs_count() <= 2 * std::max(1, slots);

@@ -172,23 +172,19 @@ EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOp
   const int steps = time_steps_needed(world);
   // Load per link and step, U_max and C_opt per BS and step, min C_opt per step.
   m.load = 8.0 * steps * (static_cast<double>(world.link_count()) + 2.0 * world.bs_count() + 1.0);
+  std::set<int> goals;
+  for (const auto& u : world.scenario().uavs) {
+    const int g = world.snap(u.goal);
+    if (g >= 0) goals.insert(g);
+  }
   if (uses_load_feedback(method) && options.use_tables) {
-    std::set<int> goals;
-    for (const auto& u : world.scenario().uavs) {
-      const int g = world.snap(u.goal);
-      if (g >= 0) goals.insert(g);
-    }
     m.table_goals = static_cast<int>(std::min<std::size_t>(goals.size(), 8));
-    int slots = 0;  // SlotTerms, shared by the tables
-    for (int p = 0; p < world.node_count(); ++p)
-      if (world.passable(p)) slots = std::max(slots, static_cast<int>(world.eligible(p).size()));
+    const int slots = world.max_eligible();  // SlotTerms, shared by the tables
     m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1) + CostToGoTable::fixed_bytes_for(world)) +
                CostToGoTable::bytes_for(world, slots) * 10.0 / 8.0;
   }
   if (world.scenario().cost.handover_cost > 0) {
     // Stay bounds (stay_bound.hpp): per goal, a double per node for each BS.
-    std::set<int> goals;
-    for (const auto& u : world.scenario().uavs) goals.insert(world.snap(u.goal));
     m.tables += 8.0 * static_cast<double>(goals.size()) * world.bs_count() * world.node_count();
   }
   return m;

@@ -181,12 +181,10 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
         prefix = time_prefix(policy, load.time_steps());
         stay_time_stale = true;
       }
-    }
-    if constexpr (kLoadAware<Policy>) {
       const int goal = nodes[k].goal;
       auto slot = tables.find(goal);
-      const double cells = (world.width() + 2.0) * (world.height() + 2.0);
       const int layers = std::min(CostToGoTable::layers_for(load), layer_cap);
+      const double cells = (world.width() + 2.0) * (world.height() + 2.0);
       // The work the goal's table needs before this search (cell-layers);
       // +inf when it is cut short of the load (it would be weak there).
       double table_work = slot == tables.end()             ? cells * layers
@@ -217,11 +215,6 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
           out.region_states += static_cast<double>(region.volume());
         }
       }
-    }
-    if constexpr (kLoadAware<Policy>) {
-      const int goal = nodes[k].goal;
-      auto slot = tables.find(goal);
-      const int layers = std::min(CostToGoTable::layers_for(load), layer_cap);
       if (uses_tables && CostToGoTable::layers_for(load) > layer_cap) out.tables_truncated = true;
       const double table_bytes = CostToGoTable::bytes_for(world, layers) *
                                  static_cast<double>(tables.size() + (slot == tables.end()));
