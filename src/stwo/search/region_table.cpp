@@ -41,18 +41,36 @@ bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,
   const double per_move = allow_wait ? 0.0 : alpha * world.move_length(0);
 
   // Bounded Dijkstra from the start: S(p), only over nodes with S + H <= U.
+  // It gives up as soon as the region is sure to hold more than max_states
+  // states: each settled node's window (below) holds at least
+  // min(horizon - d, (U - H - S) / per_move) - lo + 1 steps, since
+  // S_lambda <= S. The answer is the same as the full count's, only sooner.
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   std::vector<int> seen;
   s_[static_cast<std::size_t>(start)] = 0.0;
   seen.push_back(start);
   open.push({0.0, start});
+  const int si = world.node_i(start), sj = world.node_j(start);
+  double least_volume = 0;
   while (!open.empty()) {
     const auto [s, p] = open.top();
     open.pop();
     if (s > s_[static_cast<std::size_t>(p)] || compact_[static_cast<std::size_t>(p)] >= 0) continue;
     compact_[static_cast<std::size_t>(p)] = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back(p);
+    {
+      const int lo = std::max(std::abs(world.node_i(p) - si), std::abs(world.node_j(p) - sj));
+      double hi = horizon - to_goal.steps[static_cast<std::size_t>(p)];
+      if (per_move > 0)
+        hi = std::min(hi, std::floor((limit - to_goal.cost[static_cast<std::size_t>(p)] - s) / per_move));
+      least_volume += std::max(0.0, hi - lo + 1);
+      if (least_volume > static_cast<double>(max_states)) {
+        for (int q : seen) s_[static_cast<std::size_t>(q)] = kInf;
+        clear();
+        return false;
+      }
+    }
     if (p == goal_) continue;  // paths end at the goal
     const std::uint8_t mask = world.move_mask(p);
     for (int m = 0; m < kMoveCount; ++m) {
@@ -100,7 +118,6 @@ bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,
   lo_.resize(n_cells);
   hi_.resize(n_cells);
   offset_.resize(n_cells);
-  const int si = world.node_i(start), sj = world.node_j(start);
   int top = -1;
   for (std::size_t c = 0; c < n_cells; ++c) {
     const int p = nodes_[c];
