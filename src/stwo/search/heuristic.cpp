@@ -81,8 +81,8 @@ double CostToGoTable::bytes_for(const World& world, int layers) {
 }
 
 double CostToGoTable::fixed_bytes_for(const World& world) {
-  // Flat part and four diagonal penalties per cell, one cell index per node.
-  return bytes_for(world, 5) + 4.0 * world.node_count();
+  // Flat part and a diagonal mask per cell, one cell index per node.
+  return bytes_for(world, 1) + bytes_for(world, 1) / sizeof(double) + 4.0 * world.node_count();
 }
 
 int CostToGoTable::layers_for(const LoadState& load) {
@@ -100,6 +100,8 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
   term.assign(static_cast<std::size_t>(slots) * cells, std::numeric_limits<double>::infinity());
   if (!bs_major) bs.assign(term.size(), 0);  // BS-major slots are their BS
   row_slots.assign(cells / stride, 0);
+  segments_per_row = (stride + kSegment - 1) / kSegment;
+  seg_slots.assign(cells / stride * segments_per_row, 0);
   for (int p = 0; p < world.node_count(); ++p) {
     if (!world.passable(p)) continue;
     const std::size_t row = static_cast<std::size_t>(world.node_j(p)) + 1;
@@ -111,6 +113,8 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
       if (!bs_major) bs[slot * cells + cell] = list[k];
     }
     row_slots[row] = std::max<std::uint16_t>(row_slots[row], static_cast<std::uint16_t>(bs_major ? slots : static_cast<int>(list.size())));
+    std::uint16_t& seg = seg_slots[row * segments_per_row + (cell - row * stride) / kSegment];
+    seg = std::max<std::uint16_t>(seg, static_cast<std::uint16_t>(list.size()));
   }
 }
 
@@ -136,10 +140,26 @@ CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const
   alen_straight_ = alpha * world.move_length(0);
   alen_diagonal_ = alpha * world.move_length(4);
   const int n = world.node_count();
-  diag_penalty_.assign(4 * cells_, inf);
+  diag_blocked_.assign(cells_, 0xF);
   for (int p = 0; p < n; ++p)
     for (int m = 4; m < kMoveCount; ++m)
-      if (world.move_mask(p) & (1u << m)) diag_penalty_[(m - 4) * cells_ + padded(p)] = 0.0;
+      if (world.move_mask(p) & (1u << m)) diag_blocked_[padded(p)] &= static_cast<std::uint8_t>(~(1u << (m - 4)));
+  // A segment needs the mask where a passable cell may not take a diagonal
+  // whose target is a passable node: elsewhere the forbidden candidates are
+  // +inf already (the target's w is), and impassable cells' values are never
+  // read (no move enters them).
+  segments_per_row_ = (stride_ + kMaskSegment - 1) / kMaskSegment;
+  segment_masked_.assign(cells_ / stride_ * segments_per_row_, 0);
+  for (int p = 0; p < n; ++p) {
+    if (!world.passable(p)) continue;
+    for (int m = 4; m < kMoveCount; ++m) {
+      if (world.move_mask(p) & (1u << m)) continue;
+      const int i = world.node_i(p) + kMoveDi[m], j = world.node_j(p) + kMoveDj[m];
+      if (i < 0 || j < 0 || i >= width_ || j >= height_ || !world.passable(world.node(i, j))) continue;
+      const std::size_t cell = padded(p);
+      segment_masked_[cell / stride_ * segments_per_row_ + cell % stride_ / kMaskSegment] = 1;
+    }
+  }
   cell_of_.resize(n);
   for (int p = 0; p < n; ++p) cell_of_[p] = static_cast<std::uint32_t>(padded(p));
 
@@ -184,38 +204,82 @@ void CostToGoTable::node_costs(std::size_t r, const double* oc, double oc_floor,
     }
     return;
   }
-  // The first slots cell by cell, the running minimum in a register (a pass
-  // per slot would store and reload w each time); the min over the same
-  // values in the same order, so the same w.
-  const int first = std::min(depth, kSlotsWithoutExitCheck);
-  {
-    const double* term = &st.term[base];
-    const std::uint16_t* bs = &st.bs[base];
-    for (std::size_t i = 0; i < stride_; ++i) {
-      double best = inf;
-      for (int k = 0; k < first; ++k) {
-        const std::size_t at = static_cast<std::size_t>(k) * st.cells + i;
-        const double v = term[at] + oc[bs[at]];
-        best = v < best ? v : best;
-      }
-      w[i] = best;
-    }
-  }
-  for (int k = first; k < depth; ++k) {
-    const double* term = &st.term[static_cast<std::size_t>(k) * st.cells + base];
-    const std::uint16_t* bs = &st.bs[static_cast<std::size_t>(k) * st.cells + base];
-    // The check costs about a pass itself: worth it only for deep rows.
+  // Segment by segment of the row, each only as deep as its own deepest
+  // cell (cells past their eligible count hold +inf, so the min is the same).
+  const std::size_t segments = st.segments_per_row;
+  for (std::size_t g = 0; g < segments; ++g) {
+    const std::size_t i0 = g * SlotTerms::kSegment, i1 = std::min(stride_, i0 + SlotTerms::kSegment);
+    const int seg_depth = std::min<int>(depth, st.seg_slots[r * segments + g]);
+    // The first slots cell by cell, the running minimum in a register (a pass
+    // per slot would store and reload w each time); the min over the same
+    // values in the same order, so the same w.
+    const int first = std::min(seg_depth, kSlotsWithoutExitCheck);
     {
-      bool improvable = false;
-      for (std::size_t i = 0; i < stride_; ++i) improvable |= term[i] + oc_floor < w[i];
-      if (!improvable) break;
+      const double* term = &st.term[base];
+      const std::uint16_t* bs = &st.bs[base];
+      for (std::size_t i = i0; i < i1; ++i) {
+        double best = inf;
+        for (int k = 0; k < first; ++k) {
+          const std::size_t at = static_cast<std::size_t>(k) * st.cells + i;
+          const double v = term[at] + oc[bs[at]];
+          best = v < best ? v : best;
+        }
+        w[i] = best;
+      }
     }
-    for (std::size_t i = 0; i < stride_; ++i) {
-      const double v = term[i] + oc[bs[i]];
-      w[i] = v < w[i] ? v : w[i];
+    for (int k = first; k < seg_depth; ++k) {
+      const double* term = &st.term[static_cast<std::size_t>(k) * st.cells + base];
+      const std::uint16_t* bs = &st.bs[static_cast<std::size_t>(k) * st.cells + base];
+      // The check costs about a pass itself: worth it only for deep segments.
+      {
+        bool improvable = false;
+        for (std::size_t i = i0; i < i1; ++i) improvable |= term[i] + oc_floor < w[i];
+        if (!improvable) break;
+      }
+      for (std::size_t i = i0; i < i1; ++i) {
+        const double v = term[i] + oc[bs[i]];
+        w[i] = v < w[i] ? v : w[i];
+      }
     }
   }
 }
+
+namespace {
+
+struct MoveRows {
+  const double *a_md, *a_up, *a_dn, *d_up, *d_dn;
+  const std::uint8_t* blocked;
+  double* out;
+};
+
+// out[i] = the least of the eight move candidates, for i in [i0, i1). With
+// kMasked the diagonals the corner rule forbids are +inf; without, none is
+// looked up (segments where every forbidden diagonal's candidate is +inf anyway).
+template <bool kMasked>
+void min_of_moves(const MoveRows& m, std::size_t i0, std::size_t i1) {
+  [[maybe_unused]] const double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t i = i0; i < i1; ++i) {
+    double best = m.a_md[i + 1];
+    best = m.a_md[i - 1] < best ? m.a_md[i - 1] : best;
+    best = m.a_up[i] < best ? m.a_up[i] : best;
+    best = m.a_dn[i] < best ? m.a_dn[i] : best;
+    double d0 = m.d_up[i + 1], d1 = m.d_dn[i + 1], d2 = m.d_up[i - 1], d3 = m.d_dn[i - 1];
+    if constexpr (kMasked) {
+      const unsigned bl = m.blocked[i];
+      d0 = bl & 1u ? inf : d0;  // (+1, +1)
+      d1 = bl & 2u ? inf : d1;  // (+1, -1)
+      d2 = bl & 4u ? inf : d2;  // (-1, +1)
+      d3 = bl & 8u ? inf : d3;  // (-1, -1)
+    }
+    best = d0 < best ? d0 : best;
+    best = d1 < best ? d1 : best;
+    best = d2 < best ? d2 : best;
+    best = d3 < best ? d3 : best;
+    m.out[i] = best;
+  }
+}
+
+}  // namespace
 
 // Interior rows [r0, r1) of one backward layer: J(p, t) = min over moves of
 // (alpha*len + w(q, t+1)) + J(q, t+1). The straight and diagonal candidates
@@ -249,27 +313,18 @@ void CostToGoTable::rows(std::size_t r0, std::size_t r1, const double* oc, doubl
     const double* d_dn = &d_[((r - 1) % 3) * s];
     const double* d_up = &d_[((r + 1) % 3) * s];
     const std::size_t base = r * s;
-    const double* pen0 = &diag_penalty_[base];               // (+1, +1)
-    const double* pen1 = &diag_penalty_[cells_ + base];      // (+1, -1)
-    const double* pen2 = &diag_penalty_[2 * cells_ + base];  // (-1, +1)
-    const double* pen3 = &diag_penalty_[3 * cells_ + base];  // (-1, -1)
+    const std::uint8_t* blocked = &diag_blocked_[base];
     double* out = &j_out[base];
     out[0] = inf;
     out[s - 1] = inf;
-    for (std::size_t i = 1; i + 1 < s; ++i) {
-      double best = a_md[i + 1];
-      best = a_md[i - 1] < best ? a_md[i - 1] : best;
-      best = a_up[i] < best ? a_up[i] : best;
-      best = a_dn[i] < best ? a_dn[i] : best;
-      const double d0 = d_up[i + 1] + pen0[i];
-      const double d1 = d_dn[i + 1] + pen1[i];
-      const double d2 = d_up[i - 1] + pen2[i];
-      const double d3 = d_dn[i - 1] + pen3[i];
-      best = d0 < best ? d0 : best;
-      best = d1 < best ? d1 : best;
-      best = d2 < best ? d2 : best;
-      best = d3 < best ? d3 : best;
-      out[i] = best;
+    const MoveRows m{a_md, a_up, a_dn, d_up, d_dn, blocked, out};
+    for (std::size_t g = 0; g < segments_per_row_; ++g) {
+      const std::size_t i0 = std::max<std::size_t>(1, g * kMaskSegment);
+      const std::size_t i1 = std::min(s - 1, (g + 1) * kMaskSegment);
+      if (segment_masked_[r * segments_per_row_ + g])
+        min_of_moves<true>(m, i0, i1);
+      else
+        min_of_moves<false>(m, i0, i1);
     }
     if (allow_wait_) {
       const double* w_md = &w_[(r % 3) * s];

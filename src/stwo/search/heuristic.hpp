@@ -92,6 +92,9 @@ struct SlotTerms {
   std::vector<double> term;         // [slot][cell]
   std::vector<std::uint16_t> bs;    // [slot][cell]
   std::vector<std::uint16_t> row_slots;  // per padded row: the deepest cell's count
+  static constexpr std::size_t kSegment = 64;  // cells of a row segment
+  std::size_t segments_per_row = 0;
+  std::vector<std::uint16_t> seg_slots;  // per row segment: its deepest cell's count
   double bytes() const { return static_cast<double>(term.size()) * sizeof(double) + static_cast<double>(bs.size()) * sizeof(std::uint16_t); }
 };
 
@@ -161,7 +164,10 @@ class CostToGoTable {
   std::size_t parallel_min_cells_;
   int max_layers_;
   double alen_straight_, alen_diagonal_;
-  std::vector<double> diag_penalty_;  // [4][cell]: 0 or +inf (no corner cutting)
+  std::vector<std::uint8_t> diag_blocked_;  // per cell: bit m-4 set where diagonal m is no move
+  static constexpr std::size_t kMaskSegment = 64;
+  std::size_t segments_per_row_ = 0;
+  std::vector<std::uint8_t> segment_masked_;  // per row segment: 1 where diag_blocked_ matters
   std::vector<double> flat_;          // H_flat per cell
   // Layers live in chunks of several (huge pages where the kernel offers
   // them: first-touch page faults of gigabytes of layers cost more than

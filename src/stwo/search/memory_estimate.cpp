@@ -124,14 +124,14 @@ MemoryEstimate estimate_memory(const Scenario& s, const Workload& w) {
     const double touched = std::min(states * 16, expansions * 9 * 4096);
     add("search arrays", jobs * (pointer_array + touched + expansions * 9 * 24));
     if (w.load_aware && w.use_tables) {
-      // CostToGoTable, at most 8 (one per distinct goal): diag_penalty_
-      // [4][cell], flat_ [cell], cell_of_ [node], and its own background
+      // CostToGoTable, at most 8 (one per distinct goal): diag_blocked_
+      // [cell], flat_ [cell], cell_of_ [node], and its own background
       // Dijkstra; the shared SlotTerms (term double + BS uint16 per slot and
       // cell, at most BS slots) once. The layers [t][cell] grow to at most
       // --table-memory-mb together (planners.cpp cuts them there), plus one
       // 8 MiB chunk per table.
       const double tables = std::min(8.0, distinct_goals);
-      const double fixed = tables * (5 * cells * kDouble + nodes * (kInt + kDouble + 60) + 8.0 * 1024 * 1024) +
+      const double fixed = tables * (cells * (kDouble + 1) + nodes * (kInt + kDouble + 60) + 8.0 * 1024 * 1024) +
                            bss * cells * (kDouble + 2);
       const double layers = std::min(w.table_memory_mb * 1024 * 1024, tables * time_steps * cells * kDouble);
       add("cost-to-go tables", jobs * (fixed + layers));
