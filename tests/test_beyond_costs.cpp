@@ -44,13 +44,15 @@ TEST_P(BeyondCosts, EveryUavCostEqualsBruteForceAndReEvaluates) {
     const Scenario s = scenario_for(seed);
     const World world(s);
     const Reference ref(s);
-    // Tables, the plain bound, and every UAV on a region table (regions are
-    // not used with a handover cost: that run then uses the tables).
-    for (int mode : {0, 1, 2}) {
+    // Tables, the plain bound, every UAV on a region table (regions are not
+    // used with a handover cost: that run then uses the tables), and every
+    // table update first tried stale.
+    for (int mode : {0, 1, 2, 3}) {
       const bool tables = mode != 1;
       PlanOptions options;
       options.use_tables = tables;
       if (mode == 2) options.cost_to_go = PlanOptions::CostToGo::Regions;
+      if (mode == 3) options.stale_first_min_work = 0;
       const PlanResult r = plan(world, method, options);
       for (std::size_t k = 0; k < s.uavs.size(); ++k) {
         const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
@@ -68,7 +70,7 @@ TEST_P(BeyondCosts, EveryUavCostEqualsBruteForceAndReEvaluates) {
     with_handover += s.cost.handover_cost > 0;
     with_own += s.cost.count_own_traffic;
   }
-  EXPECT_GE(checked, 3 * 3 * kScenarios);
+  EXPECT_GE(checked, 4 * 3 * kScenarios);
   EXPECT_GT(with_handover, 0);
   EXPECT_GT(with_own, 0);
   if (uses_load_feedback(method)) {

@@ -122,15 +122,19 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
   regions.cost_to_go = PlanOptions::CostToGo::Regions;
   PlanOptions tables;        // goal tables only
   tables.cost_to_go = PlanOptions::CostToGo::Tables;
-  int region_searches = 0;
+  PlanOptions stale;         // every table update first tried stale (planners.cpp)
+  stale.stale_first_min_work = 0;
+  int region_searches = 0, stale_searches = 0, stale_capped = 0;
   for (std::uint64_t seed = 200; seed < 200 + kScenarios / 2; ++seed) {
     const Scenario s = random_scenario(seed, options_for(seed));
     const World world(s);
     const Reference ref(s);
     for (const auto& [options, label] : {std::pair{plain, "plain heuristic"}, std::pair{regions, "region tables"},
-                                         std::pair{tables, "goal tables"}}) {
+                                         std::pair{tables, "goal tables"}, std::pair{stale, "stale first"}}) {
       const PlanResult r = plan(world, method, options);
       if (options.cost_to_go == PlanOptions::CostToGo::Regions) region_searches += r.region_tables;
+      stale_searches += r.stale_searches;
+      stale_capped += r.stale_expansions > 0;
       for (std::size_t k = 0; k < r.uavs.size(); ++k) {
         const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
         const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
@@ -140,6 +144,9 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
   }
   if (uses_load_feedback(method)) {
     EXPECT_GE(region_searches, kScenarios / 2) << "regions were never used";
+    // Both outcomes of a stale try ran: kept, and given up for a fresh table.
+    EXPECT_GT(stale_searches, 0);
+    EXPECT_GT(stale_capped, 0);
   }
 }
 

@@ -82,6 +82,10 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
     stats["region_tables"] = result.region_tables;
     stats["region_states"] = result.region_states;
   }
+  if (result.stale_searches > 0 || result.stale_expansions > 0) {
+    stats["stale_table_searches"] = result.stale_searches;
+    stats["stale_table_expansions_dropped"] = result.stale_expansions;
+  }
   if (result.suboptimality > 0) {
     // What the bounded mode certified: every cost <= (1 + EPS) * bound.
     double worst = 1.0;

@@ -103,6 +103,12 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
 constexpr double kRegionWorkFactor = 24.0;
 constexpr double kRegionMinTableWork = 5e7;
 constexpr double kRegionStatesWithoutTable = 4e7;
+// A stale-table search may expand at most one state per this many cell-layers
+// of the update it would save (an expansion of a large search, with its cache
+// misses, costs about as much as 200 table cells on the district), and at most
+// this many states per step of the UAV's shortest route.
+constexpr double kStaleWorkFactor = 200.0;
+constexpr double kStaleExpansionsPerStep = 40.0;
 
 template <class Policy>
 void plan_all(const World& world, const Policy& policy, LoadState& load, bool sequential,
@@ -169,8 +175,32 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
 
     const SearchQuery query{nodes[k].start, nodes[k].goal, spec.departure, horizon,
                             scenario.motion.allow_wait, weight};
+    const StayBound* stay_bound = nullptr;
+    if (handover) {
+      auto st = stay.find(nodes[k].goal);
+      if (st == stay.end())
+        st = stay.emplace(nodes[k].goal, StayBound(world, h, scenario.cost.handover_cost, [&](int n, auto&& f) {
+                                                     policy.for_each_static_choice(n, f);
+                                                   })).first;
+      stay_bound = &st->second;
+    }
+    // Built when a search starts: own traffic may change the load until then.
+    auto heuristic_with = [&](const CostToGoTable* t, const RegionTable* rt) {
+      Heuristic out{&h, &prefix, t, rt};
+      if (stay_bound) {
+        if (stay_time_stale) {
+          stay_time = stay_time_prefix(world, policy, load.time_steps());
+          stay_time_stale = false;
+        }
+        out.stay = stay_bound;
+        out.stay_time = &stay_time;
+      }
+      return out;
+    };
     const CostToGoTable* table = nullptr;
     const RegionTable* region_view = nullptr;
+    SearchResult r;
+    bool stale_found = false;
     if constexpr (kLoadAware<Policy>) {
       // SPEC §12 count_own_traffic: this UAV plans against U with its own rate
       // added. A new rate can lower costs, which the tables' "load only grows"
@@ -193,12 +223,31 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       if (CostToGoTable::layers_for(load) > layer_cap || over_budget.count(goal) ||
           (slot == tables.end() && tables.size() >= kMaxTables))
         table_work = std::numeric_limits<double>::infinity();
+      // Stale first: where the update is large, search with the table as it
+      // is (a stale table is still a consistent lower bound, heuristic.hpp),
+      // allowed as many expansions as cost about the update's work; only when
+      // that runs out is the table brought up to date (or a region built) and
+      // the search redone. At worst about twice the work, and exact either way.
+      if (uses_tables && slot != tables.end() && slot->second.changed_until > 0 &&
+          table_work >= options.stale_first_min_work && table_work < std::numeric_limits<double>::infinity() &&
+          options.cost_to_go != PlanOptions::CostToGo::Regions) {
+        SearchQuery capped = query;
+        // Capped twice: by the update's work, and by a few dozen expansions per
+        // step of the UAV's shortest route, since a stale table that needs more
+        // rarely finishes within the first cap (measured on the district).
+        capped.max_expansions = static_cast<std::int64_t>(std::min(
+            table_work / kStaleWorkFactor, kStaleExpansionsPerStep * h.steps[nodes[k].start] + 1000.0));
+        r = plan_search(world, policy, heuristic_with(slot->second.table.get(), nullptr), capped, arena);
+        stale_found = !r.capped;
+        if (stale_found) ++out.stale_searches;
+        else out.stale_expansions += r.expansions;
+      }
       // Auto tries a region only where the table's work is large, and gives
       // up on it as soon as it grows past the table's work.
       const bool forced = options.cost_to_go == PlanOptions::CostToGo::Regions;
       // A region's U is a path's cost without handovers, not an upper bound
       // of the handover-aware optimum: regions need handover_cost = 0.
-      if (uses_tables && scenario.cost.handover_cost == 0 && (forced || (options.cost_to_go == PlanOptions::CostToGo::Auto &&
+      if (!stale_found && uses_tables && scenario.cost.handover_cost == 0 && (forced || (options.cost_to_go == PlanOptions::CostToGo::Auto &&
                                      table_work > kRegionMinTableWork))) {
         const double upper = static_path_cost(world, policy, h, static_part, nodes[k].start, spec.departure, horizon);
         // Where the table cannot serve in full (cut to the budget), a region
@@ -224,7 +273,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
         slot = tables.end();
         out.table_fallback = true;
       }
-      if (region_view) {
+      if (region_view || stale_found) {
         // The goal's table stays as it is (stale tables remain valid bounds).
       } else if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
         slot = tables.emplace(goal, TableSlot{}).first;
@@ -238,21 +287,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       }
       if (slot != tables.end()) table = slot->second.table.get();
     }
-    Heuristic heuristic{&h, &prefix, table, region_view};
-    if (handover) {
-      auto st = stay.find(nodes[k].goal);
-      if (st == stay.end())
-        st = stay.emplace(nodes[k].goal, StayBound(world, h, scenario.cost.handover_cost, [&](int n, auto&& f) {
-                                                     policy.for_each_static_choice(n, f);
-                                                   })).first;
-      if (stay_time_stale) {
-        stay_time = stay_time_prefix(world, policy, load.time_steps());
-        stay_time_stale = false;
-      }
-      heuristic.stay = &st->second;
-      heuristic.stay_time = &stay_time;
-    }
-    SearchResult r = plan_search(world, policy, heuristic, query, arena);
+    if (!stale_found) r = plan_search(world, policy, heuristic_with(table, region_view), query, arena);
     if (!r.found)
       throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
                        std::to_string(horizon));

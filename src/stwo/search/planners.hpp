@@ -200,6 +200,8 @@ struct PlanResult {
   bool table_fallback = false;  // some goal outgrew the table memory budget
   bool tables_truncated = false;  // some table kept fewer layers than its load spans (budget)
   int region_tables = 0;        // UAVs searched with a region table
+  int stale_searches = 0;       // UAVs planned on a stale table, its update skipped
+  std::int64_t stale_expansions = 0;  // expansions of stale-table tries that ran out
   double region_states = 0;     // their states, summed
   double suboptimality = 0;     // the EPS the plan ran with (0: exact)
   double wall_ms = 0;
@@ -244,10 +246,13 @@ struct PlanOptions {
       on_replan;
   // 0: exact (the default). EPS > 0: every UAV's cost is at most (1 + EPS)
   // times its optimum under the load it saw (weighted A*, search.hpp). The
-  // tables are kept up to date as in the exact mode: skipping updates (a
-  // stale table is still a valid bound) made district-size runs slower, the
-  // searches it left weakly guided costing more than the updates saved.
+  // tables are kept as in the exact mode (updated, or tried stale first
+  // under a cap): skipping updates without a cap made district-size runs
+  // slower, the weakly guided searches costing more than the updates saved.
   double suboptimality = 0;
+  // Table updates of at least this many cell-layers are first tried stale
+  // (planners.cpp); tests lower it to reach that path on small grids.
+  double stale_first_min_work = 5e7;
   // Threads for the table layers (0: every core); results do not depend on it.
   int threads = 0;
   // Grids with fewer padded cells compute their layers on one thread.

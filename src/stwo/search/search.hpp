@@ -165,10 +165,14 @@ struct SearchQuery {
   // goal's g = f_w(goal) <= f_w(s) = g*(s) + w h(s) <= w (g*(s) + h(s)) <= w C*
   // (h admissible), up to the quantum of OpenList.
   double weight = 1.0;
+  // Gives up (capped, not found) after this many expansions: planners try a
+  // stale table first and fall back to fresh bounds when it guides badly.
+  std::int64_t max_expansions = std::numeric_limits<std::int64_t>::max();
 };
 
 struct SearchResult {
   bool found = false;
+  bool capped = false;  // stopped at SearchQuery::max_expansions
   std::vector<int> nodes;    // one per step, departure .. arrival
   std::vector<int> serving;  // serving BS per step
   double cost = 0.0;
@@ -287,6 +291,10 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
       result.cost = item.g;
       goal_state = item.state;
       break;
+    }
+    if (result.expansions == q.max_expansions) {
+      result.capped = true;
+      return result;
     }
     ++result.expansions;
     if (tau >= q.horizon) continue;
