@@ -114,7 +114,7 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
     }
     row_slots[row] = std::max<std::uint16_t>(row_slots[row], static_cast<std::uint16_t>(bs_major ? slots : static_cast<int>(list.size())));
     std::uint16_t& seg = seg_slots[row * segments_per_row + (cell - row * stride) / kSegment];
-    seg = std::max<std::uint16_t>(seg, static_cast<std::uint16_t>(list.size()));
+    seg = std::max<std::uint16_t>(seg, static_cast<std::uint16_t>(bs_major ? slots : static_cast<int>(list.size())));
   }
 }
 

@@ -235,8 +235,8 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
         // Capped twice: by the update's work, and by a few dozen expansions per
         // step of the UAV's shortest route, since a stale table that needs more
         // rarely finishes within the first cap (measured on the district).
-        capped.max_expansions = static_cast<std::int64_t>(std::min(
-            table_work / kStaleWorkFactor, kStaleExpansionsPerStep * h.steps[nodes[k].start] + 1000.0));
+        capped.max_expansions = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(
+            table_work / kStaleWorkFactor, kStaleExpansionsPerStep * h.steps[nodes[k].start] + 1000.0)));
         r = plan_search(world, policy, heuristic_with(slot->second.table.get(), nullptr), capped, arena);
         stale_found = !r.capped;
         if (stale_found) ++out.stale_searches;
