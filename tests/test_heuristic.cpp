@@ -4,6 +4,10 @@
 // an earlier, lighter load state (the reuse the planner relies on).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <memory>
+
 #include "support.hpp"
 
 using namespace stwo;
@@ -106,6 +110,52 @@ TEST(Heuristic, ExactTableIsTheTrueCostToGoUnderItsOwnLoad) {
     }
   }
   EXPECT_GT(checks, 50);
+}
+
+TEST(Heuristic, RoundDownToFloatGivesTheLargestFloatNotAbove) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(round_down_to_float(inf), std::numeric_limits<float>::infinity());
+  EXPECT_EQ(round_down_to_float(-inf), -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(round_down_to_float(1e300), std::numeric_limits<float>::max());
+  EXPECT_EQ(round_down_to_float(0.0), 0.0f);
+  EXPECT_EQ(round_down_to_float(-1e-300), -std::numeric_limits<float>::denorm_min());
+  SplitMix64 rng(7);
+  for (int k = 0; k < 100000; ++k) {
+    const double v = (rng.uniform01() - 0.3) * std::pow(10.0, static_cast<double>(rng.uniform_int(-8, 8)));
+    const float f = round_down_to_float(v);
+    ASSERT_LE(static_cast<double>(f), v) << v;
+    ASSERT_GT(static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity())), v) << v;
+  }
+}
+
+TEST(Heuristic, FloatLayersAreTheDoubleLayersRoundedDown) {
+  // Built in one pass, each float layer is its double layer rounded down
+  // once (the pass itself runs in double), so h only drops by one rounding.
+  int checks = 0;
+  for (std::uint64_t seed = 430; seed < 440; ++seed) {
+    const Scenario s = random_scenario(seed, RandomOptions{});
+    const World world(s);
+    const PlanResult r = plan(world, Method::Stwo);
+    LoadState load(world, time_steps_needed(world));
+    for (const auto& u : r.uavs) load.add_traffic(u.departure, u.serving, u.rate_mbps);
+    const int goal = validate_uavs(world)[0].goal;
+    const auto terms = std::make_shared<const SlotTerms>(world, s.cost.beta);
+    const CostToGoTable exact(world, goal, terms, s.cost.gamma, load);
+    const CostToGoTable rounded(world, goal, terms, s.cost.gamma, load, 1, CostToGoTable::kParallelMinCells,
+                                std::numeric_limits<int>::max(), true);
+    ASSERT_EQ(exact.t_flat(), rounded.t_flat());
+    ASSERT_GT(exact.t_flat(), 0) << "seed " << seed << ": no layers to compare";
+    ASSERT_TRUE(rounded.float_layers());
+    for (int t = 0; t <= exact.t_flat(); ++t)
+      for (int p = 0; p < world.node_count(); ++p) {
+        if (!world.passable(p)) continue;
+        const double d = exact.at(p, t);
+        ASSERT_EQ(rounded.at(p, t), t >= exact.t_flat() ? d : static_cast<double>(round_down_to_float(d)))
+            << "seed " << seed << " node " << p << " t " << t;
+        ++checks;
+      }
+  }
+  EXPECT_GT(checks, 1000);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, HeuristicTest,

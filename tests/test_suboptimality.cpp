@@ -156,6 +156,10 @@ TEST(MemoryBudget, RefusesBeforePlanningWithTheNeed) {
   // diagonal mask (1 byte a cell) and a cell index per node; the shared slots.
   EXPECT_NEAR(need.tables, g * (62.0 * 62 * ((time_steps_needed(world) - 1 + 1) * 8 + 1) + 4.0 * 3600) + 62.0 * 62 * 10 * world.bs_count(), 1.0);
   EXPECT_EQ(engine_memory_bytes(world, Method::Vanilla, PlanOptions{}).tables, 0.0);
+  PlanOptions bounded;  // float layers: 4 bytes a cell-layer
+  bounded.suboptimality = 0.05;
+  EXPECT_NEAR(need.tables - engine_memory_bytes(world, Method::Stwo, bounded).tables,
+              g * 62.0 * 62 * (time_steps_needed(world) - 1) * 4, 1.0);
   PlanOptions options;
   options.memory_budget_mb = need.total() / (1024.0 * 1024.0) / 2;
   const auto t0 = std::chrono::steady_clock::now();

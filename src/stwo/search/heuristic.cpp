@@ -75,9 +75,9 @@ std::vector<double> prefix_sums(const std::vector<double>& per_step) {
 
 namespace stwo {
 
-double CostToGoTable::bytes_for(const World& world, int layers) {
+double CostToGoTable::bytes_for(const World& world, int layers, bool float_layers) {
   return (static_cast<double>(world.width()) + 2) * (static_cast<double>(world.height()) + 2) *
-         static_cast<double>(layers) * sizeof(double);
+         static_cast<double>(layers) * (float_layers ? sizeof(float) : sizeof(double));
 }
 
 double CostToGoTable::fixed_bytes_for(const World& world) {
@@ -120,7 +120,7 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
 
 CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const SlotTerms> terms,
                              double gamma, const LoadState& load, int threads, std::size_t parallel_min_cells,
-                             int max_layers)
+                             int max_layers, bool float_layers)
     : goal_(goal),
       width_(world.width()),
       height_(world.height()),
@@ -132,9 +132,11 @@ CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const
       allow_wait_(world.scenario().motion.allow_wait),
       threads_(std::max(1, threads)),
       parallel_min_cells_(parallel_min_cells),
-      max_layers_(std::max(0, max_layers)) {
+      max_layers_(std::max(0, max_layers)),
+      float_layers_(float_layers),
+      value_bytes_(float_layers ? sizeof(float) : sizeof(double)) {
   // About 8 MiB a chunk, at most 64 layers (small grids), at least one.
-  chunk_layers_ = static_cast<int>(std::clamp<std::size_t>((8u << 20) / (cells_ * sizeof(double)), 1, 64));
+  chunk_layers_ = static_cast<int>(std::clamp<std::size_t>((8u << 20) / (cells_ * value_bytes_), 1, 64));
   const double inf = std::numeric_limits<double>::infinity();
   const double alpha = world.scenario().cost.alpha;
   alen_straight_ = alpha * world.move_length(0);
@@ -365,13 +367,13 @@ void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
   const bool grew = new_flat > t_flat_;
   const int old_flat = t_flat_;
   while (static_cast<int>(layers_.size()) < new_flat) {
-    const std::size_t layer_bytes = cells_ * sizeof(double);
+    const std::size_t layer_bytes = cells_ * value_bytes_;
     const std::size_t bytes = (static_cast<std::size_t>(chunk_layers_) * layer_bytes + kHugePage - 1) / kHugePage * kHugePage;
     void* memory = std::aligned_alloc(kHugePage, bytes);
     if (!memory) throw std::bad_alloc();
     madvise(memory, bytes, MADV_HUGEPAGE);  // a hint; without it, plain pages
-    chunks_.emplace_back(static_cast<double*>(memory));
-    for (int k = 0; k < chunk_layers_; ++k) layers_.push_back(chunks_.back().get() + static_cast<std::size_t>(k) * cells_);
+    chunks_.emplace_back(static_cast<std::byte*>(memory));
+    for (int k = 0; k < chunk_layers_; ++k) layers_.push_back(chunks_.back().get() + static_cast<std::size_t>(k) * layer_bytes);
   }
   t_flat_ = std::max(t_flat_, new_flat);
   stale_until_ = std::max(stale_until_, grew ? t_flat_ : std::min(changed_until, t_flat_));
@@ -380,14 +382,30 @@ void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
   stale_until_ = bottom;
   // New layers below `from` are not computed now: they start as the flat
   // part, a consistent lower bound in its own right (H_flat <= J everywhere).
+  auto doubles = [&](int t) { return reinterpret_cast<double*>(layers_[static_cast<std::size_t>(t)]); };
+  auto floats = [&](int t) { return reinterpret_cast<float*>(layers_[static_cast<std::size_t>(t)]); };
+  if (!float_layers_) {
+    for (int t = old_flat; t < std::min(bottom, t_flat_); ++t) std::copy(flat_.begin(), flat_.end(), doubles(t));
+    for (int t = top - 1; t >= bottom; --t) layer(load, t, t + 1 >= t_flat_ ? flat_.data() : doubles(t + 1), doubles(t));
+    return;
+  }
+  // Float layers: the pass runs in double on two rolling layers and stores
+  // each layer rounded down, so the rounding never accumulates down a pass.
   for (int t = old_flat; t < std::min(bottom, t_flat_); ++t)
-    std::copy(flat_.begin(), flat_.end(), layers_[static_cast<std::size_t>(t)]);
+    std::transform(flat_.begin(), flat_.end(), floats(t), round_down_to_float);
+  if (top <= bottom) return;
+  std::vector<double> next(cells_), current(cells_);
+  if (top >= t_flat_)
+    next = flat_;
+  else
+    std::copy(floats(top), floats(top) + cells_, next.begin());
   for (int t = top - 1; t >= bottom; --t) {
-    const double* j_next = t + 1 >= t_flat_ ? flat_.data() : layers_[static_cast<std::size_t>(t + 1)];
-    layer(load, t, j_next, layers_[static_cast<std::size_t>(t)]);
+    layer(load, t, next.data(), current.data());
+    std::transform(current.begin(), current.end(), floats(t), round_down_to_float);
+    std::swap(next, current);
   }
 }
 
-void CostToGoTable::FreeChunk::operator()(double* p) const { std::free(p); }
+void CostToGoTable::FreeChunk::operator()(std::byte* p) const { std::free(p); }
 
 }  // namespace stwo

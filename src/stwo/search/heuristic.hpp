@@ -18,6 +18,8 @@
 // t + d(p) beyond the horizon cannot reach the goal in time and are pruned.
 #pragma once
 
+#include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -48,6 +50,18 @@ std::vector<double> prefix_sums(const std::vector<double>& per_step);
 namespace stwo {
 
 class LoadState;
+
+// The largest float <= v (+inf stays +inf; a finite v beyond the float range
+// gives the largest finite float). The step down is on the bit pattern (a
+// libm nextafter per cell cost more than the layer pass itself).
+inline float round_down_to_float(double v) {
+  const float f = static_cast<float>(v);
+  if (!(static_cast<double>(f) > v)) return f;
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
+  if (f > 0) return std::bit_cast<float>(bits - 1);      // +inf -> the largest float
+  if (f == 0) return -std::numeric_limits<float>::denorm_min();
+  return std::bit_cast<float>(bits + 1);                 // more negative
+}
 
 // The exact cost to go J(p, t) of the load-aware node cost
 //   w(p, t) = min over eligible b of (term(b, p) + gamma * C_opt(b, t)),
@@ -80,6 +94,16 @@ class LoadState;
 // only as deep as the most BSs eligible anywhere (rows stop at their own
 // deepest cell), and the passes stop early once no cell can still improve.
 // Shared by every goal's table.
+//
+// Float layers (the --suboptimality mode): an update runs its pass in double
+// as above and stores each layer rounded down to a float. Half the memory.
+// Admissible: a pass reads only its own double layer or stored values, all
+// <= the cost to go by induction, and rounding down only lowers. Consistent
+// only up to one float rounding of J, which weighted A* does not need: its
+// (1 + EPS) guarantee and certified bound rest on admissibility, with closed
+// states reopened (search.hpp). The exact mode keeps double layers: there the
+// rounding noise splits exactly tied grid paths and the search fans out over
+// them (measured 4.5 x the expansions, docs/PERFORMANCE.md).
 // When the BS count is at most twice the deepest cell's, slot k holds BS k
 // instead (bs_major; +inf where k is not eligible): the min over the same
 // finite values, so the same w, but one broadcast C_opt per slot instead of a
@@ -113,18 +137,19 @@ class CostToGoTable {
   // the cut.
   CostToGoTable(const World& world, int goal, std::shared_ptr<const SlotTerms> terms, double gamma,
                 const LoadState& load, int threads = 1, std::size_t parallel_min_cells = kParallelMinCells,
-                int max_layers = std::numeric_limits<int>::max());
+                int max_layers = std::numeric_limits<int>::max(), bool float_layers = false);
 
   static constexpr std::size_t kParallelMinCells = 1u << 17;
 
   // Bytes the layers take for `layers` time steps on this world's grid.
-  static double bytes_for(const World& world, int layers);
+  static double bytes_for(const World& world, int layers, bool float_layers = false);
   // Bytes of one table beyond its layers (flat part, penalties, indices).
   static double fixed_bytes_for(const World& world);
   // Layers the table holds after an update under `load`.
   static int layers_for(const LoadState& load);
 
   int goal() const { return goal_; }
+  bool float_layers() const { return float_layers_; }
   int t_flat() const { return t_flat_; }
 
   // Brings the layers t >= `from` to `load` after UAVs whose steps all lie
@@ -138,7 +163,9 @@ class CostToGoTable {
 
   double at(int node, int t) const {
     const std::size_t cell = cell_of_[node];
-    return t >= t_flat_ ? flat_[cell] : layers_[static_cast<std::size_t>(t)][cell];
+    if (t >= t_flat_) return flat_[cell];
+    const std::byte* layer = layers_[static_cast<std::size_t>(t)];
+    return float_layers_ ? reinterpret_cast<const float*>(layer)[cell] : reinterpret_cast<const double*>(layer)[cell];
   }
 
  private:
@@ -163,6 +190,8 @@ class CostToGoTable {
   int threads_;
   std::size_t parallel_min_cells_;
   int max_layers_;
+  bool float_layers_;
+  std::size_t value_bytes_;
   double alen_straight_, alen_diagonal_;
   std::vector<std::uint8_t> diag_blocked_;  // per cell: bit m-4 set where diagonal m is no move
   static constexpr std::size_t kMaskSegment = 64;
@@ -173,11 +202,11 @@ class CostToGoTable {
   // them: first-touch page faults of gigabytes of layers cost more than
   // filling them); growing adds a chunk and never copies.
   struct FreeChunk {
-    void operator()(double* p) const;
+    void operator()(std::byte* p) const;
   };
-  std::vector<std::unique_ptr<double, FreeChunk>> chunks_;
+  std::vector<std::unique_ptr<std::byte, FreeChunk>> chunks_;
   int chunk_layers_ = 1;
-  std::vector<double*> layers_;  // [t][cell], t < t_flat_
+  std::vector<std::byte*> layers_;  // [t][cell] of double (or float), t < t_flat_
   std::vector<std::uint32_t> cell_of_;  // node -> padded cell
 };
 

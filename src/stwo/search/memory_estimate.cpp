@@ -180,7 +180,8 @@ EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOp
   if (uses_load_feedback(method) && options.use_tables) {
     m.table_goals = static_cast<int>(std::min<std::size_t>(goals.size(), 8));
     const int slots = world.max_eligible();  // SlotTerms, shared by the tables
-    m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1) + CostToGoTable::fixed_bytes_for(world)) +
+    m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1, options.suboptimality > 0) +
+                                CostToGoTable::fixed_bytes_for(world)) +
                CostToGoTable::bytes_for(world, slots) * 10.0 / 8.0;
   }
   if (world.scenario().cost.handover_cost > 0) {

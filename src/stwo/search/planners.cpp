@@ -132,6 +132,8 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   std::set<int> over_budget;  // goals that fell back to the plain bound
   const int threads = resolve_threads(options.threads);
   const double weight = 1.0 + options.suboptimality;
+  // The bounded mode keeps float table layers (heuristic.hpp): half the memory.
+  const bool float_layers = options.suboptimality > 0;
   const bool own_traffic = sequential && scenario.cost.count_own_traffic;
   std::shared_ptr<const SlotTerms> terms;
   if constexpr (kLoadAware<Policy>)
@@ -142,7 +144,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   if (uses_tables) {
     std::set<int> goals;
     for (const auto& n : nodes) goals.insert(n.goal);
-    const double per_layer = CostToGoTable::bytes_for(world, 1);
+    const double per_layer = CostToGoTable::bytes_for(world, 1, float_layers);
     const double table_count = static_cast<double>(std::min(goals.size(), kMaxTables));
     layer_cap = static_cast<int>(std::clamp(std::floor(budget / table_count / per_layer), 1.0, 1e9));
   }
@@ -265,7 +267,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
         }
       }
       if (uses_tables && CostToGoTable::layers_for(load) > layer_cap) out.tables_truncated = true;
-      const double table_bytes = CostToGoTable::bytes_for(world, layers) *
+      const double table_bytes = CostToGoTable::bytes_for(world, layers, float_layers) *
                                  static_cast<double>(tables.size() + (slot == tables.end()));
       if (uses_tables && table_bytes > budget && !over_budget.count(goal)) {
         over_budget.insert(goal);
@@ -278,7 +280,8 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       } else if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
         slot = tables.emplace(goal, TableSlot{}).first;
         slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, policy.gamma(),
-                                                             load, threads, options.parallel_min_cells, layer_cap);
+                                                             load, threads, options.parallel_min_cells, layer_cap,
+                                                             float_layers);
         ++out.table_builds;
       } else if (slot != tables.end() && slot->second.changed_until > 0) {
         slot->second.table->update(load, slot->second.changed_until, spec.departure);
