@@ -156,11 +156,7 @@ TEST_F(Beyond, HandoverCostAndOwnTrafficPlanAndPassCheck) {
   EXPECT_EQ(stwo("plan --uavs 20 --method stwo --handover-cost -1 --out x.json").status, 2);
   json bad = jp.at("scenario");
   bad["cost"]["handover_cost"] = "high";
-  std::ofstream(dir_ / "bad.json") << bad.dump();
-  const CliRun b = stwo("plan --scenario bad.json --method stwo --out x.json");
-  EXPECT_EQ(b.status, 1);
-  EXPECT_NE(b.err.find("cost.handover_cost"), std::string::npos) << b.err;
-  EXPECT_FALSE(fs::exists(dir_ / "x.json"));
+  expect_refused(bad, "cost.handover_cost");
 }
 
 }  // namespace

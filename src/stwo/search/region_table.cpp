@@ -52,7 +52,18 @@ bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,
   seen.push_back(start);
   open.push({0.0, start});
   const int si = world.node_i(start), sj = world.node_j(start);
-  double least_volume = 0;
+  // Node p's window of tau, [lo, hi] (hi = lo - 1 when empty), for a lower
+  // bound `forward` on the cost of reaching it (the tests of the header).
+  auto window = [&](int p, double forward) {
+    const int lo = std::max(std::abs(world.node_i(p) - si), std::abs(world.node_j(p) - sj));
+    int hi = horizon - to_goal.steps[static_cast<std::size_t>(p)];
+    if (per_move > 0) {
+      const double by_cost = std::floor((limit - to_goal.cost[static_cast<std::size_t>(p)] - forward) / per_move);
+      if (by_cost < hi) hi = static_cast<int>(std::max(-1.0, by_cost));
+    }
+    return std::pair{lo, std::max(hi, lo - 1)};
+  };
+  std::size_t least_volume = 0;
   while (!open.empty()) {
     const auto [s, p] = open.top();
     open.pop();
@@ -60,12 +71,9 @@ bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,
     compact_[static_cast<std::size_t>(p)] = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back(p);
     {
-      const int lo = std::max(std::abs(world.node_i(p) - si), std::abs(world.node_j(p) - sj));
-      double hi = horizon - to_goal.steps[static_cast<std::size_t>(p)];
-      if (per_move > 0)
-        hi = std::min(hi, std::floor((limit - to_goal.cost[static_cast<std::size_t>(p)] - s) / per_move));
-      least_volume += std::max(0.0, hi - lo + 1);
-      if (least_volume > static_cast<double>(max_states)) {
+      const auto [lo, hi] = window(p, s);
+      least_volume += static_cast<std::size_t>(hi - lo + 1);
+      if (least_volume > max_states) {
         for (int q : seen) s_[static_cast<std::size_t>(q)] = kInf;
         clear();
         return false;
@@ -114,21 +122,13 @@ bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,
     }
   }
 
-  // Windows of tau per cell (the tests of the header), then the volume.
+  // Windows of tau per cell, then the volume.
   lo_.resize(n_cells);
   hi_.resize(n_cells);
   offset_.resize(n_cells);
   int top = -1;
   for (std::size_t c = 0; c < n_cells; ++c) {
-    const int p = nodes_[c];
-    const int lo = std::max(std::abs(world.node_i(p) - si), std::abs(world.node_j(p) - sj));
-    int hi = horizon - to_goal.steps[static_cast<std::size_t>(p)];
-    if (per_move > 0) {
-      const double by_cost =
-          std::floor((limit - to_goal.cost[static_cast<std::size_t>(p)] - s_lambda[c]) / per_move);
-      if (by_cost < hi) hi = static_cast<int>(std::max(-1.0, by_cost));
-    }
-    if (hi < lo) hi = lo - 1;  // empty window
+    const auto [lo, hi] = window(nodes_[c], s_lambda[c]);
     lo_[c] = lo;
     hi_[c] = hi;
     offset_[c] = volume_;
