@@ -65,6 +65,7 @@ add_library(stwo_core
   src/stwo/model/generator.cpp
   src/stwo/model/validate.cpp
   src/stwo/search/heuristic.cpp
+  src/stwo/search/static_cost_to_go.cpp
   src/stwo/search/region_table.cpp
   src/stwo/search/planners.cpp
   src/stwo/search/methods.cpp

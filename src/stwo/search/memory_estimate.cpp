@@ -191,4 +191,20 @@ EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOp
   return m;
 }
 
+void require_engine_memory(const World& world, Method method, const PlanOptions& options) {
+  if (!(options.memory_budget_mb > 0)) return;
+  const EngineMemory need = engine_memory_bytes(world, method, options);
+  const double mb = 1024.0 * 1024.0;
+  if (need.total() > options.memory_budget_mb * mb) {
+    std::ostringstream msg;
+    msg.setf(std::ios::fixed);
+    msg.precision(1);
+    msg << method_name(method) << " needs about " << need.total() / (1024.0 * mb) << " GB (world "
+        << need.world / (1024.0 * mb) << " GB, tables of " << need.table_goals << " goals "
+        << need.tables / (1024.0 * mb) << " GB), more than --memory-mb " << options.memory_budget_mb
+        << "; raise --memory-mb, or use --no-tables (exact, slower)";
+    throw InputError(msg.str());
+  }
+}
+
 }  // namespace stwo

@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <ios>
 #include <limits>
 #include <map>
 #include <set>
@@ -326,20 +325,7 @@ PlanResult plan(const World& world, Method method, const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(options.suboptimality >= 0) || !std::isfinite(options.suboptimality))
     throw InputError("--suboptimality must be a number >= 0");
-  if (options.memory_budget_mb > 0) {
-    const EngineMemory need = engine_memory_bytes(world, method, options);
-    const double mb = 1024.0 * 1024.0;
-    if (need.total() > options.memory_budget_mb * mb) {
-      std::ostringstream msg;
-      msg.setf(std::ios::fixed);
-      msg.precision(1);
-      msg << method_name(method) << " needs about " << need.total() / (1024.0 * mb) << " GB (world "
-          << need.world / (1024.0 * mb) << " GB, tables of " << need.table_goals << " goals "
-          << need.tables / (1024.0 * mb) << " GB), more than --memory-mb " << options.memory_budget_mb
-          << "; raise --memory-mb, or use --no-tables (exact, slower)";
-      throw InputError(msg.str());
-    }
-  }
+  require_engine_memory(world, method, options);
   PlanResult out;
   out.method = method;
   out.suboptimality = options.suboptimality;

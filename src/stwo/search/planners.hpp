@@ -277,6 +277,9 @@ struct EngineMemory {
   double total() const { return world + load + tables; }
 };
 EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOptions& options);
+// Throws InputError "... needs about N GB ..., more than --memory-mb" when
+// options.memory_budget_mb > 0 and engine_memory_bytes() exceed it.
+void require_engine_memory(const World& world, Method method, const PlanOptions& options);
 
 // Plans every UAV of the world's scenario with `method`. Sequential methods see
 // the background plus the UAVs planned before (Alg. 1); the others plan each
