@@ -67,6 +67,8 @@ add_library(stwo_core
   src/stwo/search/heuristic.cpp
   src/stwo/search/static_cost_to_go.cpp
   src/stwo/search/region_table.cpp
+  src/stwo/search/coarse_bound.cpp
+  src/stwo/search/coarse_cache.cpp
   src/stwo/search/planners.cpp
   src/stwo/search/methods.cpp
   src/stwo/search/memory_estimate.cpp

@@ -163,7 +163,7 @@ TEST_F(CliInput, MessagesNameTheFileAndReadSensibly) {
     EXPECT_NE(r.err.find("must be a positive number of MB"), std::string::npos) << option << ": " << r.err;
     EXPECT_LT(r.err.size(), 200u) << r.err;
   }
-  r = stwo("plan --method stwo --uavs 2 --table-memory-mb 0.001 --out out.json");
+  r = stwo("plan --method stwo --uavs 2 --cost-to-go tables --table-memory-mb 0.001 --out out.json");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("stwo: note: method stwo: the exact cost-to-go tables outgrew"), std::string::npos) << r.err;
   // Said up front too, with the size they may need.

@@ -146,7 +146,9 @@ TEST(MemoryBudget, RefusesBeforePlanningWithTheNeed) {
   o.goals = 3;
   const Scenario s = generate_city(o);
   const World world(s);
-  const EngineMemory need = engine_memory_bytes(world, Method::Stwo, PlanOptions{});
+  PlanOptions tables_only;  // the exact tables' formula (auto may take the coarse option instead)
+  tables_only.cost_to_go = PlanOptions::CostToGo::Tables;
+  const EngineMemory need = engine_memory_bytes(world, Method::Stwo, tables_only);
   std::set<std::pair<double, double>> goals;
   for (const auto& u : s.uavs) goals.insert({u.goal.x, u.goal.y});
   const int g = static_cast<int>(goals.size());
@@ -156,11 +158,11 @@ TEST(MemoryBudget, RefusesBeforePlanningWithTheNeed) {
   // diagonal mask (1 byte a cell) and a cell index per node; the shared slots.
   EXPECT_NEAR(need.tables, g * (62.0 * 62 * ((time_steps_needed(world) - 1 + 1) * 8 + 1) + 4.0 * 3600) + 62.0 * 62 * 10 * world.bs_count(), 1.0);
   EXPECT_EQ(engine_memory_bytes(world, Method::Vanilla, PlanOptions{}).tables, 0.0);
-  PlanOptions bounded;  // float layers: 4 bytes a cell-layer
+  PlanOptions bounded = tables_only;  // float layers: 4 bytes a cell-layer
   bounded.suboptimality = 0.05;
   EXPECT_NEAR(need.tables - engine_memory_bytes(world, Method::Stwo, bounded).tables,
               g * 62.0 * 62 * (time_steps_needed(world) - 1) * 4, 1.0);
-  PlanOptions options;
+  PlanOptions options = tables_only;
   options.memory_budget_mb = need.total() / (1024.0 * 1024.0) / 2;
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -190,6 +192,7 @@ TEST(TruncatedTables, CutTablesKeepEveryCostExact) {
   const World world(s);
   const PlanResult full = plan(world, Method::Stwo);
   PlanOptions cut;
+  cut.cost_to_go = PlanOptions::CostToGo::Tables;  // auto would take the coarse option here
   // Room for about 20 layers per goal: far fewer than the load spans.
   cut.table_memory_mb = 2 * 20 * CostToGoTable::bytes_for(world, 1) / (1024.0 * 1024.0);
   const PlanResult r = plan(world, Method::Stwo, cut);
@@ -198,4 +201,15 @@ TEST(TruncatedTables, CutTablesKeepEveryCostExact) {
   ASSERT_EQ(r.uavs.size(), full.uavs.size());
   for (std::size_t k = 0; k < r.uavs.size(); ++k)
     ASSERT_NEAR(r.uavs[k].cost, full.uavs[k].cost, 1e-9 * full.uavs[k].cost) << "uav " << k;
+  // The coarse option under the same cut: every UAV costs what a full-table
+  // search gives under that plan's own earlier UAVs.
+  cut.cost_to_go = PlanOptions::CostToGo::Coarse;
+  const PlanResult a = plan(world, Method::Stwo, cut);
+  EXPECT_EQ(a.coarse_solves, 30);
+  LoadState load(world, time_steps_needed(world));
+  for (std::size_t k = 0; k < a.uavs.size(); ++k) {
+    const SearchResult t = plan_one(world, Method::Stwo, load, static_cast<int>(k), true);
+    ASSERT_NEAR(a.uavs[k].cost, t.cost, 1e-9 * t.cost) << "uav " << k;
+    load.add_traffic(a.uavs[k].departure, a.uavs[k].serving, a.uavs[k].rate_mbps);
+  }
 }

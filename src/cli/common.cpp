@@ -163,11 +163,15 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--no-tables", a.no_tables, "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
   cmd.add_option("--cost-to-go", a.cost_to_go,
-                 "Exact bound of the load-aware searches: auto (per UAV, the cheaper), tables (one per goal) or "
-                 "regions (one per UAV, over the states a path of at most the static path's cost can visit); "
-                 "all optimal")
+                 "Exact bound of the load-aware searches: auto (per UAV, the cheapest), tables (one per goal), "
+                 "regions (one per UAV, over the states a path of at most the static path's cost can visit) or "
+                 "coarse (coupled block tables pruning an exact DP; for large grids); all optimal")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "tables", "regions"}));
+      ->check(CLI::IsMember({"auto", "tables", "regions", "coarse"}));
+  cmd.add_option("--coarse-block", a.coarse_block,
+                 "Block side K (nodes) of the coarse tables; 0 picks it from the grid's side")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 64));
 }
 
 SearchArgs resolve_table_memory(SearchArgs search, const ScenarioOptions& so) {
@@ -183,7 +187,9 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   options.use_tables = !search.no_tables;
   options.cost_to_go = search.cost_to_go == "tables"    ? PlanOptions::CostToGo::Tables
                        : search.cost_to_go == "regions" ? PlanOptions::CostToGo::Regions
+                       : search.cost_to_go == "coarse"  ? PlanOptions::CostToGo::Coarse
                                                         : PlanOptions::CostToGo::Auto;
+  options.coarse_block = search.coarse_block;
   const auto order = parse_order(search.order);
   if (!order)
     throw UsageError("--order: expected given, longest-first, shortest-first or random:S, got \"" +
@@ -200,7 +206,13 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
                  "handovers); the goal tables serve instead\n";
     options.cost_to_go = PlanOptions::CostToGo::Tables;
   }
-  if (uses_load_feedback(method) && options.use_tables && options.cost_to_go != PlanOptions::CostToGo::Regions) {
+  if (handover && options.cost_to_go == PlanOptions::CostToGo::Coarse && uses_load_feedback(method))
+    throw UsageError("--cost-to-go coarse: not available with cost.handover_cost > 0 (its DP keeps no serving BS "
+                     "in the state); use --cost-to-go auto or tables");
+  if (options.cost_to_go == PlanOptions::CostToGo::Coarse && search.no_tables)
+    throw UsageError("--cost-to-go coarse: not available with --no-tables (it is a cost-to-go table option)");
+  if (uses_load_feedback(method) && options.use_tables && options.cost_to_go != PlanOptions::CostToGo::Regions &&
+      !coarse_serves(world, options)) {
     // Said before the work, not after it: a cut table can make a run hours long.
     const EngineMemory need = engine_memory_bytes(world, method, options);
     if (need.tables > options.table_memory_mb * 1024.0 * 1024.0)

@@ -68,6 +68,7 @@ struct SearchArgs {
   std::optional<double> table_memory_mb;
   bool no_tables = false;
   std::string cost_to_go = "auto";
+  int coarse_block = 0;  // --coarse-block (0: by the grid's side)
   // --order: the sequential methods' planning order (this one changes results).
   std::string order = "given";
   int rounds = PlanOptions{}.nc_rounds;  // --rounds (nc)

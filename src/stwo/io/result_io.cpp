@@ -82,6 +82,17 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
     stats["region_tables"] = result.region_tables;
     stats["region_states"] = result.region_states;
   }
+  // Which exact cost-to-go option served each UAV.
+  stats["cost_to_go"] = {{"tables", result.table_searches},
+                         {"stale_tables", result.stale_searches},
+                         {"regions", result.region_tables},
+                         {"coarse", result.coarse_solves},
+                         {"plain", result.plain_searches}};
+  if (result.coarse_solves > 0) {
+    stats["coarse_block"] = result.coarse_block;
+    stats["coarse_dp_states"] = result.coarse_states;
+    stats["coarse_dp_rounds"] = result.coarse_rounds;
+  }
   if (result.stale_searches > 0 || result.stale_expansions > 0) {
     stats["stale_table_searches"] = result.stale_searches;
     stats["stale_table_expansions_dropped"] = result.stale_expansions;

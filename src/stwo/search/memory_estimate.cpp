@@ -1,5 +1,6 @@
 #include "stwo/search/memory_estimate.hpp"
 
+#include "stwo/search/coarse_cache.hpp"
 #include "stwo/search/planners.hpp"
 
 #include <unistd.h>
@@ -180,9 +181,15 @@ EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOp
   if (uses_load_feedback(method) && options.use_tables) {
     m.table_goals = static_cast<int>(std::min<std::size_t>(goals.size(), 8));
     const int slots = world.max_eligible();  // SlotTerms, shared by the tables
-    m.tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1, options.suboptimality > 0) +
-                                CostToGoTable::fixed_bytes_for(world)) +
-               CostToGoTable::bytes_for(world, slots) * 10.0 / 8.0;
+    const double tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1, options.suboptimality > 0) +
+                                           CostToGoTable::fixed_bytes_for(world)) +
+                          CostToGoTable::bytes_for(world, slots) * 10.0 / 8.0;
+    // Or the coarse option's tables (coarse_cache.hpp), where it serves
+    // (NC re-plans on exact tables after its first round).
+    if (coarse_serves(world, options) && method != Method::Nc)
+      m.tables = CoarseCache::bytes_for(world, options.coarse_block, static_cast<int>(goals.size()), steps);
+    else
+      m.tables = tables;
   }
   if (world.scenario().cost.handover_cost > 0) {
     // Stay bounds (stay_bound.hpp): per goal, a double per node for each BS.

@@ -1,5 +1,6 @@
 #include "stwo/search/planners.hpp"
 
+#include "stwo/search/coarse_cache.hpp"
 #include "stwo/search/negotiated.hpp"
 #include "stwo/model/parallel.hpp"
 
@@ -109,6 +110,13 @@ constexpr double kRegionStatesWithoutTable = 4e7;
 constexpr double kStaleWorkFactor = 200.0;
 constexpr double kStaleExpansionsPerStep = 40.0;
 
+// Auto takes the coarse option for every UAV of a plan whose goal table
+// would span at least this many cell-layers (padded cells x time steps):
+// measured on the district preset (402^2 x 1400 = 2.3e8), the tables take
+// 8.4 GB and the coarse option under 1 GB; on the default scenario (102^2 x
+// 800 = 8e6) the tables are the faster (docs/PERFORMANCE.md).
+constexpr double kCoarseMinTableWork = 5e7;
+
 template <class Policy>
 void plan_all(const World& world, const Policy& policy, LoadState& load, bool sequential,
               PlanResult& out, const PlanOptions& options) {
@@ -153,6 +161,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
   };
   std::map<int, TableSlot> tables;
   RegionTable region;  // reused by every UAV
+  CoarseCache coarse(options.coarse_block, options.coarse_guide_per_step);
   // Handover: a stay bound per goal (stay_bound.hpp) and M_b per BS, redone
   // whenever the load changes.
   const bool handover = scenario.cost.handover_cost > 0;
@@ -202,6 +211,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     const RegionTable* region_view = nullptr;
     SearchResult r;
     bool stale_found = false;
+    bool coarse_found = false;  // solved by the coarse DP (found or proven pathless)
     if constexpr (kLoadAware<Policy>) {
       // SPEC §12 count_own_traffic: this UAV plans against U with its own rate
       // added. A new rate can lower costs, which the tables' "load only grows"
@@ -209,6 +219,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       if (own_traffic && load.own_rate() != spec.rate_mbps) {
         load.set_own_rate(spec.rate_mbps);
         tables.clear();
+        coarse.reset();
         prefix = time_prefix(policy, load.time_steps());
         stay_time_stale = true;
       }
@@ -224,12 +235,28 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       if (CostToGoTable::layers_for(load) > layer_cap || over_budget.count(goal) ||
           (slot == tables.end() && tables.size() >= kMaxTables))
         table_work = std::numeric_limits<double>::infinity();
+      if (uses_tables && scenario.cost.handover_cost == 0 &&
+          coarse_serves(world, options)) {
+        const Heuristic plain{&h, &prefix};
+        CoarseSolve c = coarse.solve(world, policy, load, h, plain, nodes[k].start, spec.departure, horizon, arena);
+        ++out.coarse_solves;
+        out.coarse_rounds += c.rounds;
+        out.coarse_states += static_cast<double>(c.states);
+        out.coarse_block = coarse.block();
+        coarse_found = true;
+        r.found = c.found;
+        r.cost = c.cost;
+        r.bound = c.cost;
+        r.expansions = static_cast<std::int64_t>(c.states);
+        r.nodes = std::move(c.nodes);
+        r.serving = std::move(c.serving);
+      }
       // Stale first: where the update is large, search with the table as it
       // is (a stale table is still a consistent lower bound, heuristic.hpp),
       // allowed as many expansions as cost about the update's work; only when
       // that runs out is the table brought up to date (or a region built) and
       // the search redone. At worst about twice the work, and exact either way.
-      if (uses_tables && slot != tables.end() && slot->second.changed_until > 0 &&
+      if (!coarse_found && uses_tables && slot != tables.end() && slot->second.changed_until > 0 &&
           table_work >= options.stale_first_min_work && table_work < std::numeric_limits<double>::infinity() &&
           options.cost_to_go != PlanOptions::CostToGo::Regions) {
         SearchQuery capped = query;
@@ -248,7 +275,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       const bool forced = options.cost_to_go == PlanOptions::CostToGo::Regions;
       // A region's U is a path's cost without handovers, not an upper bound
       // of the handover-aware optimum: regions need handover_cost = 0.
-      if (!stale_found && uses_tables && scenario.cost.handover_cost == 0 && (forced || (options.cost_to_go == PlanOptions::CostToGo::Auto &&
+      if (!stale_found && !coarse_found && uses_tables && scenario.cost.handover_cost == 0 && (forced || (options.cost_to_go == PlanOptions::CostToGo::Auto &&
                                      table_work > kRegionMinTableWork))) {
         const double upper = static_path_cost(world, policy, h, static_part, nodes[k].start, spec.departure, horizon);
         // Where the table cannot serve in full (cut to the budget), a region
@@ -265,16 +292,16 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
           out.region_states += static_cast<double>(region.volume());
         }
       }
-      if (uses_tables && CostToGoTable::layers_for(load) > layer_cap) out.tables_truncated = true;
+      if (!coarse_found && uses_tables && CostToGoTable::layers_for(load) > layer_cap) out.tables_truncated = true;
       const double table_bytes = CostToGoTable::bytes_for(world, layers, float_layers) *
                                  static_cast<double>(tables.size() + (slot == tables.end()));
-      if (uses_tables && table_bytes > budget && !over_budget.count(goal)) {
+      if (!coarse_found && uses_tables && table_bytes > budget && !over_budget.count(goal)) {
         over_budget.insert(goal);
         if (slot != tables.end()) tables.erase(slot);
         slot = tables.end();
         out.table_fallback = true;
       }
-      if (region_view || stale_found) {
+      if (region_view || stale_found || coarse_found) {
         // The goal's table stays as it is (stale tables remain valid bounds).
       } else if (uses_tables && slot == tables.end() && !over_budget.count(goal) && tables.size() < kMaxTables) {
         slot = tables.emplace(goal, TableSlot{}).first;
@@ -289,7 +316,10 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
       }
       if (slot != tables.end()) table = slot->second.table.get();
     }
-    if (!stale_found) r = plan_search(world, policy, heuristic_with(table, region_view), query, arena);
+    if (!stale_found && !coarse_found) {
+      r = plan_search(world, policy, heuristic_with(table, region_view), query, arena);
+      if (!region_view) ++(table ? out.table_searches : out.plain_searches);
+    }
     if (!r.found)
       throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
                        std::to_string(horizon));
@@ -310,6 +340,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     if (sequential) {
       load.add_traffic(p.departure, p.serving, p.rate_mbps);  // Alg. 1, line 15
       for (auto& [goal, slot] : tables) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
+      coarse.after_booking(load, p.departure, p.arrival);
       prefix = time_prefix(policy, load.time_steps());
       stay_time_stale = true;
     }
@@ -319,6 +350,13 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
 }
 
 }  // namespace
+
+bool coarse_serves(const World& world, const PlanOptions& options) {
+  if (options.cost_to_go == PlanOptions::CostToGo::Coarse) return true;
+  const double cells = (world.width() + 2.0) * (world.height() + 2.0);
+  return options.cost_to_go == PlanOptions::CostToGo::Auto && world.scenario().cost.handover_cost == 0 &&
+         cells * time_steps_needed(world) >= kCoarseMinTableWork;
+}
 
 PlanResult plan(const World& world, Method method, const PlanOptions& options) {
   if (method == Method::Nc) return plan_negotiated(world, options);

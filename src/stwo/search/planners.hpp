@@ -203,6 +203,12 @@ struct PlanResult {
   int stale_searches = 0;       // UAVs planned on a stale table, its update skipped
   std::int64_t stale_expansions = 0;  // expansions of stale-table tries that ran out
   double region_states = 0;     // their states, summed
+  int table_searches = 0;       // UAVs searched on an up-to-date goal table
+  int plain_searches = 0;       // UAVs searched with the plain bound alone
+  int coarse_solves = 0;        // UAVs solved by the coarse-bounded DP
+  int coarse_rounds = 0;        // its DP runs (U raised coarse_rounds - coarse_solves times)
+  double coarse_states = 0;     // states of those runs, summed
+  int coarse_block = 0;         // its block size K (0: unused)
   double suboptimality = 0;     // the EPS the plan ran with (0: exact)
   double wall_ms = 0;
   // Scenario indices in the order they were planned (uavs stay in scenario order).
@@ -232,7 +238,10 @@ struct PlanOptions {
   // per-goal tables, a per-UAV region table (region_table.hpp: work in
   // proportion to the states a path of cost <= U can visit), or, Auto,
   // whichever costs less work for this UAV. All three give optimal paths.
-  enum class CostToGo { Auto, Tables, Regions };
+  // Coarse: coupled coarse tables prune an exact forward DP per UAV
+  // (coarse_cache.hpp); work in proportion to the states a path of cost
+  // <= U can visit, tables side^2/K^2 x T/K. Not with a handover cost.
+  enum class CostToGo { Auto, Tables, Regions, Coarse };
   CostToGo cost_to_go = CostToGo::Auto;
   // Which UAV the sequential methods plan first (--order).
   PlanOrder order;
@@ -253,6 +262,11 @@ struct PlanOptions {
   // Table updates of at least this many cell-layers are first tried stale
   // (planners.cpp); tests lower it to reach that path on small grids.
   double stale_first_min_work = 5e7;
+  // Block size of the coarse tables (0: by the grid's side, coarse_cache.hpp).
+  int coarse_block = 0;
+  // Expansions per route step of the weighted A* that finds the coarse DP's
+  // first U (0: none; U then starts at the bound and is raised; tests).
+  double coarse_guide_per_step = 50;
   // Threads for the table layers (0: every core); results do not depend on it.
   int threads = 0;
   // Grids with fewer padded cells compute their layers on one thread.
@@ -280,6 +294,11 @@ EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOp
 // Throws InputError "... needs about N GB ..., more than --memory-mb" when
 // options.memory_budget_mb > 0 and engine_memory_bytes() exceed it.
 void require_engine_memory(const World& world, Method method, const PlanOptions& options);
+
+// Whether the load-aware methods plan through the coarse option
+// (coarse_cache.hpp): always for CostToGo::Coarse; for Auto on grids whose
+// goal tables would be large (planners.cpp), never with a handover cost.
+bool coarse_serves(const World& world, const PlanOptions& options);
 
 // Plans every UAV of the world's scenario with `method`. Sequential methods see
 // the background plus the UAVs planned before (Alg. 1); the others plan each

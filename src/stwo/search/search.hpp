@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "stwo/search/coarse_bound.hpp"
 #include "stwo/search/heuristic.hpp"
 #include "stwo/search/region_table.hpp"
 #include "stwo/search/stay_bound.hpp"
@@ -193,6 +194,10 @@ struct Heuristic {
   const std::vector<double>* time_prefix = nullptr;  // M(t), absolute time
   const CostToGoTable* table = nullptr;
   const RegionTable* region = nullptr;
+  // The coupled coarse bounds of one goal (coarse_bound.hpp), admissible:
+  // the block bound and H_bg plus the load-increment bound.
+  const CoarseCostToGo* coarse = nullptr;
+  const CoarseCostToGo* increment = nullptr;
   // With a handover cost: the stay bound of the UAV's goal and M_b per BS.
   const StayBound* stay = nullptr;
   const std::vector<std::vector<double>>* stay_time = nullptr;
@@ -206,6 +211,7 @@ struct Heuristic {
     const double simple =
         to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
     if (region) return std::max(simple, region->at(node, t));
+    if (coarse) return std::max({simple, coarse->at(node, t), increment->at(node, t)});
     return table ? std::max(simple, table->at(node, t)) : simple;
   }
 };

@@ -1,0 +1,239 @@
+// Coupled coarse bounds (coarse_bound.hpp: definitions and the admissibility proof).
+#include "stwo/search/coarse_bound.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <numeric>
+#include <stdexcept>
+
+namespace stwo {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+}  // namespace
+
+CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, double gamma,
+                             const LoadState& load, const std::vector<double>* increment_over)
+    : k_(block), gamma_(gamma), increments_(increment_over != nullptr) {
+  if (k_ < 1) throw std::invalid_argument("coarse block size must be >= 1");
+  bx_ = (world.width() + k_ - 1) / k_;
+  by_ = (world.height() + k_ - 1) / k_;
+  steps_ = load.time_steps() + k_;  // J^ reads up to K steps past the last one (background there)
+  per_move_ = increments_ || world.scenario().motion.allow_wait ? 0.0
+                                                                 : world.scenario().cost.alpha * world.move_length(0);
+  block_of_.resize(static_cast<std::size_t>(world.node_count()));
+  for (int n = 0; n < world.node_count(); ++n)
+    block_of_[static_cast<std::size_t>(n)] = (world.node_j(n) / k_) * bx_ + world.node_i(n) / k_;
+
+  // sigma over each block's own passable nodes, then over N(B).
+  const int n_bs = world.bs_count();
+  const std::size_t n_blocks = static_cast<std::size_t>(block_count());
+  std::vector<double> own(n_blocks * static_cast<std::size_t>(n_bs), kInf);
+  for (int n = 0; n < world.node_count(); ++n) {
+    if (!world.passable(n)) continue;
+    double* row = &own[static_cast<std::size_t>(block_of(n)) * static_cast<std::size_t>(n_bs)];
+    const auto list = world.eligible(n);
+    const double over = increments_ ? (*increment_over)[static_cast<std::size_t>(n)] : 0.0;
+    for (std::size_t k = 0; k < list.size(); ++k)
+      row[list[k]] = std::min(row[list[k]], term_scale * world.eligible_csig(n, k) - over);
+  }
+  start_.assign(n_blocks + 1, 0);
+  std::vector<double> around(static_cast<std::size_t>(n_bs));
+  std::vector<int> order(static_cast<std::size_t>(n_bs));
+  for (int bj = 0; bj < by_; ++bj)
+    for (int bi = 0; bi < bx_; ++bi) {
+      std::fill(around.begin(), around.end(), kInf);
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int i = bi + di, j = bj + dj;
+          if (i < 0 || j < 0 || i >= bx_ || j >= by_) continue;
+          const double* row = &own[static_cast<std::size_t>(j * bx_ + i) * static_cast<std::size_t>(n_bs)];
+          for (int b = 0; b < n_bs; ++b) around[static_cast<std::size_t>(b)] = std::min(around[static_cast<std::size_t>(b)], row[b]);
+        }
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+        return around[static_cast<std::size_t>(x)] < around[static_cast<std::size_t>(y)];
+      });
+      for (int b : order) {
+        if (around[static_cast<std::size_t>(b)] == kInf) break;
+        sigma_.push_back(around[static_cast<std::size_t>(b)]);
+        bs_.push_back(static_cast<std::uint16_t>(b));
+      }
+      start_[static_cast<std::size_t>(bj * bx_ + bi) + 1] = static_cast<std::uint32_t>(sigma_.size());
+    }
+  charge_.assign(n_blocks * static_cast<std::size_t>(steps_), kInfF);
+  update(load, 0, steps_);
+}
+
+void CoarseCharges::update(const LoadState& load, int t0, int t1) {
+  t0 = std::max(t0, 0);
+  t1 = std::min(t1, steps_);
+  if (t0 >= t1) return;
+  const int n_blocks = block_count();
+  const std::vector<double>& background = load.background_c_opt();
+  double background_floor = kInf;
+  for (double c : background) background_floor = std::min(background_floor, c);
+  // From quiet_from on every step sees the background: one value per block.
+  const int quiet = std::clamp(load.quiet_from(), t0, t1);
+  // Exact early exit, as StwoPolicy::serve: sigma ascends, and every
+  // charge is >= sigma + gamma * min_b C_opt(b, t).
+  auto charge = [&](int b, const double* copt, double least) {
+    const double floor = gamma_ * least;
+    double best = kInf;
+    for (std::uint32_t k = start_[static_cast<std::size_t>(b)]; k < start_[static_cast<std::size_t>(b) + 1]; ++k) {
+      if (sigma_[k] + floor >= best) break;
+      best = std::min(best, sigma_[k] + gamma_ * copt[bs_[k]]);
+    }
+    return round_down_to_float(best);
+  };
+  const std::size_t blocks = static_cast<std::size_t>(n_blocks);
+  for (int t = t0; t < quiet; ++t) {
+    float* row = &charge_[static_cast<std::size_t>(t) * blocks];
+    for (int b = 0; b < n_blocks; ++b) row[b] = charge(b, load.c_opt_row(t), load.min_c_opt(t));
+  }
+  if (quiet < t1) {
+    float* first = &charge_[static_cast<std::size_t>(quiet) * blocks];
+    for (int b = 0; b < n_blocks; ++b) first[b] = charge(b, background.data(), background_floor);
+    for (int t = quiet + 1; t < t1; ++t) std::copy(first, first + blocks, &charge_[static_cast<std::size_t>(t) * blocks]);
+  }
+}
+
+double CoarseCharges::bytes() const {
+  return static_cast<double>(charge_.size()) * sizeof(float) + static_cast<double>(sigma_.size()) * 10.0 +
+         static_cast<double>(block_of_.size()) * sizeof(int);
+}
+
+CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges,
+                               const std::vector<double>& background, const LoadState& load)
+    : world_(world), charges_(charges), goal_(goal), goal_i_(world.node_i(goal)), goal_j_(world.node_j(goal)),
+      k_(charges.block()), blocks_(charges.block_count()) {
+  // Layer A-1 stands at or past the last step of the load: background there.
+  layers_ = (load.time_steps() + k_ - 1) / k_ + 1;
+  h_bg_ = static_cost_to_go(world, goal, background, world.scenario().cost.alpha);
+  base_.assign(static_cast<std::size_t>(blocks_), charges.increments() ? 0.0f : kInfF);
+  if (!charges.increments())
+    for (int n = 0; n < world.node_count(); ++n) {
+      float& b = base_[static_cast<std::size_t>(charges.block_of(n))];
+      b = std::min(b, round_down_to_float(h_bg_.cost[static_cast<std::size_t>(n)]));
+    }
+  const int bx = charges.blocks_x(), by = charges.blocks_y();
+  dmin_.resize(static_cast<std::size_t>(blocks_));
+  for (int bj = 0; bj < by; ++bj)
+    for (int bi = 0; bi < bx; ++bi) {
+      const int b = bj * bx + bi;
+      const int i0 = bi * k_, i1 = std::min(bi * k_ + k_, world.width()) - 1;
+      const int j0 = bj * k_, j1 = std::min(bj * k_ + k_, world.height()) - 1;
+      const int di = std::max({0, i0 - goal_i_, goal_i_ - i1});
+      const int dj = std::max({0, j0 - goal_j_, goal_j_ - j1});
+      dmin_[static_cast<std::size_t>(b)] = std::max(di, dj);
+      if (dmin_[static_cast<std::size_t>(b)] < k_) near_goal_.push_back(b);
+    }
+  j_.resize(static_cast<std::size_t>(layers_) * static_cast<std::size_t>(blocks_));
+  near_.resize(j_.size());
+  // Every layer starts as the base, with its neighbourhood minima.
+  std::copy(base_.begin(), base_.end(), j_.begin());
+  neighbourhood(0);
+  for (int a = 1; a < layers_; ++a) {
+    std::copy(base_.begin(), base_.end(), j_.begin() + static_cast<std::ptrdiff_t>(a) * blocks_);
+    std::copy(near_.begin(), near_.begin() + blocks_, near_.begin() + static_cast<std::ptrdiff_t>(a) * blocks_);
+  }
+  quiet_layer_ = layers_ - 1;
+  update(charges, load, 0, load.time_steps() + k_);
+}
+
+double CoarseCostToGo::terminal(int b, int t, int d) const {
+  double v = d * charges_.per_move();
+  for (int j = 1; j <= d; ++j) v += static_cast<double>(charges_.at(b, t + j));
+  return v;
+}
+
+// Layer a from layer a + 1, then its neighbourhood minima.
+void CoarseCostToGo::layer(int a) {
+  const std::size_t n = static_cast<std::size_t>(blocks_);
+  float* out = &j_[static_cast<std::size_t>(a) * n];
+  const float* next = &near_[static_cast<std::size_t>(a + 1) * n];
+  const int t = a * k_;
+  // The macro step's sum, in double, over whole rows of blocks (vectorised).
+  sum_.assign(n, k_ * charges_.per_move());
+  for (int j = 1; j <= k_; ++j) {
+    const float* w = charges_.step(t + j);
+    for (std::size_t b = 0; b < n; ++b) sum_[b] += static_cast<double>(w[b]);
+  }
+  for (std::size_t b = 0; b < n; ++b) out[b] = round_down_to_float(sum_[b] + static_cast<double>(next[b]));
+  // Blocks within K - 1 of the goal: the terminal charge; the goal's block: 0.
+  for (int b : near_goal_) {
+    const int d = dmin_[static_cast<std::size_t>(b)];
+    out[b] = d == 0 ? 0.0f : std::min(out[b], round_down_to_float(terminal(b, t, d)));
+  }
+  neighbourhood(a);
+}
+
+// near_ of layer a: the minimum of J^_a over N(B), by rows then columns.
+void CoarseCostToGo::neighbourhood(int a) {
+  const std::size_t n = static_cast<std::size_t>(blocks_);
+  const float* out = &j_[static_cast<std::size_t>(a) * n];
+  float* nearest = &near_[static_cast<std::size_t>(a) * n];
+  const int bx = charges_.blocks_x(), by = charges_.blocks_y();
+  row_min_.resize(n);
+  for (int j = 0; j < by; ++j) {
+    const float* in = out + static_cast<std::size_t>(j) * static_cast<std::size_t>(bx);
+    float* r = &row_min_[static_cast<std::size_t>(j) * static_cast<std::size_t>(bx)];
+    for (int i = 0; i < bx; ++i) {
+      float m = in[i];
+      if (i > 0) m = std::min(m, in[i - 1]);
+      if (i + 1 < bx) m = std::min(m, in[i + 1]);
+      r[i] = m;
+    }
+  }
+  for (int j = 0; j < by; ++j) {
+    const float* mid = &row_min_[static_cast<std::size_t>(j) * static_cast<std::size_t>(bx)];
+    const float* up = j > 0 ? mid - bx : mid;
+    const float* down = j + 1 < by ? mid + bx : mid;
+    float* o = nearest + static_cast<std::size_t>(j) * static_cast<std::size_t>(bx);
+    for (int i = 0; i < bx; ++i) o[i] = std::min({mid[i], up[i], down[i]});
+  }
+}
+
+void CoarseCostToGo::update(const CoarseCharges& charges, const LoadState& load, int from, int changed_until) {
+  (void)charges;
+  // Aligned layers at or past quiet_from see background load only: their
+  // value is the base (set at construction; quiet_from only moves later).
+  quiet_layer_ = std::min(layers_ - 1, (load.quiet_from() + k_ - 1) / k_);
+  const int hi = std::min(quiet_layer_ - 1, changed_until / k_);
+  const int lo = std::max(0, from / k_);
+  for (int a = hi; a >= lo; --a) layer(a);
+}
+
+double CoarseCostToGo::at(int node, int t) const {
+  const double bg = h_bg_.cost[static_cast<std::size_t>(node)];
+  const int a = (t + k_ - 1) / k_;
+  if (t < 0 || a >= quiet_layer_) return bg;
+  const double v = coarse_at(node, t, a);
+  return charges_.increments() ? bg + v : std::max(v, bg);
+}
+
+double CoarseCostToGo::coarse_at(int node, int t, int a) const {
+  const int b = charges_.block_of(node);
+  const int r = a * k_ - t;
+  double v;
+  if (r == 0) {
+    v = static_cast<double>(j_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
+  } else {
+    v = r * charges_.per_move();
+    for (int j = 1; j <= r; ++j) v += static_cast<double>(charges_.at(b, t + j));
+    v += static_cast<double>(near_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
+    const int d = std::max(std::abs(world_.node_i(node) - goal_i_), std::abs(world_.node_j(node) - goal_j_));
+    if (d < r) v = std::min(v, terminal(b, t, d));
+  }
+  return v;
+}
+
+double CoarseCostToGo::bytes() const {
+  return static_cast<double>(j_.size() + near_.size() + base_.size()) * sizeof(float) +
+         static_cast<double>(h_bg_.cost.size()) * (sizeof(double) + sizeof(int)) +
+         static_cast<double>(dmin_.size()) * sizeof(int);
+}
+
+}  // namespace stwo

@@ -1,0 +1,173 @@
+// Coupled coarse lower bounds on the cost to go of the load-aware methods
+// (the `--cost-to-go coarse` option): tables over K x K blocks of nodes whose
+// per-step charge keeps the serving-BS choice coupled, cheap enough to keep
+// up to date on city grids, used to prune the exact forward DP of
+// region_dp.hpp.
+//
+// Notation. The step into (q, t) costs alpha*len + w(q, t) with
+//   w(q, t) = min over eligible b of [term(q, b) + gamma*C_opt(b, t)]
+// (term = beta*C_sig for STWO, 0 for Optical-only; planners.hpp). A block B
+// is a K x K square of nodes, N(B) the 3 x 3 blocks around it (B included),
+// lam = alpha*res (the cheapest move; 0 when waits are allowed).
+//
+// The block charge. For every t,
+//   w^(B, t) = min over passable q in N(B) of w(q, t)
+//            = min over b of [sigma(B, b) + gamma*C_opt(b, t)],
+//   sigma(B, b) = min over passable q in N(B) eligible to b of term(q, b)
+// (two minima commute; floating-point addition is monotone, so the equality
+// holds bit for bit). Taking the signal and load minima separately instead
+// would let the best-signal BS and the unloaded BS be two different stations
+// and is far looser where the two trade off.
+//
+// The aligned table. For times t = aK (a = 0, 1, ...):
+//   J^_a(B) = min( T(B, aK),  K*lam + sum_{j=1..K} w^(B, aK+j) + min_{B' in N(B)} J^_{a+1}(B') )
+//   T(B, t) = d*lam + sum_{j=1..d} w^(B, t+j)  when d = min_{p in B} cheb(p, goal) < K, else +inf
+// and J^_a(B) = min_{p in B} H_bg(p) for aK >= quiet_from (H_bg: the exact
+// static cost to go under background load alone, a Dijkstra).
+//
+// Admissibility, J^_a(B(p)) <= J(p, aK) for every node p. By induction on a
+// from the top. For aK >= quiet_from every later step sees background load
+// only, so J(p, aK) = H_bg(p) >= min over B. Below: take an optimal path from
+// (p, aK). If it arrives within d' < K steps, then d' >= cheb(p, goal) >= d,
+// each of its steps costs >= lam + w^(B, .) (every node it enters is within
+// Chebyshev distance d' < K of p, so in N(B)), and charges are >= 0: its cost
+// is >= T(B, aK). Otherwise its first K steps enter nodes within Chebyshev K
+// of p, hence in N(B), each costing >= lam + w^(B, aK+j); after them it stands
+// at p' with B(p') in N(B) (one block at most in each axis), and its remainder
+// costs J(p', aK+K) >= J^_{a+1}(B(p')) >= min over N(B). Both cases give
+// J(p, aK) >= J^_a(B). Waits (lam = 0) change nothing in the argument.
+//
+// Between aligned times, t = aK - r with 0 < r < K:
+//   h^(p, t) = min( T_p(t),  r*lam + sum_{j=1..r} w^(B, t+j) + min_{B' in N(B)} J^_a(B') )
+// with T_p the same terminal charge for d = cheb(p, goal) < r. The same
+// argument with r steps instead of K (within r < K steps the path stays in
+// N(B), and at aK it stands in a block of N(B)).
+//
+// Stale is safe. Load only grows (sequential planning adds traffic), so
+// w^ and every table computed from older loads stay lower bounds: update()
+// recomputes only the layers a booking changed and the UAV will read.
+//
+// The increment bound. With w_bg(q) the node cost under background load
+// alone and H_bg the static cost to go under it, every path from (p, t)
+// costs sum [alpha*len + w_bg(q)] + sum Delta(q, t'), Delta = w - w_bg >= 0,
+// so J(p, t) >= H_bg(p) + D(p, t) with D any lower bound of the least
+// sum of Delta over paths from (p, t) (a sum of minima is <= the minimum of
+// the sum). D is the aligned table above with lam = 0, base 0 (Delta = 0
+// from quiet_from on) and the coupled charges
+//   Delta^(B, t) = min over b of [sigma'(B, b) + gamma*C_opt(b, t)],
+//   sigma'(B, b) = min over passable q in N(B) eligible to b of [term(q, b) - w_bg(q)],
+// a lower bound of Delta(q, t) for q in N(B): with b* serving q at t,
+// w(q, t) - w_bg(q) = term(q, b*) + gamma*C_opt(b*, t) - w_bg(q). It adds the
+// load's increment to the exact static part where the plain coupled bound
+// loses the fine signal detail, and the two are combined by a maximum.
+//
+// Floating point. Charges are stored as floats rounded down
+// (round_down_to_float), sums are formed in double. The bound is then below
+// the real-number bound up to double rounding (relative ~1e-15 over a few
+// thousand terms); the DP compares g + h against U with a relative slack of
+// 1e-9 (region_dp.hpp), so this rounding can never drop a state of an
+// optimal path.
+//
+// The cost of one update is the blocks times the changed steps (charges)
+// and times the changed aligned layers (tables): side^2/K^2 x T/K per goal
+// against side^2 x T for an exact table.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "stwo/model/optical.hpp"
+#include "stwo/model/world.hpp"
+#include "stwo/search/heuristic.hpp"
+
+namespace stwo {
+
+// The blocks of a grid and the goal-independent block charges w^(B, t).
+class CoarseCharges {
+ public:
+  // term_scale: beta for STWO, 0 for Optical-only (planners.hpp). Charges are
+  // computed for every step of `load` (full build). With `increment_over`
+  // (w_bg per node: the node cost under background load) the charges are the
+  // load increments Delta^ instead (see "The increment bound" above) and the
+  // per-move charge is 0.
+  CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load,
+                const std::vector<double>* increment_over = nullptr);
+  bool increments() const { return increments_; }
+
+  int block() const { return k_; }
+  int blocks_x() const { return bx_; }
+  int blocks_y() const { return by_; }
+  int block_count() const { return bx_ * by_; }
+  int block_of(int node) const { return block_of_[static_cast<std::size_t>(node)]; }
+  int time_steps() const { return steps_; }
+  // lam: the cheapest move's cost (alpha*res; 0 with waits).
+  double per_move() const { return per_move_; }
+
+  // w^(B, t), rounded down to a float.
+  float at(int b, int t) const { return step(t)[b]; }
+  // Every block's charge at step t.
+  const float* step(int t) const { return &charge_[static_cast<std::size_t>(t) * static_cast<std::size_t>(block_count())]; }
+
+  // Recomputes the charges of steps [t0, t1) from `load` (after a booking
+  // whose steps lie there).
+  void update(const LoadState& load, int t0, int t1);
+
+  double bytes() const;
+
+ private:
+  int k_, bx_, by_, steps_;
+  double gamma_, per_move_;
+  bool increments_ = false;
+  std::vector<int> block_of_;
+  // Per block its (sigma, BS) pairs by ascending sigma: [start[b], start[b+1]).
+  std::vector<std::uint32_t> start_;
+  std::vector<double> sigma_;
+  std::vector<std::uint16_t> bs_;
+  std::vector<float> charge_;  // [t][block]
+};
+
+// The aligned table J^ of one goal and the bound h^(p, t) between aligned steps.
+class CoarseCostToGo {
+ public:
+  // `background` holds w(q, t) under background load alone per node (the
+  // node cost at any step from quiet_from on); the table is built in full.
+  // With increment charges the table is D and at() gives H_bg + D.
+  CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges,
+                 const std::vector<double>& background, const LoadState& load);
+
+  int goal() const { return goal_; }
+
+  // Brings the aligned layers that serve steps >= `from` up to the charges
+  // after bookings whose steps all lie before `changed_until`.
+  void update(const CoarseCharges& charges, const LoadState& load, int from, int changed_until);
+
+  // h^(p, t) <= J(p, t) (see above).
+  double at(int node, int t) const;
+  // The exact static cost to go under background load: H_bg(p) <= J(p, t) for every t.
+  double background_to_go(int node) const { return h_bg_.cost[static_cast<std::size_t>(node)]; }
+
+  double bytes() const;
+
+ private:
+  void layer(int a);
+  void neighbourhood(int a);
+  double terminal(int b, int t, int d) const;
+  double coarse_at(int node, int t, int a) const;
+
+  const World& world_;
+  const CoarseCharges& charges_;
+  int goal_, goal_i_, goal_j_;
+  int k_, blocks_, layers_;
+  int quiet_layer_ = 0;  // first aligned layer a with aK >= quiet_from
+  StaticCostToGo h_bg_;
+  std::vector<float> base_;       // per block: min over its nodes of H_bg
+  std::vector<int> dmin_;         // per block: min Chebyshev distance of its nodes to the goal
+  std::vector<int> near_goal_;    // blocks with dmin < K
+  std::vector<double> sum_;       // scratch: one layer's macro sums
+  std::vector<float> row_min_;    // scratch: minima along rows
+  std::vector<float> j_;          // [a][block]
+  std::vector<float> near_;       // [a][block]: min over N(B) of J^_a
+};
+
+}  // namespace stwo

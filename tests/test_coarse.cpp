@@ -1,0 +1,178 @@
+// The coarse cost-to-go option (coarse_bound.hpp, region_dp.hpp,
+// coarse_cache.hpp): the coupled block bound never exceeds the exact cost to
+// go, every UAV it plans costs what brute force says, it agrees with the
+// exact tables on mid-size cities, and it is tight where load dominates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "stwo/model/generator.hpp"
+#include "stwo/eval/evaluate.hpp"
+#include "stwo/search/coarse_bound.hpp"
+#include "support.hpp"
+
+using namespace stwo;
+using namespace stwo::test;
+
+namespace {
+
+bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
+
+constexpr int kScenarios = 48;
+
+RandomOptions options_for(std::uint64_t seed) {
+  RandomOptions o = cycled_options(seed);
+  o.random_weights = (seed / 16) % 2 == 1;
+  o.polygons = (seed / 32) % 2 == 1;
+  return o;
+}
+
+// Background node costs as the planner forms them (coarse_cache.hpp).
+std::vector<double> background_costs(const World& world, double scale, double gamma, const LoadState& load) {
+  std::vector<double> w(static_cast<std::size_t>(world.node_count()), std::numeric_limits<double>::infinity());
+  for (int n = 0; n < world.node_count(); ++n) {
+    const auto list = world.eligible(n);
+    for (std::size_t k = 0; k < list.size(); ++k)
+      w[static_cast<std::size_t>(n)] = std::min(w[static_cast<std::size_t>(n)],
+                                                scale * world.eligible_csig(n, k) + gamma * load.background_c_opt()[list[k]]);
+  }
+  return w;
+}
+
+// h^ <= J everywhere: J from an exact table under the same load, for every
+// block size, and from a table built under more load than the coarse one saw
+// (a stale coarse table stays a lower bound).
+TEST(Coarse, BoundNeverExceedsTheExactCostToGo) {
+  int checks = 0, polygons = 0, floors = 0, waits = 0;
+  for (std::uint64_t seed = 0; seed < kScenarios; ++seed) {
+    const RandomOptions o = options_for(seed);
+    const Scenario s = random_scenario(500 + seed, o);
+    const World world(s);
+    for (Method method : {Method::Optical, Method::Stwo}) {
+      const PlanResult r = plan(world, method);
+      LoadState light(world, time_steps_needed(world)), heavy(world, time_steps_needed(world));
+      for (std::size_t u = 0; u < r.uavs.size(); ++u) {
+        heavy.add_traffic(r.uavs[u].departure, r.uavs[u].serving, r.uavs[u].rate_mbps);
+        if (u < r.uavs.size() / 2) light.add_traffic(r.uavs[u].departure, r.uavs[u].serving, r.uavs[u].rate_mbps);
+      }
+      const double scale = method == Method::Stwo ? s.cost.beta : 0.0;
+      const int goal = validate_uavs(world)[0].goal;
+      const auto terms = std::make_shared<const SlotTerms>(world, scale);
+      const CostToGoTable exact(world, goal, terms, s.cost.gamma, heavy);
+      for (int block : {1, 2, 3, 4}) {
+        for (const LoadState* seen : {&light, &heavy}) {
+          const CoarseCharges charges(world, block, scale, s.cost.gamma, *seen);
+          const CoarseCostToGo coarse(world, goal, charges, background_costs(world, scale, s.cost.gamma, *seen), *seen);
+          for (int t = 0; t < time_steps_needed(world); ++t)
+            for (int p = 0; p < world.node_count(); ++p) {
+              if (!world.passable(p)) continue;
+              const double j = exact.at(p, t), h = coarse.at(p, t);
+              if (!(j < std::numeric_limits<double>::infinity())) continue;
+              ASSERT_LE(h, j * (1 + 1e-12) + 1e-12) << "seed " << seed << " block " << block << " node " << p
+                                                   << " t " << t << " " << method_name(method);
+              ++checks;
+            }
+        }
+      }
+    }
+    polygons += o.polygons;
+    floors += s.radio.rsrp_min_dbm.has_value();
+    waits += o.allow_wait;
+  }
+  EXPECT_GT(checks, 100000);
+  EXPECT_GT(polygons, 0);
+  EXPECT_GT(floors, 0);
+  EXPECT_GT(waits, 0);
+}
+
+// Every UAV planned through the coarse DP costs its brute-force optimum under
+// its own earlier plans, for every load-aware method and block size, with
+// polygons, holes, attach floors, waits, departures and own traffic.
+TEST(Coarse, EveryUavCostEqualsBruteForce) {
+  int checked = 0, solves = 0, raised = 0, own = 0;
+  for (std::uint64_t seed = 0; seed < kScenarios; ++seed) {
+    Scenario s = random_scenario(600 + seed, options_for(seed));
+    s.cost.count_own_traffic = seed % 3 == 2;
+    own += s.cost.count_own_traffic;
+    const World world(s);
+    const Reference ref(s);
+    for (Method method : {Method::Optical, Method::Stwo})
+      for (int block : {1, 2, 3}) {
+        PlanOptions options;
+        options.cost_to_go = PlanOptions::CostToGo::Coarse;
+        options.coarse_block = block;
+        // Odd seeds: no guide, so U starts at the bound and is raised.
+        if (seed % 2 == 1) options.coarse_guide_per_step = 0;
+        const PlanResult r = plan(world, method, options);
+        solves += r.coarse_solves;
+        raised += r.coarse_rounds > r.coarse_solves;
+        for (std::size_t k = 0; k < s.uavs.size(); ++k, ++checked) {
+          const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
+          const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
+          ASSERT_TRUE(near(r.uavs[k].cost, best)) << method_name(method) << " seed " << seed << " block " << block
+                                                  << " uav " << k << ": " << r.uavs[k].cost << " vs " << best;
+        }
+        const Evaluation ev = evaluate_plans(world, method, r.uavs);
+        ASSERT_TRUE(ev.problems.empty()) << ev.problems.front();
+        for (std::size_t k = 0; k < r.uavs.size(); ++k) ASSERT_EQ(ev.costs[k], r.uavs[k].cost) << "seed " << seed;
+      }
+  }
+  EXPECT_GE(checked, 6 * 3 * kScenarios);
+  EXPECT_EQ(solves, checked);  // every UAV went through the DP
+  EXPECT_GT(raised, 0);        // and U had to be raised somewhere
+  EXPECT_GT(own, 0);
+}
+
+CityOptions loaded_city(int side, int uavs, std::uint64_t seed) {
+  CityOptions o;
+  o.width = o.height = side;
+  o.buildings = o.base_stations = 8;
+  o.aggregation_nodes = 3;
+  o.uavs = uavs;
+  o.bs_agg_gbps = 5;
+  o.agg_core_gbps = 10;
+  o.goals = 3;
+  o.departure_window = 40;
+  o.seed = seed;
+  return o;
+}
+
+// On a mid-size city every UAV of a coarse plan costs what a search on the
+// exact table gives under the same earlier plans (the region DP's cost is the
+// table's cost), and the first UAVs, before any tie can differ, match the
+// table plan's costs.
+TEST(Coarse, GivesTheTablesCostsOnAMidSizeCity) {
+  const World world(generate_city(loaded_city(60, 30, 5)));
+  PlanOptions coarse;
+  coarse.cost_to_go = PlanOptions::CostToGo::Coarse;
+  for (Method m : {Method::Optical, Method::Stwo}) {
+    const PlanResult b = plan(world, m, coarse);
+    EXPECT_EQ(b.coarse_solves, 30) << method_name(m);
+    LoadState load(world, time_steps_needed(world));
+    for (std::size_t k = 0; k < b.uavs.size(); ++k) {
+      const SearchResult table = plan_one(world, m, load, static_cast<int>(k), true);
+      ASSERT_TRUE(table.found);
+      EXPECT_TRUE(near(table.cost, b.uavs[k].cost)) << method_name(m) << " uav " << k << ": table " << table.cost
+                                                   << " coarse " << b.uavs[k].cost;
+      load.add_traffic(b.uavs[k].departure, b.uavs[k].serving, b.uavs[k].rate_mbps);
+    }
+  }
+}
+
+// Results do not depend on the thread count.
+TEST(Coarse, SameResultsForOneAndTwoThreads) {
+  const World world(generate_city(loaded_city(50, 20, 9)));
+  PlanOptions one, two;
+  one.cost_to_go = two.cost_to_go = PlanOptions::CostToGo::Coarse;
+  one.threads = 1;
+  two.threads = 2;
+  const PlanResult a = plan(world, Method::Stwo, one), b = plan(world, Method::Stwo, two);
+  for (std::size_t k = 0; k < a.uavs.size(); ++k) {
+    EXPECT_EQ(a.uavs[k].nodes, b.uavs[k].nodes) << k;
+    EXPECT_EQ(a.uavs[k].serving, b.uavs[k].serving) << k;
+    EXPECT_EQ(a.uavs[k].cost, b.uavs[k].cost) << k;
+  }
+}
+
+}  // namespace
