@@ -87,3 +87,8 @@ gtest_discover_tests(stwo_import_tests DISCOVERY_TIMEOUT 60)
 # Beyond the paper (issue 11): the PeakLoad bound, order strategies, costs, NC.
 target_sources(stwo_tests PRIVATE test_bound.cpp test_order.cpp test_negotiated.cpp test_beyond_costs.cpp)
 target_sources(stwo_cli_tests PRIVATE test_cli_beyond.cpp)
+
+# Grazing contacts with polygon buildings, and their reproducers in tests/data/graze.
+target_sources(stwo_tests PRIVATE test_geometry_graze.cpp)
+set_source_files_properties(test_geometry_graze.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "STWO_GRAZE_DATA=\"${CMAKE_CURRENT_SOURCE_DIR}/data/graze\"")

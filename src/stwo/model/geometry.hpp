@@ -1,14 +1,13 @@
-// Plane and prism geometry of buildings (SPEC §9): where a point lies in a
-// footprint with holes, and whether a segment meets an extruded footprint.
+// Plane and prism geometry of buildings: where a point lies in a footprint
+// with holes, and whether a segment meets an extruded footprint.
 //
-// Exactness. Every decision is a sign of an orientation determinant
-// (b - a) x (c - a) or a comparison of coordinates; no tolerance, no sampling.
-// With coordinates that are integers (or multiples of one power of two) below
-// 2^25 in magnitude the determinants are computed without rounding, so the
-// answers are exact. Otherwise rounding can only change an answer when a point
-// lies within a few ulps of a boundary, or a segment grazes an edge, vertex or
-// face (touching it without entering the solid): the closed solid counts such
-// touches as hits, and rounding may report them either way.
+// Exactness. Every decision is the sign of a polynomial in the input
+// coordinates (an orientation determinant, or one weighted by where the
+// segment crosses a height) or a comparison of two inputs, decided without
+// rounding by geometry_exact.hpp (a floating-point filter with a proven error
+// bound, then exact expansion arithmetic). No division is taken before a
+// comparison, so touching counts exactly: the solid is closed, and a segment
+// that grazes an edge, a vertex or a face at a single point is a hit.
 #pragma once
 
 #include <span>
@@ -35,9 +34,11 @@ bool segments_intersect(Point2 a, Point2 b, Point2 c, Point2 d);
 
 // Exact closed segment-prism test: true when segment p-q meets the solid
 // footprint-minus-holes x [min_height_m, height_m] (touching included). A box
-// building is tested as its box. Argument: clip the segment to the height slab,
-// giving a plane segment a-b; a connected segment meets the closed region F iff
-// an end lies in F or it crosses F's boundary, i.e. meets some ring edge.
+// building is tested as its box (segment_hits_box). Argument: clip the segment
+// to the height slab, exactly: the part inside runs between its points at two
+// heights (or its ends), each a rational point of p-q that the predicates take
+// as weights; this plane segment a-e meets the closed region F iff an end lies
+// in F or it meets F's boundary, i.e. some ring edge.
 bool segment_hits_prism(const Point3& p, const Point3& q, const Building& building);
 
 // The building's rings in the plane: the outer ring first, then its holes
