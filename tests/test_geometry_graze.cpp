@@ -12,6 +12,7 @@
 
 #include "stwo/io/scenario_io.hpp"
 #include "stwo/model/geometry.hpp"
+#include "stwo/model/geometry_exact.hpp"
 #include "stwo/model/los_grid.hpp"
 #include "stwo/model/radio.hpp"
 #include "stwo/model/rng.hpp"
@@ -300,6 +301,36 @@ TEST(GeometryGraze, GridKeepsGrazingContacts) {
   }
   EXPECT_GT(blocked, total / 2);
   EXPECT_LT(blocked, total);
+}
+
+// The predicates on fractional doubles where the answer is known but the
+// plain double formula cancels: a point one ulp off the line through two
+// others, and a segment's crossing of a height one ulp off a line.
+TEST(GeometryGraze, ExactPredicatesOnNearDegenerateDoubles) {
+  SplitMix64 rng(31);
+  auto coord = [&] { return std::ldexp(static_cast<double>(rng.uniform_int(-(1LL << 44), 1LL << 44)), -20); };
+  int naive_wrong = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Point2 c{coord(), coord()}, d{coord(), coord()};
+    if (c.x == d.x) continue;
+    const Point2 m{(c.x + d.x) / 2, (c.y + d.y) / 2};  // exact: on the line c-d
+    ASSERT_EQ(exact::orient2d(c, d, m), 0);
+    const int up = exact::orient2d(c, d, {m.x, std::nextafter(m.y, 1e300)});
+    ASSERT_EQ(up, c.x < d.x ? 1 : -1) << k;
+    const double naive = (d.x - c.x) * (std::nextafter(m.y, 1e300) - c.y) - (d.y - c.y) * (m.x - c.x);
+    naive_wrong += (naive > 0) - (naive < 0) != up;
+    // p-q crosses height z0 at its midpoint m (on the line c-d); one ulp
+    // higher it crosses on q's side of that line.
+    const Point2 v{std::ldexp(static_cast<double>(rng.uniform_int(1, 1 << 20)), -21),
+                   std::ldexp(static_cast<double>(rng.uniform_int(1, 1 << 20)), -21)};
+    const Point2 p{m.x - v.x, m.y - v.y}, q{m.x + v.x, m.y + v.y};
+    const double z0 = 50.3, t = 25, pz = z0 - t, qz = z0 + t;
+    ASSERT_EQ(exact::weighted_orient(c, d, p, q, {qz, z0, z0, pz}), exact::orient2d(c, d, m)) << k;
+    const double h = std::nextafter(z0, 1e300);
+    ASSERT_EQ(exact::weighted_orient(c, d, p, q, {qz, h, h, pz}), exact::orient2d(c, d, q)) << k;
+    ASSERT_EQ(exact::weighted_sign(qz, h, p.x, m.x, h, pz, q.x, m.x), 1) << k;  // just past m towards q
+  }
+  EXPECT_GT(naive_wrong, 1000);  // the plain formula fails often here
 }
 
 // The reproducers: one node, one BS, LOS touching the solid at one point.

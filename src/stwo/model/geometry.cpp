@@ -106,19 +106,19 @@ Probe at_height(const Point3& p, const Point3& q, double h) {
 bool crosses_ring(const Probe& a, const Probe& e, Point2 p, Point2 q, int axis, std::span<const Point2> ring) {
   const std::size_t n = open_size(ring);
   if (n == 0) return false;
-  auto between = [&](Point2 v) {
+  auto on_piece = [&](Point2 v) {
     const double c = axis == 0 ? v.x : v.y;
     return a.compare(axis, c) * e.compare(axis, c) <= 0;
   };
   const int first = orient2d(p, q, ring[0]);
-  if (first == 0 && between(ring[0])) return true;
+  if (first == 0 && on_piece(ring[0])) return true;
   int prev = first;
   for (std::size_t k = 0; k < n; ++k) {
     const Point2 c = ring[k], d = ring[(k + 1) % n];
     int cur = first;
     if (k + 1 < n) {
       cur = orient2d(p, q, d);
-      if (cur == 0 && between(d)) return true;
+      if (cur == 0 && on_piece(d)) return true;
     }
     if (prev == 0 && cur == 0) {
       if (a.compare(axis, axis == 0 ? c.x : c.y) * a.compare(axis, axis == 0 ? d.x : d.y) < 0) return true;
@@ -171,16 +171,16 @@ bool segment_hits_prism(const Point3& p, const Point3& q, const Building& b) {
     e = at_height(p, q, hi);
     single = lo == hi;
   }
+  // The clipped part's line against the bounding box: all corners on one side.
+  const int c00 = orient2d(p2, q2, {b.x0, b.y0}), c10 = orient2d(p2, q2, {b.x1, b.y0});
+  const int c11 = orient2d(p2, q2, {b.x1, b.y1}), c01 = orient2d(p2, q2, {b.x0, b.y1});
+  if ((c00 > 0 && c10 > 0 && c11 > 0 && c01 > 0) || (c00 < 0 && c10 < 0 && c11 < 0 && c01 < 0)) return false;
   // The clipped part against the bounding box: both ends beyond one side.
   for (int axis = 0; axis < 2 && (a.between || e.between); ++axis) {
     const double lo = axis == 0 ? b.x0 : b.y0, hi = axis == 0 ? b.x1 : b.y1;
     if ((a.compare(axis, lo) < 0 && e.compare(axis, lo) < 0) || (a.compare(axis, hi) > 0 && e.compare(axis, hi) > 0))
       return false;
   }
-  // The clipped part's line against the bounding box: all corners on one side.
-  const int c00 = orient2d(p2, q2, {b.x0, b.y0}), c10 = orient2d(p2, q2, {b.x1, b.y0});
-  const int c11 = orient2d(p2, q2, {b.x1, b.y1}), c01 = orient2d(p2, q2, {b.x0, b.y1});
-  if ((c00 > 0 && c10 > 0 && c11 > 0 && c01 > 0) || (c00 < 0 && c10 < 0 && c11 < 0 && c01 < 0)) return false;
   // A connected piece meets the closed region F iff one end lies in F or it
   // meets F's boundary, which the ring edges make up. Test the end that is
   // an input point when there is one (cheaper).

@@ -4,6 +4,9 @@
 // running the exact per-building test (segment_hits_building) on the
 // buildings found there. Same answers as line_of_sight_blocked (tested on
 // random worlds), at a cost that grows with the segment's length in cells.
+// Cells and bounding boxes are closed and padded, so a segment that only
+// touches a building (one point of its boundary: a vertical edge, a roof
+// edge) still visits a cell listing it; the exact per-building test decides.
 #pragma once
 
 #include <cstdint>
