@@ -198,18 +198,21 @@ Probe3 grazing_segment(SplitMix64& rng, const Building& b) {
   const std::size_t n = rings.size(), k = rng.uniform_int(0, static_cast<std::int64_t>(n) - 1);
   const Point2 u = rings[(k + n - 1) % n], v = rings[k], w = rings[(k + 1) % n];
   const bool miss = rng.uniform01() < 0.3;
-  const double s1 = 0.5 * static_cast<double>(rng.uniform_int(1, 8)), s2 = 0.5 * static_cast<double>(rng.uniform_int(0, 8));
+  auto whole = [&](double lo, double hi) {
+    return static_cast<double>(rng.uniform_int(static_cast<long long>(lo), static_cast<long long>(hi)));
+  };
+  const double s1 = 0.5 * whole(1, 8), s2 = 0.5 * whole(0, 8);
   Point3 at, dir;
   if (rng.uniform01() < 0.4) {  // a vertical edge, along the chord of its neighbours
-    at = {v.x, v.y, b.min_height_m + static_cast<double>(rng.uniform_int(0, static_cast<std::int64_t>(b.height_m - b.min_height_m)))};
-    dir = {w.x - u.x, w.y - u.y, static_cast<double>(rng.uniform_int(-6, 6))};
+    at = {v.x, v.y, b.min_height_m + whole(0, b.height_m - b.min_height_m)};
+    dir = {w.x - u.x, w.y - u.y, whole(-6, 6)};
     if (miss) at = {v.x + (v.x - (u.x + w.x) / 2) / 16, v.y + (v.y - (u.y + w.y) / 2) / 16, at.z};
   } else {  // an edge at the roof or the floor
     const Point2 m{(v.x + w.x) / 2, (v.y + w.y) / 2};
     Point2 normal{-(w.y - v.y), w.x - v.x};
     if (!point_in_footprint({m.x + normal.x / 64, m.y + normal.y / 64}, b)) normal = {-normal.x, -normal.y};
     const bool roof = b.min_height_m == 0 || rng.uniform01() < 0.5;
-    const double rise = static_cast<double>(rng.uniform_int(1, 9)) * (roof ? 1 : -1);
+    const double rise = whole(1, 9) * (roof ? 1 : -1);
     at = {m.x, m.y, (roof ? b.height_m : b.min_height_m) + (miss ? rise / std::abs(rise) / 4 : 0.0)};
     dir = {normal.x, normal.y, rise};
   }
@@ -224,8 +227,12 @@ TEST(GeometryGraze, ExactAgainstRationalReferenceOnGrazingSegments) {
     for (int k = 0; k < 80; ++k) {
       Probe3 s;
       if (k % 4 == 3) {  // plain random integer segments (some horizontal, some vertical)
-        s.p = {std::round(rng.uniform01() * 140 - 20), std::round(rng.uniform01() * 140 - 20), std::round(rng.uniform01() * 120)};
-        s.q = {std::round(rng.uniform01() * 140 - 20), std::round(rng.uniform01() * 140 - 20), std::round(rng.uniform01() * 120)};
+        auto point = [&] {
+          return Point3{std::round(rng.uniform01() * 140 - 20), std::round(rng.uniform01() * 140 - 20),
+                        std::round(rng.uniform01() * 120)};
+        };
+        s.p = point();
+        s.q = point();
         if (k % 16 == 3) s.q.z = s.p.z;
         if (k % 16 == 7) s.q.x = s.p.x, s.q.y = s.p.y;
         s.contact = false;
@@ -286,7 +293,8 @@ TEST(GeometryGraze, GridKeepsGrazingContacts) {
   for (int world = 0; world < 30; ++world) {
     std::vector<Building> city;
     for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) city.push_back(random_building(rng, (i + j + world) % 3, {100.0 * i + 50, 100.0 * j + 50}));
+      for (int j = 0; j < 4; ++j)
+        city.push_back(random_building(rng, (i + j + world) % 3, {100.0 * i + 50, 100.0 * j + 50}));
     const BuildingGrid grid(city);
     BuildingGrid::Query query(grid);
     for (int k = 0; k < 300; ++k, ++total) {
