@@ -150,22 +150,31 @@ inline int filtered(double value, double bound) {
   return bound == 0 ? 0 : 2;
 }
 
-inline Expansion<16> orient2d_exact(Point2 a, Point2 b, Point2 c) {
+inline Expansion<16> orient2d_expansion(Point2 a, Point2 b, Point2 c) {
   return diff(b.x, a.x) * diff(c.y, a.y) - diff(b.y, a.y) * diff(c.x, a.x);
 }
+
+// The exact paths, out of line: the filtered paths stay small and need no
+// large stack frame.
+[[gnu::noinline]] inline int orient2d_exact(Point2 a, Point2 b, Point2 c) { return orient2d_expansion(a, b, c).sign(); }
 
 // Sign of (b - a) x (c - a): +1 when c is left of a->b, 0 when collinear.
 inline int orient2d(Point2 a, Point2 b, Point2 c) {
   const double l = (b.x - a.x) * (c.y - a.y), r = (b.y - a.y) * (c.x - a.x);
   const int s = filtered(l - r, 5 * kU * (std::abs(l) + std::abs(r)));
-  return s != 2 ? s : orient2d_exact(a, b, c).sign();
+  return s != 2 ? s : orient2d_exact(a, b, c);
+}
+
+[[gnu::noinline]] inline int weighted_sign_exact(double a1, double a0, double b1, double b0, double c1, double c0,
+                                                double d1, double d0) {
+  return (diff(a1, a0) * diff(b1, b0) + diff(c1, c0) * diff(d1, d0)).sign();
 }
 
 // Sign of (a1 - a0)(b1 - b0) + (c1 - c0)(d1 - d0).
 inline int weighted_sign(double a1, double a0, double b1, double b0, double c1, double c0, double d1, double d0) {
   const double l = (a1 - a0) * (b1 - b0), r = (c1 - c0) * (d1 - d0);
   const int s = filtered(l + r, 5 * kU * (std::abs(l) + std::abs(r)));
-  return s != 2 ? s : (diff(a1, a0) * diff(b1, b0) + diff(c1, c0) * diff(d1, d0)).sign();
+  return s != 2 ? s : weighted_sign_exact(a1, a0, b1, b0, c1, c0, d1, d0);
 }
 
 // Weights of a point (wp p + wq q) / (wp + wq) of a segment p-q, each weight
@@ -173,6 +182,10 @@ inline int weighted_sign(double a1, double a0, double b1, double b0, double c1, 
 struct Weights {
   double wp1, wp0, wq1, wq0;
 };
+
+[[gnu::noinline]] inline int weighted_orient_exact(Point2 c, Point2 d, Point2 p, Point2 q, const Weights& w) {
+  return (diff(w.wp1, w.wp0) * orient2d_expansion(c, d, p) + diff(w.wq1, w.wq0) * orient2d_expansion(c, d, q)).sign();
+}
 
 // Sign of wp O(c, d, p) + wq O(c, d, q).
 inline int weighted_orient(Point2 c, Point2 d, Point2 p, Point2 q, const Weights& w) {
@@ -183,8 +196,7 @@ inline int weighted_orient(Point2 c, Point2 d, Point2 p, Point2 q, const Weights
   const double value = wp * (lp - rp) + wq * (lq - rq);
   const double mag = std::abs(wp) * (std::abs(lp) + std::abs(rp)) + std::abs(wq) * (std::abs(lq) + std::abs(rq));
   const int s = filtered(value, 8 * kU * mag);
-  if (s != 2) return s;
-  return (diff(w.wp1, w.wp0) * orient2d_exact(c, d, p) + diff(w.wq1, w.wq0) * orient2d_exact(c, d, q)).sign();
+  return s != 2 ? s : weighted_orient_exact(c, d, p, q, w);
 }
 
 }  // namespace stwo::exact
