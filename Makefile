@@ -1,4 +1,4 @@
-# Two commands on a fresh Debian 12 machine: `make run` and `make test`.
+# Two commands on a fresh Debian 12 machine: `make run` (the main job) and `make test` (the suite).
 BUILD   ?= build
 # ccache (when installed) shares objects between checkouts: paths below the
 # checkout are hashed relative to it.
@@ -9,45 +9,61 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 SANITIZE_SKIP ?= ^Hardening.ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed$$
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# The test suite is configured where GoogleTest is installed (CMake requires it
+# for the tests); `make run` needs only the run packages, `make test` installs it.
+STWO_TESTS ?= $(if $(wildcard /usr/lib/*/cmake/GTest/GTestConfig.cmake /usr/lib/cmake/GTest/GTestConfig.cmake \
+                   /usr/local/lib/cmake/GTest/GTestConfig.cmake),ON,OFF)
 
-.PHONY: all deps configure build run test bench reproduce clean format sanitize fuzz
+.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize fuzz
 
 all: build
 
+# Package groups of scripts/install-deps.sh: each target installs what it needs.
 deps:
-	@bash scripts/install-deps.sh
+	@bash scripts/install-deps.sh run
+deps-test:
+	@bash scripts/install-deps.sh test
 
-$(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
-
-configure: $(BUILD)/CMakeCache.txt
+# Configures once; reconfigures only to switch the tests on once GoogleTest is there.
+configure:
+	@if [ ! -f $(BUILD)/CMakeCache.txt ]; then \
+	  cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DSTWO_BUILD_TESTS=$(STWO_TESTS); \
+	elif [ $(STWO_TESTS) = ON ] && grep -q '^STWO_BUILD_TESTS:BOOL=OFF$$' $(BUILD)/CMakeCache.txt; then \
+	  cmake -S . -B $(BUILD) -DSTWO_BUILD_TESTS=ON; fi
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Installs what is missing, builds Release and runs the main job: all four
-# planners on the embedded paper-default scenario.
+# Installs the missing run packages, builds the two binaries (Release) and runs
+# the main job: all four planners on the embedded paper-default scenario.
 run: deps
-	$(MAKE) build
+	$(MAKE) configure
+	cmake --build $(BUILD) -j $(JOBS) --target stwo stwo-geo
 	./$(BUILD)/stwo compare
 
-test: deps
-	$(MAKE) build
+# Targets that install packages configure again, so that CMake finds what they installed.
+test: deps-test
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DSTWO_BUILD_TESTS=ON
+	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-bench: deps
-	$(MAKE) build
+bench:
+	@bash scripts/install-deps.sh bench
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS) --target stwo_bench
 	./$(BUILD)/bench/stwo_bench --benchmark_counters_tabular=true
 
 # The paper's whole evaluation: Table II, Figures 2-4 and REPORT.md in out/reproduce.
-reproduce: deps
-	$(MAKE) build
+reproduce:
+	@bash scripts/install-deps.sh reproduce
+	$(MAKE) configure
+	cmake --build $(BUILD) -j $(JOBS) --target stwo stwo-geo
 	./$(BUILD)/stwo reproduce --out out/reproduce
 
 # The whole test suite under ASan + UBSan (incl. float-cast-overflow), in its
 # own build dir; -O1 keeps it fast enough for CI.
 SANITIZE_BUILD ?= build-sanitize
-sanitize: deps
+sanitize: deps-test
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
 	  -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_BENCH=OFF -DSTWO_BUILD_PYTHON=OFF
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
@@ -59,7 +75,7 @@ sanitize: deps
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 fuzz:
-	@bash scripts/install-deps.sh clang-14 libfuzzer-14-dev libclang-rt-14-dev
+	@bash scripts/install-deps.sh fuzz
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DSTWO_FUZZ=ON -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_TESTS=OFF -DSTWO_BUILD_BENCH=OFF
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target stwo_fuzzers
@@ -75,12 +91,14 @@ clean:
 # stops itself (tests/cluster/slurm_sweep.sh; root, about 20 s).
 .PHONY: test-cluster
 test-cluster:
-	@bash scripts/install-deps.sh slurm-wlm munge
-	$(MAKE) build
+	@bash scripts/install-deps.sh cluster
+	$(MAKE) configure
+	cmake --build $(BUILD) -j $(JOBS) --target stwo stwo-geo
 	bash tests/cluster/slurm_sweep.sh $(BUILD)/stwo
 
 # The Python module: build/python/stwo (PYTHONPATH=build/python /usr/bin/python3 -c "import stwo").
 .PHONY: python
-python: deps
-	$(MAKE) configure
+python:
+	@bash scripts/install-deps.sh python
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS) --target stwo_python
