@@ -49,7 +49,8 @@ test: deps-test
 
 bench:
 	@bash scripts/install-deps.sh bench
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+	$(MAKE) configure
+	cmake -S . -B $(BUILD)
 	cmake --build $(BUILD) -j $(JOBS) --target stwo_bench
 	./$(BUILD)/bench/stwo_bench --benchmark_counters_tabular=true
 
@@ -100,5 +101,6 @@ test-cluster:
 .PHONY: python
 python:
 	@bash scripts/install-deps.sh python
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+	$(MAKE) configure
+	cmake -S . -B $(BUILD)
 	cmake --build $(BUILD) -j $(JOBS) --target stwo_python
