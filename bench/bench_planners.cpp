@@ -10,6 +10,9 @@
 //                                        cost-to-go tables on (1) or off (0)
 //   BM_Preset/method:M/preset:P/eps_pct:E  `stwo generate --preset district` (P 0)
 //                                        or `city` (P 1), --suboptimality E/100
+//   BM_CostToGo/preset:P/uavs:N/mode:C   STWO on the district preset (P 0) cut to
+//                                        N UAVs, --cost-to-go auto (0), tables (1)
+//                                        or coarse (3)
 //
 // Iteration counts are Google Benchmark's default (enough for 0.5 s, so one
 // for the slow cases); the slowest case takes about 10 s and the whole suite
@@ -84,6 +87,9 @@ void time_plan(benchmark::State& state, const stwo::Scenario& scenario, Method m
   state.counters["exp_per_step"] =
       steps > 0 ? static_cast<double>(result.expansions) / static_cast<double>(steps) : 0.0;
   state.counters["table_updates"] = static_cast<double>(result.table_updates);
+  state.counters["coarse_solves"] = static_cast<double>(result.coarse_solves);
+  state.counters["dp_states_per_step"] =
+      steps > 0 ? result.coarse_states / static_cast<double>(steps) : 0.0;
   state.SetLabel(stwo::method_name(method));
 }
 
@@ -137,7 +143,7 @@ BENCHMARK(BM_Tables)
     ->ArgsProduct({{kOptical, kStwo}, {1, 0}})
     ->Unit(benchmark::kMillisecond);
 
-// 5. The presets of issue 8 (SPEC §13). World construction is outside the
+// 5. The district and city presets (docs/CLI.md, generate). World construction is outside the
 // timed loop (about 1 s for district, see docs/PERFORMANCE.md for city).
 void BM_Preset(benchmark::State& state) {
   stwo::CityOptions o;
@@ -153,6 +159,24 @@ BENCHMARK(BM_Preset)
     ->Args({kStwo, 0, 5})
     ->Args({kVanilla, 1, 0})
     ->Args({kStwo, 1, 5})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// 6. The cost-to-go options on the district preset,
+// its first N UAVs: auto, the exact goal tables, and the coarse option.
+void BM_CostToGo(benchmark::State& state) {
+  stwo::CityOptions o;
+  stwo::apply_city_preset(state.range(0) == 0 ? "district" : "city", o);
+  o.uavs = static_cast<int>(state.range(1));
+  stwo::PlanOptions options;
+  options.cost_to_go = static_cast<stwo::PlanOptions::CostToGo>(state.range(2));
+  time_plan(state, stwo::generate_city(o), Method::Stwo, options);
+}
+BENCHMARK(BM_CostToGo)
+    ->ArgNames({"preset", "uavs", "mode"})
+    ->Args({0, 60, 1})
+    ->Args({0, 60, 3})
+    ->Args({0, 300, 0})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -10,6 +10,9 @@
 #include "stwo/model/generator.hpp"
 #include "stwo/eval/evaluate.hpp"
 #include "stwo/search/coarse_bound.hpp"
+#include "stwo/search/coarse_cache.hpp"
+
+#include <iostream>
 #include "support.hpp"
 
 using namespace stwo;
@@ -20,6 +23,8 @@ namespace {
 bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
 
 constexpr int kScenarios = 48;
+// The measured share is printed by the test; the pin sits just below it.
+constexpr double kTightShare = 0.95;  // measured: mean 0.976, least 0.911
 
 RandomOptions options_for(std::uint64_t seed) {
   RandomOptions o = cycled_options(seed);
@@ -173,6 +178,46 @@ TEST(Coarse, SameResultsForOneAndTwoThreads) {
     EXPECT_EQ(a.uavs[k].serving, b.uavs[k].serving) << k;
     EXPECT_EQ(a.uavs[k].cost, b.uavs[k].cost) << k;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Tightness, pinned: on a loaded city the coupled bound at each late UAV's
+// start reaches a stated share of its optimum. Dropping the coupling (or
+// charging a block less than it must) keeps the bound admissible and the
+// plans exact, only slower; this test is what notices.
+TEST(Coarse, CoupledBoundIsTightOnALoadedCity) {
+  const World world(generate_city(loaded_city(60, 30, 5)));
+  const Scenario& s = world.scenario();
+  PlanOptions coarse;
+  coarse.cost_to_go = PlanOptions::CostToGo::Coarse;
+  const PlanResult r = plan(world, Method::Stwo, coarse);
+  LoadState load(world, time_steps_needed(world));
+  const auto nodes = validate_uavs(world);
+  double share_sum = 0, share_min = 1;
+  int counted = 0;
+  for (std::size_t k = 0; k < r.uavs.size(); ++k) {
+    if (k >= 20) {
+      const int block = CoarseCache::default_block(world);
+      const CoarseCharges charges(world, block, s.cost.beta, s.cost.gamma, load);
+      const auto background = background_costs(world, s.cost.beta, s.cost.gamma, load);
+      const CoarseCharges increments(world, block, s.cost.beta, s.cost.gamma, load, &background);
+      const CoarseCostToGo a(world, nodes[k].goal, charges, background, load);
+      const CoarseCostToGo b(world, nodes[k].goal, increments, background, load);
+      const int start = nodes[k].start, dep = s.uavs[k].departure;
+      const double h = std::max(a.at(start, dep), b.at(start, dep));
+      EXPECT_LE(h, r.uavs[k].cost * (1 + 1e-12)) << k;
+      share_sum += h / r.uavs[k].cost;
+      share_min = std::min(share_min, h / r.uavs[k].cost);
+      ++counted;
+    }
+    load.add_traffic(r.uavs[k].departure, r.uavs[k].serving, r.uavs[k].rate_mbps);
+  }
+  ASSERT_EQ(counted, 10);
+  std::cout << "coupled bound / C*: mean " << share_sum / counted << ", least " << share_min << "\n";
+  EXPECT_GE(share_sum / counted, kTightShare);
 }
 
 }  // namespace
