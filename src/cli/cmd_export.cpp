@@ -28,6 +28,8 @@ int cmd_export(const ExportArgs& a) {
     if (!start) throw UsageError("--start-time: \"" + a.start_time + "\" is not an ISO 8601 time (e.g. 2026-05-01T12:00:00Z)");
     options.start_epoch_s = *start;
   }
+  refuse_directory_output(a.out, a.format == "links-csv" ? std::string("links.csv") : "result." + a.format);
+  refuse_same_file(a.out, a.result, "result file");
   const LoadedResult result = load_result_file(a.result);
   std::string text;
   try {

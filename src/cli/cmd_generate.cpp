@@ -15,6 +15,7 @@ namespace {
 using nlohmann::json;
 
 int cmd_generate(const CityOptions& o, const std::string& out) {
+  refuse_directory_output(out, "scenario.json");
   Scenario s;
   try {
     s = generate_city(o);

@@ -14,6 +14,7 @@ using nlohmann::json;
 int cmd_plan(const ScenarioOptions& so, const SearchArgs& given, const std::string& method_text,
              const std::string& out, bool no_timing) {
   const Method method = parse_methods({method_text}, "--method").front();
+  refuse_directory_output(out, "result.json");
   refuse_same_file(out, so.file, "--scenario file");
   const SearchArgs search = resolve_table_memory(given, so);
   ScenarioOptions with_workload = so;

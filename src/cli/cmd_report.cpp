@@ -12,6 +12,8 @@ namespace stwo::cli {
 namespace {
 
 int cmd_report(const std::vector<std::string>& files, const std::string& out) {
+  refuse_directory_output(out, "report.html");
+  for (const std::string& f : files) refuse_same_file(out, f, "result file " + f);
   std::vector<ReportInput> inputs;
   for (const std::string& f : files) inputs.push_back({f, load_result_file(f)});
   const std::string page = report_html(inputs);

@@ -11,6 +11,7 @@ namespace {
 using nlohmann::json;
 
 int cmd_scenario(const ScenarioOptions& so, const std::string& out) {
+  refuse_directory_output(out, "scenario.json");
   refuse_same_file(out, so.file, "--scenario file");
   ScenarioOptions with_workload = so;
   with_workload.workload.searches = false;  // it checks reachability only

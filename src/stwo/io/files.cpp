@@ -17,11 +17,20 @@ namespace stwo {
 
 namespace fs = std::filesystem;
 
+std::string cannot_read(const std::string& path, int error) {
+  const std::string why = error == ENOENT   ? std::string("no such file")
+                          : error == EISDIR ? std::string("is a directory")
+                          : error == EACCES ? std::string("permission denied")
+                                            : std::string(std::strerror(error));
+  return path + ": cannot read (" + why + ")";
+}
+
 std::string read_text_file(const std::string& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path + ": cannot read (is a directory)");
+  if (fs::is_directory(path, ec)) throw InputError(cannot_read(path, EISDIR));
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read (" + std::strerror(errno) + ")");
+  if (!in) throw InputError(cannot_read(path, errno != 0 ? errno : ENOENT));
   std::ostringstream s;
   s << in.rdbuf();
   if (in.bad()) throw InputError(path + ": read error");
@@ -64,6 +73,9 @@ void sync_directory(const fs::path& dir) {
 }  // namespace
 
 void write_file_atomic(const std::string& path, const std::string& content) {
+  std::error_code dir_ec;
+  if (!path.empty() && (path.back() == '/' || fs::is_directory(path, dir_ec)))
+    throw InputError(path + ": is a directory; give the path of a file to write");
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::string tmpl = (dir / (target.filename().string() + ".tmp-XXXXXX")).string();
@@ -114,6 +126,14 @@ void refuse_same_file(const std::string& out, const std::string& input, const st
   if (same)
     throw InputError(option + " " + out + " is the " + what + "; refusing to overwrite an input (choose another " +
                      option + ")");
+}
+
+void refuse_directory_output(const std::string& out, const std::string& example, const std::string& option) {
+  std::error_code ec;
+  if (out.empty() || (out.back() != '/' && !fs::is_directory(out, ec))) return;
+  const std::string dir = out.back() == '/' ? out : out + "/";
+  throw InputError(option + " " + out + " names a directory; " + option + " is the file to write (e.g. " + option +
+                   " " + dir + example + ")");
 }
 
 }  // namespace stwo
