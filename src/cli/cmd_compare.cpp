@@ -119,7 +119,7 @@ void add_compare_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("compare", "Run several methods on one scenario, one row each");
   add_scenario_options(*cmd, a->scenario);
-  cmd->add_option("--methods", a->methods, "Comma-separated methods (default: all four)")->delimiter(',');
+  cmd->add_option("--methods", a->methods, "Comma-separated methods: vanilla, signal, optical, stwo, nc (default: the first four)");
   cmd->add_option("--format", a->format, "table | json | csv")->check(CLI::IsMember({"table", "json", "csv"}));
   cmd->add_flag("--bound", a->bound,
                 "Also print the certified PeakLoad lower bound and each method's gap to it");

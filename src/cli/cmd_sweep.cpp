@@ -171,7 +171,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
                     "beta, gamma, theta, k, rsrp_min_dbm, horizon, handover_cost, count_own_traffic)")
       ->required();
   sweep->add_option("--seeds", a->seeds, "Seeds 1..K of the UAV generator")->capture_default_str();
-  sweep->add_option("--methods", a->methods, "Comma-separated methods (default: all four)")->delimiter(',');
+  sweep->add_option("--methods", a->methods, "Comma-separated methods: vanilla, signal, optical, stwo, nc (default: the first four)");
   sweep->add_option("--threads", a->threads, "Worker threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));

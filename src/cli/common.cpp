@@ -14,6 +14,7 @@
 #include "stwo/io/known_fields.hpp"
 #include "stwo/io/scenario_io.hpp"
 #include "stwo/model/generator.hpp"
+#include "stwo/model/validate.hpp"
 
 namespace stwo::cli {
 
@@ -131,13 +132,42 @@ std::unique_ptr<World> compile_world(Scenario s, const ScenarioOptions& o, const
   }
 }
 
+std::vector<std::string> split_list(const std::vector<std::string>& values, const std::string& option) {
+  std::vector<std::string> items;
+  for (const std::string& v : values) {
+    std::size_t start = 0, place = 1;
+    for (;; ++place) {
+      const std::size_t comma = v.find(',', start);
+      const std::string item = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      if (item.empty())
+        throw UsageError(option + ": item " + std::to_string(place) + " of \"" + v +
+                         "\" is empty; separate the names by single commas");
+      items.push_back(item);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return items;
+}
+
+std::string unknown_item(const std::string& option, const std::string& what, const std::string& item,
+                         const std::vector<std::string>& known) {
+  std::string expected;
+  for (std::size_t i = 0; i < known.size(); ++i)
+    expected += (i == 0 ? "" : i + 1 == known.size() ? " or " : ", ") + known[i];
+  const std::string near = nearest_name(item, known);
+  return option + ": unknown " + what + " \"" + item + "\"" + (near.empty() ? "" : "; did you mean " + near + "?") +
+         " (expected " + expected + ")";
+}
+
 std::vector<Method> parse_methods(const std::vector<std::string>& names, const std::string& option) {
   std::vector<Method> out;
-  for (const auto& n : names) {
+  std::vector<std::string> known;
+  for (Method m : kAllMethods) known.push_back(method_name(m));
+  known.push_back(method_name(Method::Nc));
+  for (const auto& n : split_list(names, option)) {
     auto m = parse_method(n);
-    if (!m)
-      throw UsageError(option + ": unknown method \"" + n +
-                       "\" (expected vanilla, signal, optical, stwo or nc)");
+    if (!m) throw UsageError(unknown_item(option, "method", n, known));
     out.push_back(*m);
   }
   if (out.empty()) throw UsageError(option + ": give at least one method");
@@ -192,6 +222,21 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   options.nc_rounds = search.rounds;
   options.suboptimality = search.suboptimality;
   options.on_progress = [&](int done, int total) { progress.update(done, total); };
+  if (method == Method::Nc) {
+    // Round 0 is the STWO plan (on_progress); each later round re-plans every
+    // UAV once, in the planning order (on_replan).
+    const int uavs = std::max<int>(1, static_cast<int>(world.scenario().uavs.size()));
+    const std::string rounds = std::to_string(search.rounds);
+    progress.set_label("stwo: nc round 0/" + rounds);
+    auto replans = std::make_shared<long long>(0);
+    options.on_replan = [&progress, replans, uavs, rounds](int, const LoadState&, double,
+                                                            const std::vector<std::vector<double>>&, const UavPlan&) {
+      const long long n = (*replans)++;
+      const int in_round = static_cast<int>(n % uavs) + 1;
+      if (in_round == 1) progress.set_label("stwo: nc round " + std::to_string(n / uavs + 1) + "/" + rounds);
+      progress.update(in_round, uavs);
+    };
+  }
   const bool handover = world.scenario().cost.handover_cost > 0;
   if (handover && options.cost_to_go == PlanOptions::CostToGo::Regions && uses_load_feedback(method) &&
       options.use_tables) {

@@ -60,7 +60,18 @@ void check_memory(const Scenario& s, const Workload& w, const std::optional<doub
 // A CLI11 check for a positive size in MB with a one-line message.
 CLI::Validator positive_mb();
 
+// Method names, each value of the option a comma-separated list (split_list);
+// an unknown one is named with the nearest known name.
 std::vector<Method> parse_methods(const std::vector<std::string>& names, const std::string& option);
+
+// The comma-separated items of an option's values ("stwo,nc", or several
+// values): an empty item ("stwo,,nc", a trailing comma, "") is a UsageError
+// naming the option, the value and the item's place.
+std::vector<std::string> split_list(const std::vector<std::string>& values, const std::string& option);
+// The message for an item that is none of `known`:
+// 'OPTION: unknown WHAT "ITEM"; did you mean X? (expected a, b or c)'.
+std::string unknown_item(const std::string& option, const std::string& what, const std::string& item,
+                         const std::vector<std::string>& known);
 
 // Search settings of plan and compare (they change effort, never results).
 struct SearchArgs {

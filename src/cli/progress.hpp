@@ -12,6 +12,8 @@ class Progress {
   explicit Progress(std::string label, std::string unit = "UAVs");
   ~Progress();
   void update(int done, int total);
+  // The label of later updates ("stwo: nc round 2/20").
+  void set_label(std::string label) { label_ = std::move(label); }
   void finish();
 
  private:
