@@ -8,6 +8,7 @@
 #include "stwo/io/json_file.hpp"
 #include "stwo/io/known_fields.hpp"
 #include "stwo/io/result_io.hpp"
+#include "stwo/io/scenario_io.hpp"
 
 #include "common.hpp"
 
@@ -24,8 +25,60 @@ std::string uav_label(const UavPlan& u, std::size_t k) {
   return "uavs[" + std::to_string(k) + "] (id " + std::to_string(u.id) + ")";
 }
 
+bool close(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
+
+// A file that is not a result says so first, in one line, before any warning
+// about the fields a result would not have.
+void refuse_other_files(const json& j, const std::string& file) {
+  if (!j.is_object()) return;
+  const auto schema = j.find("schema");
+  const bool scenario = schema != j.end() ? *schema == kScenarioSchema
+                                          : !j.contains("method") && j.contains("base_stations");
+  if (scenario)
+    throw InputError(file + ": a scenario, not a result: check re-evaluates what `stwo plan` writes (stwo plan "
+                            "--scenario " + file + " --method stwo --out result.json, then stwo check result.json)");
+  if (schema != j.end() && *schema != kResultSchema)
+    throw InputError(file + ": not a result (schema " + schema->dump() + "; a result's is \"" + kResultSchema + "\")");
+}
+
+// Every field a result repeats from its embedded scenario must agree with it.
+std::vector<std::string> repeated_field_problems(const json& j, const LoadedResult& r) {
+  std::vector<std::string> out;
+  auto differs = [](const json& got, const json& want) {
+    return want.is_number() ? !got.is_number() || !close(got.get<double>(), want.get<double>()) : got != want;
+  };
+  auto compare = [&](const json& item, const std::string& at, const char* key, const json& want, const std::string& of) {
+    if (const auto got = item.find(key); got != item.end() && differs(*got, want))
+      out.push_back(at + "." + key + ": " + got->dump() + " but " + of + "." + key + " is " + want.dump());
+  };
+  const json& links = j.at("links");
+  for (std::size_t l = 0; l < links.size() && l < r.scenario.links.size(); ++l) {
+    const Link& want = r.scenario.links[l];
+    const std::string at = "links[" + std::to_string(l) + "]";
+    if (!links[l].is_object()) continue;
+    for (const auto& [key, value] : {std::pair<const char*, json>{"name", want.name}, {"kind", want.kind},
+                                     {"capacity_gbps", want.capacity_gbps}})
+      compare(links[l], at, key, value, "scenario." + at);
+  }
+  const json& uavs = j.at("uavs");
+  for (std::size_t k = 0; k < r.uavs.size() && k < r.scenario.uavs.size(); ++k) {
+    const UavSpec& want = r.scenario.uavs[k];
+    const std::string at = "uavs[" + std::to_string(k) + "]";
+    for (const auto& [key, value] : {std::pair<const char*, json>{"id", want.id}, {"rate_mbps", want.rate_mbps},
+                                     {"departure", want.departure}})
+      compare(uavs[k], at, key, value, "scenario." + at);
+    const UavPlan& u = r.uavs[k];
+    if (!u.nodes.empty() && u.arrival != u.departure + static_cast<int>(u.nodes.size()) - 1)
+      out.push_back(at + ".arrival: " + std::to_string(u.arrival) + " but its path of " +
+                    std::to_string(u.nodes.size()) + " steps from departure " + std::to_string(u.departure) +
+                    " arrives at " + std::to_string(u.departure + static_cast<int>(u.nodes.size()) - 1));
+  }
+  return out;
+}
+
 int cmd_check(const std::string& file, bool strict, const std::optional<double>& memory_mb) {
   const json j = read_json_file(file);
+  refuse_other_files(j, file);
   std::vector<std::string> warnings;
   for (const auto& u : unknown_result_fields(j)) warnings.push_back(u.message());
   report_warnings(file, warnings, strict);
@@ -49,9 +102,9 @@ int cmd_check(const std::string& file, bool strict, const std::optional<double>&
     throw InputError(file + ": scenario." + e.what());
   }
   const Evaluation ev = evaluate_plans(*world, r.method, r.uavs, r.planning_order);
-  std::vector<std::string> problems = ev.problems;
-  auto close = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); };
-  if (problems.empty()) {
+  std::vector<std::string> problems = repeated_field_problems(j, r);
+  problems.insert(problems.end(), ev.problems.begin(), ev.problems.end());
+  if (ev.problems.empty()) {
     for (std::size_t k = 0; k < r.uavs.size(); ++k) {
       const UavPlan& u = r.uavs[k];
       const std::string who = uav_label(u, k);

@@ -1,5 +1,7 @@
 #include "stwo/io/known_fields.hpp"
 
+#include <algorithm>
+
 #include "stwo/model/validate.hpp"
 
 namespace stwo {
@@ -101,7 +103,31 @@ std::vector<UnknownField> unknown_fields(const json& value, const json& fields, 
   return out;
 }
 
+// Every key name the scenario and result tables know, in any section.
+const std::vector<std::string>& known_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::pair<std::string, std::string>> paths;
+    all_paths(result_fields(), "", paths);
+    std::vector<std::string> out;
+    for (const auto& [leaf, p] : paths) out.push_back(leaf);
+    return out;
+  }();
+  return names;
+}
+
 }  // namespace
+
+std::string misspelled_required(const json& object, const std::string& path, const std::string& key) {
+  if (!object.is_object()) return "";
+  const auto& known = known_names();
+  for (const auto& [k, v] : object.items()) {
+    if (k.empty() || k[0] == '_' || std::find(known.begin(), known.end(), k) != known.end()) continue;
+    if (nearest_name(k, {key}) == key)
+      return "; " + (path.empty() ? std::string("the top level") : path) + " has \"" + k + "\": did you mean " + key +
+             "?";
+  }
+  return "";
+}
 
 std::string UnknownField::message() const {
   return path + " is not a known field" + (suggestion.empty() ? "" : " (did you mean " + suggestion + "?)");

@@ -26,4 +26,9 @@ std::vector<UnknownField> unknown_scenario_fields(const nlohmann::json& scenario
 // Unknown keys of a result object, its embedded scenario included.
 std::vector<UnknownField> unknown_result_fields(const nlohmann::json& result);
 
+// For a required `key` missing from `object` (at `path`, "" for the top
+// level): "; links[0] has \"capcity_gbps\": did you mean capacity_gbps?" when
+// a key of `object` that is no known field name is near `key`, else "".
+std::string misspelled_required(const nlohmann::json& object, const std::string& path, const std::string& key);
+
 }  // namespace stwo

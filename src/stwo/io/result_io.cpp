@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <algorithm>
 
+#include "stwo/io/known_fields.hpp"
 #include "stwo/io/scenario_io.hpp"
 
 namespace stwo {
@@ -103,7 +104,9 @@ namespace {
   throw InputError(field + ": " + what);
 }
 const json& need(const json& j, const std::string& key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) fail(where + key, "missing required field");
+  if (!j.is_object() || !j.contains(key))
+    fail(where + key, "missing required field" +
+                          misspelled_required(j, where.empty() ? where : where.substr(0, where.size() - 1), key));
   return j.at(key);
 }
 // An int without a cast of an out-of-range double (UB): 1e10 or 2.5 is refused.

@@ -4,6 +4,7 @@
 
 #include "stwo/io/files.hpp"
 #include "stwo/io/json_file.hpp"
+#include "stwo/io/known_fields.hpp"
 #include "stwo/model/geometry.hpp"
 
 namespace stwo {
@@ -32,7 +33,7 @@ const json* find(const json& obj, const std::string& key) {
 
 const json& require(const json& obj, const std::string& path, const std::string& key) {
   const json* v = find(obj, key);
-  if (!v) fail(join(path, key), "missing required field");
+  if (!v) fail(join(path, key), "missing required field" + misspelled_required(obj, path, key));
   return *v;
 }
 
