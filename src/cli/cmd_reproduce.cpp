@@ -109,9 +109,26 @@ void run_beyond(const Scenario& base, int uavs, int seeds, int threads, const st
   write_file_atomic(out + "/beyond/bound.csv", csv);
 }
 
+constexpr const char* kParts[] = {"uavs", "rate", "capacity", "ablation", "beyond/methods"};
+
+// The rule of a sweep's --out, for the whole directory: a new or empty one,
+// or one that reproduce wrote before (a part of it holds a sweep.json), so
+// that a rerun resumes and no foreign files are ever written over.
+void refuse_foreign_output(const std::string& out) {
+  std::error_code ec;
+  if (!fs::exists(out, ec)) return;
+  if (!fs::is_directory(out, ec)) throw InputError("--out " + out + ": exists and is not a directory");
+  if (fs::is_empty(out, ec)) return;
+  for (const char* part : kParts)
+    if (fs::exists(fs::path(out) / part / "sweep.json", ec)) return;
+  throw InputError("--out " + out + ": a non-empty directory that is not a reproduce output (it has no " +
+                   "uavs/sweep.json); use a new or empty directory");
+}
+
 // The paper's evaluation: four sweeps, then figures and REPORT.md (tools/report.py).
 int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figures, int beyond_uavs) {
   if (seeds < 1) throw UsageError("--seeds must be >= 1");
+  refuse_foreign_output(out);
   const Scenario base = load_world(ScenarioOptions{})->scenario();  // the paper's default, as REPORT.md says
   struct Part {
     const char* dir;
@@ -145,21 +162,31 @@ int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figure
 void add_reproduce_command(CLI::App& app, Action& action) {
   struct Args {
     int seeds = 10, threads = 0, beyond_uavs = 200;
-    bool no_figures = false;
+    bool no_figures = false, quick = false;
     std::string out;
   };
   auto a = std::make_shared<Args>();
   auto* r = app.add_subcommand(
       "reproduce", "Reproduce the paper's evaluation on the default scenario: sweeps, Table II, Figures 2-4, REPORT.md");
-  r->add_option("--seeds", a->seeds, "Seeds per point")->capture_default_str();
+  CLI::Option* seeds = r->add_option("--seeds", a->seeds, "Seeds per point")->capture_default_str();
   r->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 1024));
   r->add_flag("--no-figures", a->no_figures, "Write the CSVs only");
-  r->add_option("--beyond-uavs", a->beyond_uavs,
-                "UAVs of the beyond-the-paper table (NC, own traffic, handover costs, the bound); 0 skips it")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 100000));
-  r->add_option("--out", a->out, "Output directory")->required();
-  r->callback([&action, a] { action = [a] { return cmd_reproduce(a->seeds, a->threads, a->out, a->no_figures, a->beyond_uavs); }; });
+  CLI::Option* beyond =
+      r->add_option("--beyond-uavs", a->beyond_uavs,
+                    "UAVs of the beyond-the-paper table (NC, own traffic, handover costs, the bound); 0 skips it")
+          ->capture_default_str()
+          ->check(CLI::Range(0, 100000));
+  r->add_flag("--quick", a->quick,
+              "A first look: one seed and no beyond-the-paper sweeps (--seeds 1 --beyond-uavs 0); the figures "
+              "have no confidence bands")
+      ->excludes(seeds)
+      ->excludes(beyond);
+  r->add_option("--out", a->out, "Output directory: new, empty, or an earlier reproduce output (a rerun resumes it)")
+      ->required();
+  r->callback([&action, a] {
+    if (a->quick) a->seeds = 1, a->beyond_uavs = 0;
+    action = [a] { return cmd_reproduce(a->seeds, a->threads, a->out, a->no_figures, a->beyond_uavs); };
+  });
 }
 
 }  // namespace stwo::cli
