@@ -94,3 +94,6 @@ target_sources(stwo_tests PRIVATE test_coarse.cpp)
 target_sources(stwo_tests PRIVATE test_geometry_graze.cpp)
 set_source_files_properties(test_geometry_graze.cpp PROPERTIES
                             COMPILE_DEFINITIONS "STWO_GRAZE_DATA=\"${CMAKE_CURRENT_SOURCE_DIR}/data/graze\"")
+
+# A new user's first hour: typo help, --out checks, reproduce --quick, check on the wrong file.
+target_sources(stwo_cli_hardening_tests PRIVATE test_cli_usability.cpp)
