@@ -211,9 +211,27 @@ UavGenerator parse_generator(const json& v, const std::string& path) {
   for (int i = 0; i < 4; ++i) g.region[i] = as_number(r[i], at_index(rp, i));
   if (g.region[0] > g.region[2] || g.region[1] > g.region[3])
     fail(rp, "needs x0 <= x1 and y0 <= y1");
-  g.goal = as_point(require(v, path, "goal"), join(path, "goal"));
+  // "goals" (optional) lists every goal, "goal" first; either may stand alone.
+  if (const json* gs = find(v, "goals")) {
+    const std::string gp = join(path, "goals");
+    as_array(*gs, gp);
+    if (gs->empty()) fail(gp, "must list at least one goal");
+    for (std::size_t i = 0; i < gs->size(); ++i) g.goals.push_back(as_point((*gs)[i], at_index(gp, i)));
+    g.goal = g.goals[0];
+    if (const json* one = find(v, "goal")) {
+      const Point2 p = as_point(*one, join(path, "goal"));
+      if (p.x != g.goal.x || p.y != g.goal.y) fail(at_index(gp, 0), "must be uav_generator.goal");
+    }
+    if (g.goals.size() == 1) g.goals.clear();
+  } else {
+    g.goal = as_point(require(v, path, "goal"), join(path, "goal"));
+  }
   g.rate_mbps = number_or(v, path, "rate_mbps", 1000.0);
   if (!(g.rate_mbps > 0)) fail(join(path, "rate_mbps"), "must be a positive number");
+  if (const json* w = find(v, "departure_window")) {
+    g.departure_window = as_int(*w, join(path, "departure_window"));
+    if (g.departure_window < 0) fail(join(path, "departure_window"), "must be >= 0");
+  }
   return g;
 }
 
@@ -321,6 +339,12 @@ json scenario_to_json(const Scenario& s) {
     j["uav_generator"] = {{"count", g.count}, {"seed", g.seed},
                           {"start_region", {g.region[0], g.region[1], g.region[2], g.region[3]}},
                           {"goal", {g.goal.x, g.goal.y}}, {"rate_mbps", g.rate_mbps}};
+    // Written only when set, so that single-goal generators keep their shape.
+    if (g.goals.size() > 1) {
+      json& goals = j["uav_generator"]["goals"] = json::array();
+      for (const auto& p : g.goals) goals.push_back({p.x, p.y});
+    }
+    if (g.departure_window > 0) j["uav_generator"]["departure_window"] = g.departure_window;
   }
   j["radio"] = {{"p0_dbm", s.radio.p0_dbm}, {"block_loss_db", s.radio.block_loss_db},
                 {"rsrp_target_dbm", s.radio.rsrp_target_dbm},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,22 @@ int nearest_passable(const World& world, int n) {
         if (world.passable(world.node(i, j))) return world.node(i, j);
       }
   return -1;
+}
+
+// Steps from `from` to every node over legal moves (-1: unreachable). Moves
+// are symmetric, so these are also the steps from every node to `from`.
+std::vector<int> steps_from(const World& w, int from) {
+  std::vector<int> d(w.node_count(), -1);
+  std::deque<int> queue = {from};
+  d[from] = 0;
+  while (!queue.empty()) {
+    const int n = queue.front();
+    queue.pop_front();
+    for (int m = 0; m < kMoveCount; ++m)
+      if (w.move_mask(n) & (1u << m))
+        if (const int t = w.move_target(n, m); d[t] < 0) d[t] = d[n] + 1, queue.push_back(t);
+  }
+  return d;
 }
 
 // UAVs flying from the start region to one of `hubs`, departing in [0, window].
@@ -101,37 +118,63 @@ bool apply_city_preset(const std::string& name, CityOptions& o) {
 void regenerate_uavs(Scenario& scenario) {
   if (!scenario.uav_generator)
     throw InputError("uav_generator: the scenario has no UAV generator to draw UAVs from");
+  scenario.uavs.clear();
+  regenerate_uavs(scenario, World(scenario));
+}
+
+void regenerate_uavs(Scenario& scenario, const World& world) {
+  if (!scenario.uav_generator)
+    throw InputError("uav_generator: the scenario has no UAV generator to draw UAVs from");
   const UavGenerator& g = *scenario.uav_generator;
   scenario.uavs.clear();
-  const World world(scenario);
+  if (g.departure_window < 0 || g.departure_window > kMaxSteps)
+    throw InputError("uav_generator.departure_window must be in 0.." + std::to_string(kMaxSteps));
   const double res = world.resolution();
-  const int goal = world.snap(g.goal);
-  if (goal < 0) throw InputError("uav_generator.goal is outside the grid");
+  // UAV k flies to goals[k mod K]; a start must reach its goal within the horizon.
+  const std::vector<Point2> goal_points = g.goals.empty() ? std::vector<Point2>{g.goal} : g.goals;
+  std::vector<int> goals;
+  std::vector<std::vector<int>> steps;
+  for (std::size_t k = 0; k < goal_points.size(); ++k) {
+    const std::string what = g.goals.empty() ? "uav_generator.goal" : "uav_generator.goals[" + std::to_string(k) + "]";
+    const int n = world.snap(goal_points[k]);
+    if (n < 0) throw InputError(what + " is outside the grid");
+    if (!world.passable(n)) throw InputError(what + " is in a building or a coverage hole");
+    goals.push_back(n);
+    steps.push_back(steps_from(world, n));
+  }
   const long long i0 = std::max(0LL, static_cast<long long>(std::ceil(g.region[0] / res)));
   const long long j0 = std::max(0LL, static_cast<long long>(std::ceil(g.region[1] / res)));
   const long long i1 = std::min<long long>(world.width() - 1, static_cast<long long>(std::floor(g.region[2] / res)));
   const long long j1 = std::min<long long>(world.height() - 1, static_cast<long long>(std::floor(g.region[3] / res)));
   if (i0 > i1 || j0 > j1) throw InputError("uav_generator.start_region holds no grid node");
-  long long usable = 0;
-  for (long long j = j0; j <= j1; ++j)
-    for (long long i = i0; i <= i1; ++i) {
-      const int n = world.node(static_cast<int>(i), static_cast<int>(j));
-      usable += world.passable(n) && n != goal;
-    }
-  if (g.count > 0 && usable == 0)
-    throw InputError("uav_generator.start_region has no flyable node (all in buildings or coverage holes)");
+  const int horizon = world.scenario().horizon();
+  auto usable = [&](int n, std::size_t k) {
+    return world.passable(n) && n != goals[k] && steps[k][n] >= 0 && steps[k][n] <= horizon;
+  };
+  const std::size_t used_goals = std::min<std::size_t>(goals.size(), static_cast<std::size_t>(std::max(0, g.count)));
+  for (std::size_t k = 0; k < used_goals; ++k) {
+    bool any = false;
+    for (long long j = j0; j <= j1 && !any; ++j)
+      for (long long i = i0; i <= i1 && !any; ++i) any = usable(world.node(static_cast<int>(i), static_cast<int>(j)), k);
+    if (!any)
+      throw InputError("uav_generator.start_region has no flyable node that reaches " +
+                       std::string(g.goals.empty() ? "the goal" : "goal " + std::to_string(k)) +
+                       " within the horizon (all in buildings or coverage holes, or cut off)");
+  }
   SplitMix64 rng(g.seed);
   for (int k = 0; k < g.count; ++k) {
+    const std::size_t goal = static_cast<std::size_t>(k) % goals.size();
     int n;
     do {
       n = world.node(static_cast<int>(rng.uniform_int(i0, i1)), static_cast<int>(rng.uniform_int(j0, j1)));
-    } while (!world.passable(n) || n == goal);
+    } while (!usable(n, goal));
     UavSpec u;
     u.id = k;
     u.start = {world.node_i(n) * res, world.node_j(n) * res};
-    u.goal = g.goal;
+    u.goal = goal_points[goal];
     u.rate_mbps = g.rate_mbps;
-    u.departure = 0;
+    // Drawn only with a window, so that generators without one keep their UAVs.
+    u.departure = g.departure_window > 0 ? static_cast<int>(rng.uniform_int(0, g.departure_window)) : 0;
     scenario.uavs.push_back(u);
   }
 }

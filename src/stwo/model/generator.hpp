@@ -13,6 +13,12 @@ namespace stwo {
 // Fills scenario.uavs from scenario.uav_generator when the list is empty.
 void resolve_uavs(Scenario& scenario);
 
+class World;
+// regenerate_uavs (scenario.hpp) on `world`, compiled from `scenario` (its
+// UAVs aside), for a caller that has one. Every start reaches its goal within
+// the horizon; UAV k flies to goals[k mod K]; departures uniform in [0, W].
+void regenerate_uavs(Scenario& scenario, const World& world);
+
 struct CityOptions {
   int width = 100;
   int height = 100;

@@ -76,6 +76,9 @@ struct UavGenerator {
   double region[4] = {0, 0, 0, 0};  // x0, y0, x1, y1 in metres
   Point2 goal;
   double rate_mbps = 1000.0;
+  // More goal points (optional; goals[0] is `goal`): UAV k flies to goals[k mod K].
+  std::vector<Point2> goals;
+  int departure_window = 0;  // departures uniform in [0, W] steps
 };
 
 struct RadioParams {

@@ -72,11 +72,14 @@ MemoryEstimate estimate_memory(const Scenario& s, const Workload& w) {
   if (generated) {
     const auto& g = *s.uav_generator;
     double far = 0;
-    for (double x : {g.region[0], g.region[2]})
-      for (double y : {g.region[1], g.region[3]}) far = std::max(far, plan_steps({x, y}, g.goal, res, horizon));
+    for (const Point2& goal : g.goals.empty() ? std::vector<Point2>{g.goal} : g.goals) {
+      for (double x : {g.region[0], g.region[2]})
+        for (double y : {g.region[1], g.region[3]}) far = std::max(far, plan_steps({x, y}, goal, res, horizon));
+      goals.insert({goal.x, goal.y});
+    }
     max_steps = far;
     total_steps = uavs * far;
-    goals.insert({g.goal.x, g.goal.y});
+    latest_departure = g.departure_window;
   } else {
     for (const auto& u : s.uavs) {
       const double steps = plan_steps(u.start, u.goal, res, horizon);
