@@ -1,5 +1,8 @@
 // `stwo import` (SPEC §9): a scenario from real buildings and cell sites.
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -18,8 +21,34 @@ struct ImportArgs {
   std::string bbox, radio, out;
   long long seed = 1;
   double rate_mbps = 1000.0;
-  std::optional<double> rsrp_min_dbm;
+  std::string rsrp_min_dbm = "-100";
 };
+
+// --rsrp-min-dbm: a number of dBm, or "none" for no attach floor.
+std::optional<double> parse_floor(const std::string& text) {
+  if (text == "none") return std::nullopt;
+  char* end = nullptr;
+  const double d = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(d))
+    throw UsageError("--rsrp-min-dbm: expected a number of dBm or none, got \"" + text + "\"");
+  return d;
+}
+
+// Refuses an --out that names one of the inputs (a Shapefile's sidecar files
+// included: GDAL reads them with the .shp).
+void refuse_input_as_output(const ImportOptions& o, const std::string& out) {
+  refuse_same_file(out, o.buildings, "--buildings file");
+  const std::filesystem::path b(o.buildings);
+  std::string ext = b.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".shp")
+    for (const char* side : {".shx", ".dbf", ".prj", ".cpg", ".SHX", ".DBF", ".PRJ", ".CPG"}) {
+      std::filesystem::path p = b;
+      refuse_same_file(out, p.replace_extension(side).string(), "--buildings Shapefile's " + std::string(side) + " file");
+    }
+  refuse_same_file(out, o.sites, "--sites file");
+  refuse_same_file(out, o.backhaul.file, "--backhaul file");
+}
 
 LonLatBox parse_bbox(const std::string& text) {
   std::vector<double> v;
@@ -58,16 +87,21 @@ int cmd_import(ImportArgs a) {
   require(o.backhaul.aggs >= 0, "--aggs must be positive");
   require(o.backhaul.file.empty() || o.backhaul.aggs == 0, "give --backhaul or --aggs, not both");
   require(o.max_nodes > 0, "--max-nodes must be positive");
-  require(o.uavs.count >= 0, "--uavs must be >= 0");
+  require(o.uavs.count >= 1, "--uavs must be positive");
   require(o.uavs.goals >= 1, "--goals must be >= 1");
   require(o.uavs.departure_window >= 0, "--departure-window must be >= 0");
   require(a.seed >= 0, "--seed must be >= 0");
   require(a.rate_mbps > 0 && std::isfinite(a.rate_mbps), "--rate-mbps must be positive");
   o.uavs.seed = static_cast<std::uint64_t>(a.seed);
   o.uavs.rate_mbps = a.rate_mbps;
-  o.rsrp_min_dbm = a.rsrp_min_dbm;
+  o.rsrp_min_dbm = parse_floor(a.rsrp_min_dbm);
+  refuse_input_as_output(o, a.out);
   const ImportResult r = import_scenario(o);
-  write_file_atomic(a.out, scenario_to_json(r.scenario).dump(2) + "\n");
+  nlohmann::json j = scenario_to_json(r.scenario);
+  // No sites, so no UAVs: an absent list (the reader then asks for "uavs" or
+  // "uav_generator") rather than "uavs": [], which it refuses with other advice.
+  if (r.scenario.uavs.empty()) j.erase("uavs");
+  write_file_atomic(a.out, j.dump(2) + "\n");
   std::cerr << r.summary << "stwo: wrote " << a.out << "\n";
   return 0;
 }
@@ -94,15 +128,21 @@ void add_import_command(CLI::App& app, Action& action) {
   c->add_option("--site-height-m", o.site.height_m, "Antenna height of every BS, m")->capture_default_str();
   c->add_option("--site-merge-m", o.site.merge_m, "Cells closer than this become one BS, m")->capture_default_str();
   c->add_option("--radio", a->radio, "Keep only these radios, e.g. LTE,NR (default: all)");
-  c->add_option("--rsrp-min-dbm", a->rsrp_min_dbm, "Attach floor radio.rsrp_min_dbm (default: none)");
-  c->add_option("--uavs", o.uavs.count, "Place N UAVs (default: none; add them yourself)")->capture_default_str();
+  c->add_option("--rsrp-min-dbm", a->rsrp_min_dbm,
+                "Attach floor radio.rsrp_min_dbm, dBm, or none (the district and city presets' floor)")
+      ->capture_default_str();
+  auto* uavs = c->add_option("--uavs", o.uavs.count, "UAVs drawn from the uav_generator it writes (needs --sites)")
+                   ->capture_default_str();
   c->add_option("--seed", a->seed, "Seed of the UAV placement")->capture_default_str();
   c->add_option("--goals", o.uavs.goals, "Distinct goal nodes")->capture_default_str();
   c->add_option("--departure-window", o.uavs.departure_window, "Departures uniform in [0, W] steps")->capture_default_str();
   c->add_option("--rate-mbps", a->rate_mbps, "Rate of every UAV, Mbps")->capture_default_str();
   c->add_option("--max-nodes", o.max_nodes, "Refuse a grid with more nodes")->capture_default_str();
   c->add_option("--out", a->out, "Output scenario JSON")->required();
-  c->callback([&action, a] { action = [a] { return cmd_import(*a); }; });
+  c->callback([&action, a, uavs] {
+    a->o.uavs_given = uavs->count() > 0;
+    action = [a] { return cmd_import(*a); };
+  });
 }
 
 }  // namespace stwo::cli

@@ -1,10 +1,12 @@
 #include "stwo/io/import_scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "stwo/io/import_buildings.hpp"
+#include "stwo/model/world.hpp"
 
 namespace stwo {
 namespace {
@@ -23,6 +25,32 @@ std::string by_reason(const std::map<std::string, long>& m) {
   return out.empty() ? "none" : out;
 }
 
+// The attach floor and what it leaves: coverage holes with one, the weakest
+// signal a BS may then serve without one.
+std::string radio_summary(const World& w) {
+  long free = 0, holes = 0;
+  double weakest = 0;
+  for (int n = 0; n < w.node_count(); ++n) {
+    if (w.no_fly(n)) continue;
+    ++free;
+    if (w.coverage_hole(n)) {
+      ++holes;
+      continue;
+    }
+    weakest = std::min(weakest, w.eligible_rsrp(n, w.eligible(n).size() - 1));
+  }
+  std::ostringstream out;
+  if (const auto& floor = w.scenario().radio.rsrp_min_dbm) {
+    out << "  radio: attach floor radio.rsrp_min_dbm " << fixed(*floor, 1) << " dBm (--rsrp-min-dbm X or none): "
+        << holes << " of " << free << " free nodes (" << fixed(free ? 100.0 * holes / free : 0.0, 1)
+        << " %) are coverage holes, which no UAV enters\n";
+  } else {
+    out << "  radio: no attach floor (--rsrp-min-dbm none): every BS may serve every node, Optical-only down to "
+        << fixed(weakest, 1) << " dBm; give --rsrp-min-dbm X to refuse weaker signals\n";
+  }
+  return out.str();
+}
+
 }  // namespace
 
 ImportResult import_scenario(const ImportOptions& o) {
@@ -35,7 +63,8 @@ ImportResult import_scenario(const ImportOptions& o) {
   if (!(area.lon1 > area.lon0) || !(area.lat1 > area.lat0))
     throw InputError(o.buildings + ": the area has no extent (give --bbox)");
   const LocalFrame frame(area);
-  const double w = std::floor(frame.width_m() / o.resolution_m) + 1, h = std::floor(frame.height_m() / o.resolution_m) + 1;
+  // Rounded up: node (w - 1, h - 1) lies at or past the area's east and north edges.
+  const double w = std::ceil(frame.width_m() / o.resolution_m) + 1, h = std::ceil(frame.height_m() / o.resolution_m) + 1;
   if (w * h > static_cast<double>(o.max_nodes))
     throw InputError(o.buildings + ": the area (" + fixed(frame.width_m() / 1000, 2) + " km x " +
                      fixed(frame.height_m() / 1000, 2) + " km) at " + fixed(o.resolution_m, 1) + " m needs " +
@@ -74,13 +103,17 @@ ImportResult import_scenario(const ImportOptions& o) {
   out << "  grid: " << s.grid.width << " x " << s.grid.height << " nodes at " << o.resolution_m << " m ("
       << fixed(frame.width_m() / 1000, 2) << " km x " << fixed(frame.height_m() / 1000, 2) << " km), frame "
       << s.geo->crs << " origin (" << fixed(s.geo->origin_e, 2) << ", " << fixed(s.geo->origin_n, 2) << ")\n";
-  if (o.uavs.count > 0) {
-    if (s.base_stations.empty()) throw InputError("--uavs needs --sites (UAVs are placed on covered nodes)");
-    place_uavs(s, o.uavs);
-    out << "  uavs: " << s.uavs.size() << " to " << o.uavs.goals << " goals, departures in [0, "
-        << o.uavs.departure_window << "], seed " << o.uavs.seed << "\n";
+  if (!s.base_stations.empty()) {
+    const World world(s);
+    out << radio_summary(world);
+    place_uavs(s, world, o.uavs);
+    out << "  uavs: " << s.uavs.size() << " from uav_generator (seed " << o.uavs.seed << ") to " << o.uavs.goals
+        << (o.uavs.goals == 1 ? " goal" : " goals") << ", departures in [0, " << o.uavs.departure_window
+        << "]; --uavs N and --seed S on plan, compare and sweep redraw them\n";
+  } else if (o.uavs_given) {
+    throw InputError("--uavs needs --sites (UAVs are placed on covered nodes)");
   } else {
-    out << "  uavs: none (add \"uavs\" or \"uav_generator\" before planning)\n";
+    out << "  uavs: none (UAVs are placed on covered nodes: give --sites)\n";
   }
   for (const auto& n : counts.notes) out << "  note: " << n << "\n";
   const long noted = counts.unparsed_heights + [&] {

@@ -14,6 +14,8 @@
 
 namespace stwo {
 
+inline constexpr double kImportRsrpMinDbm = -100.0;
+
 struct ImportOptions {
   std::string buildings, sites;
   BackhaulOptions backhaul;
@@ -22,8 +24,12 @@ struct ImportOptions {
   double altitude_m = 100.0;
   HeightRule heights;
   SiteOptions site;
-  std::optional<double> rsrp_min_dbm;
+  // The attach floor radio.rsrp_min_dbm (unset: none). By default the
+  // floor of the district and city presets, so that no method serves a UAV
+  // from a BS whose signal is far too weak there (Optical-only would).
+  std::optional<double> rsrp_min_dbm = kImportRsrpMinDbm;
   UavPlacement uavs;
+  bool uavs_given = false;  // --uavs given (refused without sites)
   long long max_nodes = 4'000'000;
 };
 

@@ -1,35 +1,14 @@
 #include "stwo/io/import_uavs.hpp"
 
 #include <algorithm>
-#include <deque>
 
+#include "stwo/model/generator.hpp"
 #include "stwo/model/rng.hpp"
 #include "stwo/model/world.hpp"
 
 namespace stwo {
-namespace {
 
-// Steps from `from` to every node over legal moves (-1: unreachable).
-std::vector<int> steps_from(const World& w, int from) {
-  std::vector<int> d(w.node_count(), -1);
-  std::deque<int> queue = {from};
-  d[from] = 0;
-  while (!queue.empty()) {
-    const int n = queue.front();
-    queue.pop_front();
-    for (int m = 0; m < kMoveCount; ++m)
-      if (w.move_mask(n) & (1u << m))
-        if (const int t = w.move_target(n, m); d[t] < 0) d[t] = d[n] + 1, queue.push_back(t);
-  }
-  return d;
-}
-
-}  // namespace
-
-void place_uavs(Scenario& s, const UavPlacement& p) {
-  s.uavs.clear();
-  if (p.count <= 0) return;
-  const World w(s);
+void place_uavs(Scenario& s, const World& w, const UavPlacement& p) {
   // The largest connected free region, found from each unvisited passable node.
   // Moves are symmetric, so a flood fill per unvisited node finds each region once.
   std::vector<int> region, comp;
@@ -47,32 +26,29 @@ void place_uavs(Scenario& s, const UavPlacement& p) {
   std::sort(region.begin(), region.end());
   if (region.size() < 2 || static_cast<int>(region.size()) <= p.goals)
     throw InputError("uavs: the city leaves only " + std::to_string(region.size()) + " connected free nodes");
-  SplitMix64 rng(p.seed);
-  auto pick = [&](const std::vector<int>& from) { return from[rng.uniform_int(0, static_cast<long long>(from.size()) - 1)]; };
+  // Goals from their own stream: the generator's seed then draws only starts
+  // and departures, and `--seed` redraws those around the same goals.
+  SplitMix64 rng(p.seed ^ 0x9e3779b97f4a7c15ull);
   std::vector<int> goals;
   while (static_cast<int>(goals.size()) < p.goals) {
-    const int g = pick(region);
+    const int g = region[static_cast<std::size_t>(rng.uniform_int(0, static_cast<long long>(region.size()) - 1))];
     if (std::find(goals.begin(), goals.end(), g) == goals.end()) goals.push_back(g);
   }
-  const double res = s.grid.resolution_m;
-  std::vector<std::vector<int>> starts(goals.size());  // nodes within the horizon of each goal
-  for (std::size_t g = 0; g < goals.size(); ++g) {
-    const auto d = steps_from(w, goals[g]);
-    for (int n : region)
-      if (n != goals[g] && d[n] <= s.horizon()) starts[g].push_back(n);
-    if (starts[g].empty()) throw InputError("uavs: goal " + std::to_string(g) + " has no start within the horizon");
-  }
-  for (int u = 0; u < p.count; ++u) {
-    const std::size_t g = static_cast<std::size_t>(u) % goals.size();
-    const int start = pick(starts[g]);
-    UavSpec spec;
-    spec.id = u;
-    spec.start = {w.node_i(start) * res, w.node_j(start) * res};
-    spec.goal = {w.node_i(goals[g]) * res, w.node_j(goals[g]) * res};
-    spec.rate_mbps = p.rate_mbps;
-    spec.departure = static_cast<int>(rng.uniform_int(0, std::max(0, p.departure_window)));
-    s.uavs.push_back(spec);
-  }
+  const double res = w.resolution();
+  UavGenerator g;
+  g.count = p.count;
+  g.seed = p.seed;
+  g.region[0] = 0;
+  g.region[1] = 0;
+  g.region[2] = (w.width() - 1) * res;
+  g.region[3] = (w.height() - 1) * res;
+  for (int n : goals) g.goals.push_back({w.node_i(n) * res, w.node_j(n) * res});
+  g.goal = g.goals[0];
+  if (g.goals.size() == 1) g.goals.clear();
+  g.departure_window = p.departure_window;
+  g.rate_mbps = p.rate_mbps;
+  s.uav_generator = g;
+  regenerate_uavs(s, w);
 }
 
 }  // namespace stwo
