@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -208,6 +209,119 @@ TEST_F(Import, BadInputIsRefusedWithNothingWritten) {
     fs::copy_file(data("district_utm") + ext, dir_ / (std::string("nocrs") + ext));
   std::ofstream(dir_ / "nocrs.prj") << R"(PROJCS["nonsense",PROJECTION["Foo_Bar"]])";
   expect_refused("--buildings nocrs.shp", "nocrs.shp (layer nocrs): no CRS");
+}
+
+// An imported city carries a uav_generator: --uavs and --seed redraw its UAVs
+// on plan, scenario and sweep, with --goals and --departure-window kept.
+TEST_F(Import, ImportedCityCarriesAGeneratorThatEveryCommandRedraws) {
+  const json s = imported("--buildings " + data("district.geojson") + " --sites " + data("cells.csv") +
+                          " --goals 2 --departure-window 4 --seed 5");
+  ASSERT_TRUE(s.contains("uav_generator")) << s.dump();
+  const json& g = s["uav_generator"];
+  EXPECT_EQ(g["count"], 10);  // the default --uavs
+  EXPECT_EQ(g["seed"], 5);
+  EXPECT_EQ(g["departure_window"], 4);
+  ASSERT_EQ(g["goals"].size(), 2u);
+  EXPECT_EQ(g["goals"][0], g["goal"]);
+  const double res = s["grid"]["resolution_m"];
+  EXPECT_EQ(g["start_region"], json({0.0, 0.0, (s["grid"]["width"].get<int>() - 1) * res,
+                                     (s["grid"]["height"].get<int>() - 1) * res}));
+  ASSERT_EQ(s["uavs"].size(), 10u);
+  for (std::size_t k = 0; k < s["uavs"].size(); ++k) EXPECT_EQ(s["uavs"][k]["goal"], g["goals"][k % 2]) << k;
+  // The scenario reader redraws exactly the UAVs import wrote.
+  ASSERT_EQ(stwo("scenario --scenario s.json --uavs 10 --seed 5 --strict --out again.json").status, 0);
+  EXPECT_EQ(json::parse(slurp(dir_ / "again.json"))["uavs"], s["uavs"]);
+
+  const CliRun p = stwo("plan --scenario s.json --uavs 20 --seed 9 --method vanilla --strict --out r.json");
+  ASSERT_EQ(p.status, 0) << p.err;
+  const json r = json::parse(slurp(dir_ / "r.json"));
+  ASSERT_EQ(r["uavs"].size(), 20u);
+  std::set<int> departures;
+  for (const auto& u : r["uavs"]) departures.insert(u["departure"].get<int>());
+  EXPECT_GE(*departures.begin(), 0);
+  EXPECT_LE(*departures.rbegin(), 4);
+  EXPECT_GT(departures.size(), 1u);  // the window is honoured when redrawing
+  EXPECT_EQ(stwo("check r.json").status, 0);
+  const CliRun w = stwo("sweep --scenario s.json --vary uavs=3,6 --seeds 2 --methods vanilla,stwo --out runs");
+  ASSERT_EQ(w.status, 0) << w.err;
+  EXPECT_TRUE(fs::exists(dir_ / "runs" / "runs.csv"));
+
+  // Without --sites no UAV can be placed: the file then lists none, and plan
+  // says what is missing instead of advising to remove an empty list.
+  const json bare = imported("--buildings " + data("district.geojson"), "bare.json");
+  EXPECT_FALSE(bare.contains("uavs"));
+  const CliRun b = stwo("plan --scenario bare.json --method vanilla --out rb.json");
+  EXPECT_EQ(b.status, 1);
+  EXPECT_EQ(b.err.find("remove"), std::string::npos) << b.err;
+}
+
+// Imports get the presets' attach floor by default, and the summary says it;
+// without a floor it says how weak a signal may then serve.
+TEST_F(Import, AttachFloorIsDefaultAndSaid) {
+  const std::string in = "--buildings " + data("district.geojson") + " --sites " + data("cells.csv");
+  const CliRun r = stwo("import " + in + " --out s.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("attach floor radio.rsrp_min_dbm -100.0 dBm"), std::string::npos) << r.err;
+  EXPECT_EQ(json::parse(slurp(dir_ / "s.json"))["radio"]["rsrp_min_dbm"], -100.0);
+  const CliRun n = stwo("import " + in + " --rsrp-min-dbm none --out n.json");
+  ASSERT_EQ(n.status, 0) << n.err;
+  EXPECT_NE(n.err.find("no attach floor"), std::string::npos) << n.err;
+  EXPECT_NE(n.err.find("give --rsrp-min-dbm"), std::string::npos) << n.err;
+  EXPECT_TRUE(json::parse(slurp(dir_ / "n.json"))["radio"]["rsrp_min_dbm"].is_null());
+  const CliRun f = stwo("import " + in + " --rsrp-min-dbm -90 --out f.json");
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_EQ(json::parse(slurp(dir_ / "f.json"))["radio"]["rsrp_min_dbm"], -90.0);
+  expect_refused(in + " --rsrp-min-dbm loud", "--rsrp-min-dbm: expected a number of dBm or none", 2);
+}
+
+// Cells on the area's north-east, north-west and south-east corners lie on
+// the grid: it reaches the area's north and east edges.
+TEST_F(Import, GridCoversTheWholeAreaToItsNorthAndEastEdges) {
+  write("corners.csv", "LTE,262,2,1,1,0,13.4109247,52.5244045,1000,5,1,0,0,0\n"
+                       "LTE,262,2,1,2,0,13.4,52.5244045,1000,5,1,0,0,0\n"
+                       "LTE,262,2,1,3,0,13.4109247,52.52,1000,5,1,0,0,0\n");
+  for (const char* res : {"10", "7", "25"}) {
+    const json s = imported("--buildings " + data("district.geojson") + " --sites corners.csv --site-merge-m 0 "
+                            "--bbox 13.4,52.52,13.4109247,52.5244045 --resolution-m " + std::string(res));
+    const double r = s["grid"]["resolution_m"];
+    const double x1 = (s["grid"]["width"].get<int>() - 1) * r, y1 = (s["grid"]["height"].get<int>() - 1) * r;
+    ASSERT_EQ(s["base_stations"].size(), 3u);
+    double east = 0, north = 0;
+    for (const auto& b : s["base_stations"]) {
+      EXPECT_LE(b["x"].get<double>(), x1) << res << " m: " << b.dump();
+      EXPECT_LE(b["y"].get<double>(), y1) << res << " m: " << b.dump();
+      east = std::max(east, b["x"].get<double>()), north = std::max(north, b["y"].get<double>());
+    }
+    EXPECT_LT(x1 - east, r) << res << " m: no spare column";  // no more than needed
+    EXPECT_LT(y1 - north, r) << res << " m: no spare row";
+  }
+}
+
+// --out naming an input is refused (through another spelling too), and the
+// input is left as it was.
+TEST_F(Import, RefusesAnOutThatIsOneOfItsInputs) {
+  for (const char* f : {"district.geojson", "cells.csv", "backhaul.csv", "district_utm.shp", "district_utm.dbf",
+                        "district_utm.shx", "district_utm.prj"})
+    fs::copy_file(data(f), dir_ / f);
+  fs::create_directory(dir_ / "sub");
+  const std::string csv = slurp(dir_ / "cells.csv");
+  const std::string in = "--buildings district.geojson --sites cells.csv --backhaul backhaul.csv";
+  const std::pair<std::string, std::string> cases[] = {
+      {in + " --out district.geojson", "--out district.geojson is the --buildings file"},
+      {in + " --out sub/../cells.csv", "--out sub/../cells.csv is the --sites file"},
+      {in + " --out ./backhaul.csv", "--out ./backhaul.csv is the --backhaul file"},
+      {"--buildings district_utm.shp --out district_utm.dbf", "is the --buildings Shapefile's .dbf file"},
+  };
+  for (const auto& [args, needle] : cases) {
+    const CliRun r = stwo("import " + args);
+    EXPECT_EQ(r.status, 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("refusing to overwrite an input"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_EQ(slurp(dir_ / "cells.csv"), csv);
+  EXPECT_EQ(slurp(dir_ / "district.geojson"), slurp(data("district.geojson")));
+  EXPECT_EQ(slurp(dir_ / "district_utm.dbf"), slurp(data("district_utm.dbf")));
 }
 
 }  // namespace
