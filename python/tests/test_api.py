@@ -1,6 +1,9 @@
 """The Python API (SPEC §14) against the command line: the same bytes, the same
 messages, numpy arrays of the documented shapes."""
 import json
+import os
+import subprocess
+import sys
 import threading
 import time
 
@@ -132,15 +135,17 @@ def test_errors_raise_value_error_with_the_cli_message(cli, tmp_path, monkeypatc
         assert run.returncode in (1, 2), run.stderr
         with pytest.raises(ValueError) as e:
             call()
-        assert str(e.value) == run.stderr.strip().removeprefix("stwo: error: "), args
+        # The CLI's message, its flags named as the keyword arguments given here.
+        want = run.stderr.strip().removeprefix("stwo: error: ").replace("--method", "method").replace("--uavs", "uavs")
+        assert str(e.value) == want, args
     (tmp_path / "not-json.json").write_text("{")
     with pytest.raises(ValueError, match="^not-json.json: malformed JSON"):
         stwo.load_scenario("not-json.json")
     with pytest.raises(ValueError):
         stwo.load_scenario({"grid": {"width": 1, "height": 1, "resolution_m": float("nan")}})
-    with pytest.raises(ValueError, match="--table-memory-mb must be a positive number"):
+    with pytest.raises(ValueError, match="^table_memory_mb must be a positive number"):
         stwo.plan(stwo.default_scenario(uavs=2), table_memory_mb=0)
-    with pytest.raises(ValueError, match=r"^--methods: unknown method \"x\""):
+    with pytest.raises(ValueError, match=r"^methods: unknown method \"x\""):
         stwo.compare(stwo.default_scenario(uavs=2), methods=["stwo", "x"])
     with pytest.raises(TypeError, match="unknown option 'speed'"):
         stwo.plan(stwo.default_scenario(uavs=2), speed=3)
@@ -192,3 +197,72 @@ def test_compare_as_frame_is_one_row_per_method():
     assert frame["metrics.peak_load_by_kind.bs_agg"].tolist() == [
         r["metrics"]["peak_load_by_kind"]["bs_agg"] for r in rows]
     assert frame["stats.expansions"].tolist() == [r["stats"]["expansions"] for r in rows]
+
+
+@pytest.mark.parametrize("call, where, name", [
+    (lambda s: stwo.plan(s, method=3), "plan", "method"),
+    (lambda s: stwo.plan(s, "stwo", uavs="x"), "plan", "uavs"),
+    (lambda s: stwo.plan(s, "stwo", uavs=2.5), "plan", "uavs"),
+    (lambda s: stwo.plan(s, "stwo", uavs=True), "plan", "uavs"),
+    (lambda s: stwo.plan(s, "stwo", seed="1"), "plan", "seed"),
+    (lambda s: stwo.plan(s, "stwo", rate_mbps="fast"), "plan", "rate_mbps"),
+    (lambda s: stwo.plan(s, "stwo", horizon=[3]), "plan", "horizon"),
+    (lambda s: stwo.plan(s, "stwo", allow_wait="yes"), "plan", "allow_wait"),
+    (lambda s: stwo.plan(s, "stwo", tables=None), "plan", "tables"),
+    (lambda s: stwo.plan(s, "stwo", table_memory_mb=None), "plan", "table_memory_mb"),
+    (lambda s: stwo.compare(s, methods=["stwo", 4]), "compare", "methods"),
+    (lambda s: stwo.compare(s, methods=7), "compare", "methods"),
+    (lambda s: stwo.compare(s, handover_cost={}), "compare", "handover_cost"),
+    (lambda s: stwo.default_scenario(uavs="9"), "default_scenario", "uavs"),
+])
+def test_a_wrong_option_type_raises_a_type_error_naming_the_parameter(call, where, name):
+    with pytest.raises(TypeError) as e:
+        call(stwo.default_scenario(uavs=2))
+    message = str(e.value)
+    assert message.startswith(f"{where}: {name} must be "), message
+    assert "\n" not in message and "incompatible" not in message and "--" not in message, message
+
+
+def test_options_accept_numpy_scalars_and_refuse_out_of_range_ints():
+    s = stwo.default_scenario(uavs=2)
+    r = stwo.plan(s, "vanilla", uavs=np.int64(3), rate_mbps=np.float32(500), allow_wait=np.bool_(False))
+    assert len(r.paths) == 3
+    with pytest.raises(ValueError, match=r"^plan: uavs must be at most 2147483647, got 10000000000$"):
+        stwo.plan(s, uavs=10**10)
+
+
+def test_messages_name_the_keyword_arguments_not_the_cli_flags():
+    s = stwo.default_scenario(uavs=2)
+    for kwargs, want in [({"uavs": -1}, "uavs must be positive, got -1"),
+                         ({"seed": -1}, "seed must be >= 0"),
+                         ({"rate_mbps": 0}, "rate_mbps must be a positive number"),
+                         ({"agg_core_gbps": -2.0}, "agg_core_gbps must be a positive number"),
+                         ({"bs_agg_gbps": float("nan")}, "bs_agg_gbps must be a positive number"),
+                         ({"horizon": 0}, "horizon must be positive"),
+                         ({"handover_cost": -1}, "handover_cost must be a number >= 0"),
+                         ({"table_memory_mb": -3}, "table_memory_mb must be a positive number")]:
+        with pytest.raises(ValueError) as e:
+            stwo.plan(s, "stwo", **kwargs)
+        assert str(e.value) == want, kwargs
+    with pytest.raises(ValueError, match=r'^method: unknown method "astar"'):
+        stwo.plan(s, "astar")
+    with pytest.raises(ValueError, match=r"^uavs must be positive, got 0$"):
+        stwo.default_scenario(uavs=0)
+    # A scenario without a generator: the advice names the keyword arguments.
+    d = json.loads(s.to_json())
+    del d["uav_generator"]
+    with pytest.raises(ValueError) as e:
+        stwo.plan(d, "stwo", uavs=3)
+    assert "uavs and seed need a uav_generator" in str(e.value) and "--" not in str(e.value)
+
+
+def test_import_without_numpy_fails_at_import_with_a_clear_message(tmp_path):
+    # A numpy that cannot be imported, first on the path.
+    (tmp_path / "numpy").mkdir()
+    (tmp_path / "numpy" / "__init__.py").write_text("raise ImportError(\"No module named 'numpy'\")\n")
+    package = os.path.dirname(os.path.dirname(os.path.abspath(stwo.__file__)))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), package]))
+    run = subprocess.run([sys.executable, "-c", "import stwo"], capture_output=True, text=True, env=env)
+    assert run.returncode == 1
+    last = run.stderr.strip().splitlines()[-1]
+    assert last.startswith("ImportError: stwo needs numpy (No module named 'numpy'): install it"), run.stderr
