@@ -1,9 +1,13 @@
 #!/usr/bin/python3
-"""Browser tests of `stwo report` in Debian's headless Chromium (SPEC §11):
+"""Browser tests of `stwo report` in Debian's headless Chromium (docs/FORMATS.md):
 the default scenario's N = 200 report (vanilla and stwo) loads from file://
 without console errors or network requests, setTime moves UAVs to the pixels
 their paths give, clicking and selecting a UAV shows it, the map is not blank;
-a scenario whose names carry markup shows them as text and runs none of it.
+the first view shows the busiest step and a fleet panel; the link-load chart
+has a legend naming every link in colours of its own; the metrics carry the
+CLI's labels and units; nothing is cut off at 900 and 1400 px wide (screenshots
+report-900.png, report-1400.png land in WORK_DIR); a scenario whose names
+carry markup shows them as text and runs none of it.
 
     test_report.py STWO_BINARY WORK_DIR
 """
@@ -16,6 +20,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cdp import Browser  # noqa: E402
+from test_report_layout import test_first_view, test_link_legend, test_metric_labels, test_nothing_clipped  # noqa
 
 EVIL = "</script><img src=x onerror=alert(1)>"
 failures = []
@@ -66,6 +71,7 @@ def test_default_report(browser):
     t0 = time.time()
     open_report(browser, "report.html")
     print("     report of 2 x 200 UAVs ready in %.2f s" % (time.time() - t0))
+    test_first_view(browser, check, results["vanilla"])
     check(browser.eval("window.stwoReport.methods") == ["vanilla", "stwo"], "methods lists both results")
     check(browser.eval("window.stwoReport.uavIds") == [u["id"] for u in results["stwo"]["uavs"]], "uavIds")
     check(browser.eval("window.stwoReport.setMethod('stwo')") is True, "setMethod('stwo')")
@@ -166,6 +172,9 @@ def test_default_report(browser):
     shot = Image.open(io.BytesIO(browser.screenshot())).convert("RGB")
     colours = len(set(shot.getdata()))
     check(colours > 200, "screenshot is not blank: %d distinct colours" % colours)
+    test_link_legend(browser, check, result["scenario"])
+    test_metric_labels(browser, check, stwo, results)
+    test_nothing_clipped(browser, check, result["scenario"])
     check(browser.errors() == [], "no console error: %s" % browser.errors())
     page_url = "file://" + os.path.abspath("report.html")
     extra = [u for u in browser.requests() if u != page_url]

@@ -3,7 +3,11 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <set>
+#include <string_view>
+#include <utility>
 
+#include "stwo/eval/metric_labels.hpp"
 #include "stwo/io/result_file.hpp"
 #include "stwo/io/scenario_io.hpp"
 #include "stwo/model/geometry.hpp"
@@ -24,6 +28,62 @@ std::string agg_group(const Scenario& s, const BaseStation& b) {
     for (const Link& l : s.links)
       if (l.name == name && l.kind == "agg_core") return name;
   return b.backhaul.empty() ? std::string() : b.backhaul.back();
+}
+
+// "A-B" as {A, B}; {} unless the name is two non-empty parts joined by one '-'.
+std::pair<std::string, std::string> link_ends(const std::string& name) {
+  const auto dash = name.find('-');
+  if (dash == std::string::npos || dash == 0 || dash + 1 == name.size() || name.find('-', dash + 1) != std::string::npos)
+    return {};
+  return {name.substr(0, dash), name.substr(dash + 1)};
+}
+
+// The AGG's own name, from the names of its links: the node a member's bs_agg
+// link and the group's agg_core link share (BS1-AGG1 and AGG1-CORE: AGG1),
+// else the near end of the agg_core link or the far end of the bs_agg link;
+// "AGG <n>" when the names say nothing.
+std::string agg_name(const Scenario& s, const BaseStation& b, const std::string& group, int n) {
+  std::pair<std::string, std::string> up, core;
+  for (const std::string& name : b.backhaul)
+    for (const Link& l : s.links)
+      if (l.name == name && l.kind == "bs_agg" && up.first.empty()) up = link_ends(name);
+  for (const Link& l : s.links)
+    if (l.name == group && l.kind == "agg_core") core = link_ends(group);
+  if (!up.first.empty() && !core.first.empty()) {
+    for (const std::string& a : {up.second, up.first})
+      if (a == core.first || a == core.second) return a;
+  }
+  if (!core.first.empty()) return core.first;
+  if (!up.first.empty()) return up.second;
+  return "AGG " + std::to_string(n);
+}
+
+// The metrics table's rows, labelled as the CLI labels them: the shared
+// table's order, the per-kind peak loads after Hotspot (as compare's CSV
+// orders them), then any key the table does not know, as it is stored.
+json metric_rows(const std::vector<ReportInput>& inputs) {
+  std::set<std::string> present, kinds;  // metric keys in any result; link kinds in peak_load_by_kind
+  for (const ReportInput& in : inputs)
+    for (const auto& [key, v] : in.result.reported_metrics.items()) {
+      present.insert(key);
+      if (key == kPeakLoadByKindKey && v.is_object())
+        for (const auto& kind : v.items()) kinds.insert(kind.key());
+    }
+  json rows = json::array();
+  auto row = [&](std::string_view key, const std::string& sub, const std::string& label, double scale, int decimals) {
+    rows.push_back({{"key", key}, {"sub", sub}, {"label", label}, {"scale", scale}, {"decimals", decimals}});
+  };
+  std::set<std::string> unlabelled = present;
+  unlabelled.erase(std::string(kPeakLoadByKindKey));
+  for (const MetricLabel& m : kMetricLabels) {
+    if (!present.count(std::string(m.key))) continue;
+    unlabelled.erase(std::string(m.key));
+    row(m.key, "", std::string(m.label), m.scale, m.decimals);
+    if (m.key == "hotspot_ratio")
+      for (const std::string& kind : kinds) row(kPeakLoadByKindKey, kind, peak_load_by_kind_label(kind), 100, 2);
+  }
+  for (const std::string& key : unlabelled) row(key, "", key, 1, 4);
+  return rows;
 }
 
 // Run lengths of the coverage-hole mask over node indices, starting with a run
@@ -57,9 +117,14 @@ json scenario_part(const Scenario& s, const World& world) {
                          {"rings", std::move(rings)}});
   }
   json bss = json::array();
-  for (const BaseStation& b : s.base_stations)
+  std::map<std::string, std::string> agg_names;  // group -> the AGG's name, from its first BS
+  for (const BaseStation& b : s.base_stations) {
+    const std::string group = agg_group(s, b);
+    if (!agg_names.count(group))
+      agg_names[group] = agg_name(s, b, group, static_cast<int>(agg_names.size()) + 1);
     bss.push_back({{"name", b.name}, {"x", b.x}, {"y", b.y}, {"height_m", b.height_m},
-                   {"backhaul", b.backhaul}, {"agg", agg_group(s, b)}});
+                   {"backhaul", b.backhaul}, {"agg", group}, {"agg_name", agg_names[group]}});
+  }
   json links = json::array();
   for (const Link& l : s.links)
     links.push_back({{"name", l.name}, {"kind", l.kind}, {"capacity_gbps", l.capacity_gbps}});
@@ -122,7 +187,7 @@ json report_data(const std::vector<ReportInput>& inputs) {
     throw InputError(inputs.front().path + ": scenario." + e.what());
   }
   return {{"schema", "stwo.report-data/1"}, {"scenario", scenario_part(inputs.front().result.scenario, *world)},
-          {"results", std::move(results)}};
+          {"results", std::move(results)}, {"metric_rows", metric_rows(inputs)}};
 }
 
 }  // namespace stwo

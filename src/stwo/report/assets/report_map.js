@@ -22,6 +22,12 @@
   const aggNames = [...new Set(bss.map((b) => b.agg))];
   const aggOf = bss.map((b) => aggNames.indexOf(b.agg));
   const aggColour = aggNames.map((_, g) => 'hsl(' + ((g * 97 + 200) % 360) + ',45%,35%)');
+  const aggLabel = aggNames.map((name) => bss.find((b) => b.agg === name).agg_name);
+  // Links have their own colours (the load chart and its legend), apart from the BSs'.
+  const linkPalette = ['#e69f00', '#56b4e9', '#009e73', '#0072b2', '#d55e00', '#cc79a7', '#000000', '#6a3d9a',
+    '#999933', '#b15928'];
+  const linkColour = sc.links.map((_, l) => l < linkPalette.length ? linkPalette[l]
+    : 'hsl(' + ((l * 137.508 + 60) % 360).toFixed(1) + ',70%,32%)');
 
   // Coverage holes as row runs [i0, j, i1] (node indices, inclusive).
   const holeRects = [];
@@ -58,11 +64,16 @@
         serv[idx] = u.serving[s];
       }
     });
+    // Airborne UAVs per step; the first view opens at the (first) busiest step.
+    const flying = new Int32Array(steps);
+    for (const u of r.uavs) for (let s = 0; s < u.path.length; ++s) ++flying[u.departure + s];
+    let busiest = 0;
+    for (let s = 1; s < steps; ++s) if (flying[s] > flying[busiest]) busiest = s;
     const index = new Map(r.uavs.map((u, k) => [u.id, k]));
     let maxRatio = 1;
     const ratios = r.link_loads.map((series, l) => series.map((v) => v / sc.links[l].capacity_gbps));
     for (const s of ratios) for (const v of s) maxRatio = Math.max(maxRatio, v);
-    return { r, n, steps, xs, ys, serv, index, ratios, maxRatio };
+    return { r, n, steps, xs, ys, serv, index, ratios, maxRatio, flying, busiest };
   }
 
   const prepared = new Map();
@@ -120,24 +131,30 @@
       bg.stroke();
     }
     // Backhaul grouping: each AGG at the centre of its BSs, joined to them.
-    bg.font = 11 * dpr + 'px sans-serif';
+    const markers = [], labelled = [];  // [x, y, half size]; [text, x, y, half size of its marker, colour]
     aggNames.forEach((name, g) => {
       const members = bss.filter((_, b) => aggOf[b] === g);
-      const cx = members.reduce((s, b) => s + b.x, 0) / members.length;
-      const cy = members.reduce((s, b) => s + b.y, 0) / members.length;
+      let cx = px(members.reduce((s, b) => s + b.x, 0) / members.length);
+      let cy = py(members.reduce((s, b) => s + b.y, 0) / members.length);
+      if (members.length === 1) {  // beside its one BS, towards the map's centre, not hidden under it
+        const dx = px(worldW / 2) - cx, dy = py(worldH / 2) - cy, d = Math.hypot(dx, dy) || 1;
+        cx += 26 * dpr * dx / d;
+        cy += 26 * dpr * dy / d;
+      }
       bg.strokeStyle = aggColour[g];
       bg.lineWidth = 1.5 * dpr;
       bg.setLineDash([6 * dpr, 4 * dpr]);
       bg.beginPath();
-      for (const b of members) { bg.moveTo(px(cx), py(cy)); bg.lineTo(px(b.x), py(b.y)); }
+      for (const b of members) { bg.moveTo(cx, cy); bg.lineTo(px(b.x), py(b.y)); }
       bg.stroke();
       bg.setLineDash([]);
       const s = 6 * dpr;
       bg.fillStyle = aggColour[g];
       bg.beginPath();
-      bg.moveTo(px(cx), py(cy) - s); bg.lineTo(px(cx) + s, py(cy)); bg.lineTo(px(cx), py(cy) + s); bg.lineTo(px(cx) - s, py(cy));
+      bg.moveTo(cx, cy - s); bg.lineTo(cx + s, cy); bg.lineTo(cx, cy + s); bg.lineTo(cx - s, cy);
       bg.fill();
-      bg.fillText(name, px(cx) + s + 2, py(cy) + 4 * dpr);
+      markers.push([cx, cy, s]);
+      labelled.push([aggLabel[g], cx, cy, s, aggColour[g]]);
     });
     bss.forEach((b, i) => {
       bg.beginPath();
@@ -147,12 +164,61 @@
       bg.lineWidth = 2.5 * dpr;
       bg.strokeStyle = aggColour[aggOf[i]];
       bg.stroke();
-      bg.fillStyle = '#111';
-      bg.fillText(b.name, px(b.x) + 9 * dpr, py(b.y) - 8 * dpr);
+      markers.push([px(b.x), py(b.y), 8 * dpr]);
+      labelled.push([b.name, px(b.x), py(b.y), 8 * dpr, '#111']);
     });
+    placeLabels(labelled, markers);
     bgPixels = new Uint32Array(bg.getImageData(0, 0, bgCanvas.width, bgCanvas.height).data.buffer);
     bgDirty = false;
     trailUpTo = -1;
+  }
+
+  // Map labels go beside their marker on the side (right, left, above, below,
+  // then the diagonals) that keeps them inside the canvas and off the other
+  // markers and labels; one that fits nowhere is left out rather than drawn
+  // over another. `labelBoxes` (canvas pixels) is what the test hook reports.
+  let labelBoxes = [];
+  function placeLabels(items, markers) {
+    const h = 13 * dpr, gap = 3 * dpr, w = bgCanvas.width, H = bgCanvas.height, placed = [];
+    const overlap = (a, b) => Math.max(0, Math.min(a[0] + a[2], b[0] + b[2]) - Math.max(a[0], b[0])) *
+      Math.max(0, Math.min(a[1] + a[3], b[1] + b[3]) - Math.max(a[1], b[1]));
+    bg.font = 11 * dpr + 'px sans-serif';
+    bg.textBaseline = 'middle';
+    labelBoxes = [];
+    for (const [text, x, y, r, colour] of items) {
+      if (x < 0 || y < 0 || x > w || y > H) continue;  // its marker is off the map
+      const tw = bg.measureText(text).width + 2 * dpr, d = r + gap;
+      const candidates = [[x + d, y - h / 2], [x - d - tw, y - h / 2], [x - tw / 2, y - d - h], [x - tw / 2, y + d],
+        [x + d * 0.7, y - d * 0.7 - h], [x + d * 0.7, y + d * 0.7], [x - d * 0.7 - tw, y - d * 0.7 - h],
+        [x - d * 0.7 - tw, y + d * 0.7]];
+      let best = null, bestCost = Infinity;
+      for (const [l, t] of candidates) {
+        const box = [l, t, tw, h];
+        if (l < 0 || t < 0 || l + tw > w || t + h > H) continue;
+        let cost = 0;
+        for (const p of placed) cost += overlap(box, p) * 4;
+        for (const [mx, my, mr] of markers) cost += overlap(box, [mx - mr, my - mr, 2 * mr, 2 * mr]);
+        if (cost < bestCost) { best = box; bestCost = cost; }
+        if (cost === 0) break;
+      }
+      if (!best || placed.some((p) => overlap(best, p) > 0)) continue;
+      placed.push(best);
+      const [l, t] = best;
+      labelBoxes.push({ text, x: l, y: t, w: tw, h, colour });
+    }
+    bg.textBaseline = 'alphabetic';
+  }
+  // Drawn over trails and UAVs, each frame, so that nothing hides them.
+  function drawLabels() {
+    ctx.font = 11 * dpr + 'px sans-serif';
+    ctx.textBaseline = 'middle';
+    for (const { text, x, y, w, h, colour } of labelBoxes) {
+      ctx.fillStyle = 'rgba(255,255,255,0.8)';
+      ctx.fillRect(x, y, w, h);
+      ctx.fillStyle = colour;
+      ctx.fillText(text, x + dpr, y + h / 2);
+    }
+    ctx.textBaseline = 'alphabetic';
   }
 
   const trailMode = () => $('trails').value;
@@ -241,6 +307,7 @@
       dots[bs].arc(x, y, rad, 0, 2 * Math.PI);
     }
     dots.forEach((d, bs) => { ctx.fillStyle = bsColour[bs]; ctx.fill(d); });
+    drawLabels();
     if (selected !== null) drawSelected();
     drawUavChart();
     drawLoadCursor();

@@ -42,17 +42,18 @@
     cur.ratios.forEach((series, l) => {
       g.beginPath();
       series.forEach((v, s) => (s ? g.lineTo(f.x(s), f.y(v)) : g.moveTo(f.x(s), f.y(v))));
-      g.strokeStyle = colourOf(l);
-      g.lineWidth = 1.2 * dpr;
+      g.strokeStyle = linkColour[l];
+      g.lineWidth = linkWidth(l) * dpr;
       g.stroke();
     });
-    for (const [v, colour, label] of [[sc.theta, '#ef6c00', '\u03b8 = ' + sc.theta], [1, '#c62828', '1.0']]) {
+    // 1.0 labelled above its line, theta (just below 1 as a rule) below its line.
+    for (const [v, colour, label, dy] of [[sc.theta, '#ef6c00', '\u03b8 = ' + sc.theta, 11], [1, '#c62828', '1.0', -3]]) {
       g.setLineDash([5 * dpr, 4 * dpr]);
       g.strokeStyle = colour;
       g.beginPath(); g.moveTo(f.l, f.y(v)); g.lineTo(f.r, f.y(v)); g.stroke();
       g.setLineDash([]);
       g.fillStyle = colour;
-      g.fillText(label, f.r - 40 * dpr, f.y(v) - 3 * dpr);
+      g.fillText(label, f.r - 40 * dpr, f.y(v) + dy * dpr);
     }
   }
   function drawLoadCursor() {
@@ -63,10 +64,25 @@
     g.strokeStyle = '#000';
     g.beginPath(); g.moveTo(loadFrame.x(t), loadFrame.top); g.lineTo(loadFrame.x(t), loadFrame.b); g.stroke();
   }
+  // AGG-core links carry whole groups: drawn thicker than the BS-AGG links.
+  const linkWidth = (l) => sc.links[l].kind === 'agg_core' ? 2.4 : 1.2;
+  function buildLinkLegend() {
+    const legend = $('link-legend');
+    sc.links.forEach((link, l) => {
+      const item = el('span'), sw = el('span');
+      item.className = 'link-item';
+      item.title = link.kind + ', ' + link.capacity_gbps + ' Gbps';
+      sw.className = 'line-swatch';
+      sw.style.background = linkColour[l];
+      sw.style.height = linkWidth(l) + 1 + 'px';
+      item.append(sw, document.createTextNode(link.name));
+      legend.append(item);
+    });
+  }
   loadChart.addEventListener('mousemove', (e) => {
     if (!loadFrame) return;
     const s = Math.max(0, Math.min(cur.steps - 1, loadFrame.s(e.offsetX * dpr)));
-    const rows = cur.ratios.map((series, l) => [series[s] ?? 0, l]).sort((a, b) => b[0] - a[0]).slice(0, 5);
+    const rows = cur.ratios.map((series, l) => [series[s] ?? 0, l]).sort((a, b) => b[0] - a[0]).slice(0, 3);
     $('load-hover').textContent = 't = ' + s + '\n' + rows.map(([v, l]) =>
       sc.links[l].name + ': ' + v.toFixed(3) + '  (' + cur.r.link_loads[l][s] + ' / ' + sc.links[l].capacity_gbps +
       ' Gbps)').join('\n');
@@ -78,12 +94,7 @@
     const g = uavChart.getContext('2d');
     g.clearRect(0, 0, uavChart.width, uavChart.height);
     const k = selected === null ? undefined : cur.index.get(selected);
-    if (k === undefined) {
-      g.fillStyle = '#777';
-      g.font = 12 * dpr + 'px sans-serif';
-      g.fillText('select a UAV (click it on the map, or type its id)', 10 * dpr, 30 * dpr);
-      return;
-    }
+    if (k === undefined) { drawFleetChart(g); return; }
     const u = cur.r.uavs[k];
     const lo = Math.min(sc.rsrp_target_dbm, ...u.rsrp) - 2, hi = Math.max(sc.rsrp_target_dbm, ...u.rsrp) + 2;
     const f = chartFrame(uavChart, cur.steps, lo, hi);
@@ -107,11 +118,44 @@
     g.beginPath(); g.moveTo(f.x(t), f.top); g.lineTo(f.x(t), f.b); g.stroke();
   }
 
+  // With no UAV selected the panel shows the fleet: how many fly, wait and
+  // have arrived, and the busiest link now; its chart, UAVs airborne per step.
+  function drawFleetChart(g) {
+    let top = 1;
+    for (const v of cur.flying) top = Math.max(top, v);
+    const f = chartFrame(uavChart, cur.steps, 0, top * 1.05), ticks = [];
+    for (let v = 0, d = Math.max(1, Math.ceil(top / 4)); v <= top; v += d) ticks.push(v);
+    axes(g, f, 0, top * 1.05, ticks, String, cur.steps);
+    g.beginPath();
+    cur.flying.forEach((v, s) => (s ? g.lineTo(f.x(s), f.y(v)) : g.moveTo(f.x(s), f.y(v))));
+    g.strokeStyle = '#37474f';
+    g.lineWidth = 1.5 * dpr;
+    g.stroke();
+    g.strokeStyle = '#000';
+    g.lineWidth = 1;
+    g.beginPath(); g.moveTo(f.x(t), f.top); g.lineTo(f.x(t), f.b); g.stroke();
+  }
+  function fleetSummary() {
+    let waiting = 0, arrived = 0, busiest = -1;
+    for (const u of cur.r.uavs) {
+      if (u.departure > t) ++waiting;
+      else if (u.departure + u.path.length <= t) ++arrived;
+    }
+    cur.ratios.forEach((series, l) => { if (busiest < 0 || series[t] > cur.ratios[busiest][t]) busiest = l; });
+    let text = 't = ' + t + ': ' + cur.flying[t] + ' of ' + cur.n + ' UAVs airborne, ' + waiting + ' waiting, ' +
+      arrived + ' arrived; most airborne: ' + cur.flying[cur.busiest] + ' at t = ' + cur.busiest;
+    if (busiest >= 0)
+      text += '\nbusiest link now: ' + sc.links[busiest].name + ', ' + (100 * (cur.ratios[busiest][t] ?? 0)).toFixed(2) +
+        ' % of capacity';
+    return text + '\n(line: UAVs airborne per step; click a UAV or type its id to see its flight)';
+  }
+
   function updateUavInfo() {
     const info = $('uav-info');
     const k = selected === null ? undefined : cur.index.get(selected);
-    $('selected-id').textContent = k === undefined ? 'none selected' : String(selected);
-    if (k === undefined) { info.textContent = ''; return; }
+    $('panel-title').textContent = k === undefined ? 'Fleet' : 'UAV';
+    $('selected-id').textContent = k === undefined ? '' : String(selected);
+    if (k === undefined) { info.textContent = fleetSummary(); return; }
     const u = cur.r.uavs[k], s = t - u.departure;
     let now = 'not airborne at t = ' + t;
     if (s >= 0 && s < u.path.length)
@@ -150,18 +194,13 @@
     head.append(el('th', 'metric'));
     data.results.forEach((r) => { const th = el('th', r.label + (r.name !== r.label ? ' (' + r.name + ')' : '')); th.dataset.method = r.name; head.append(th); });
     table.append(head);
-    const keys = [];
-    for (const [key, v] of Object.entries(data.results[0].metrics)) {
-      if (v !== null && typeof v === 'object') for (const sub of Object.keys(v)) keys.push([key, sub]);
-      else keys.push([key, null]);
-    }
-    for (const [key, sub] of keys) {
+    for (const row of data.metric_rows) {
       const tr = el('tr');
-      tr.append(el('td', sub ? key + '.' + sub : key));
+      tr.append(el('td', row.label));
       for (const r of data.results) {
-        let v = r.metrics[key];
-        if (sub) v = v ? v[sub] : undefined;
-        const td = el('td', typeof v === 'number' ? (Number.isInteger(v) ? String(v) : v.toFixed(4)) : String(v ?? ''));
+        let v = r.metrics[row.key];
+        if (row.sub) v = v ? v[row.sub] : undefined;
+        const td = el('td', typeof v === 'number' ? (v * row.scale).toFixed(row.decimals) : '\u2013');
         td.dataset.method = r.name;
         tr.append(td);
       }
@@ -190,7 +229,7 @@
       const item = el('span'), sw = el('span');
       sw.className = 'swatch';
       sw.style.background = bsColour[i];
-      item.append(sw, document.createTextNode(b.name + ' (' + b.agg + ')'));
+      item.append(sw, document.createTextNode(b.name + ' (' + aggLabel[aggOf[i]] + ')'));
       legend.append(item);
     });
     const holes = el('span'), sw = el('span');
@@ -289,6 +328,7 @@
   window.addEventListener('resize', () => { resize(); loadFrame = null; render(); });
 
   buildLegend();
+  buildLinkLegend();
   buildMetrics();
   resize();
 
@@ -310,8 +350,11 @@
     },
     // canvas pixel = (offsetX + x * scale, offsetY + (worldHeight - y) * scale), x, y in metres
     view: () => ({ scale: view.scale, offsetX: view.ox, offsetY: view.oy, worldHeight: worldH }),
+    // The map's labels as last drawn: [{text, x, y, w, h}] in canvas pixels.
+    labels: () => labelBoxes.map((b) => ({ ...b })),
   };
   setMethod(data.results[0].name);
+  setTime(cur.busiest);
   // A link can open a state: report.html#method=stwo&t=120&uav=42&follow=0.
   const state = new URLSearchParams(location.hash.slice(1));
   if (state.has('method')) setMethod(state.get('method'));
