@@ -99,11 +99,12 @@ def test_nothing_clipped(browser, check, scenario):
         vw, vh = browser.eval("[innerWidth, innerHeight]")
         check(vw == width, "viewport %d x %d" % (vw, vh))
         check(browser.eval("document.documentElement.scrollWidth") <= vw, "%d px: no horizontal scrolling" % width)
-        for part in parts:
-            for left, top, right, bottom in box(browser, part):
-                inside = left >= 0 and right <= vw + 0.5 and (width < 1000 or bottom <= vh + 0.5)
-                check(inside, "%d px: %s inside the %s [%d, %d, %d, %d]" % (
-                    width, part, "width" if width < 1000 else "screen", left, top, right, bottom))
+        for part in parts:  # below 1000 px the panels stack and the page scrolls down, never sideways
+            boxes = box(browser, part)
+            out = [[round(v) for v in b] for b in boxes
+                   if b[0] < 0 or b[2] > vw + 0.5 or (width >= 1000 and b[3] > vh + 0.5)]
+            check(boxes and not out, "%d px: %s inside the %s (outside: %s)" % (
+                width, part, "width" if width < 1000 else "screen", out))
         if width >= 1000:
             check(browser.eval("document.documentElement.scrollHeight") <= vh, "%d px: the page fits one screen" % width)
             check(browser.eval("(a => a.scrollHeight <= a.clientHeight)(document.querySelector('aside'))"),
