@@ -6,13 +6,13 @@ import re
 
 
 def busiest_step(result):
-    """The first step with the most UAVs airborne (departure..arrival), and how many."""
+    """The last step with the most UAVs airborne (departure..arrival), and how many."""
     steps = len(result["links"][0]["load_gbps"])
     flying = [0] * steps
     for u in result["uavs"]:
         for s in range(len(u["path"])):
             flying[u["departure"] + s] += 1
-    best = max(range(steps), key=lambda s: (flying[s], -s))
+    best = max(range(steps), key=lambda s: (flying[s], s))
     return best, flying[best]
 
 
@@ -20,7 +20,7 @@ def test_first_view(browser, check, result):
     """Right after loading (no #t= in the URL): the busiest step, its UAVs drawn, a fleet panel."""
     t, flying = busiest_step(result)
     check(t > 0 and browser.eval("window.stwoReport.time()") == t,
-          "the first view opens at the busiest step t = %d (%d UAVs airborne), not t = 0" % (t, flying))
+          "the first view opens at the last busiest step t = %d (%d UAVs airborne, trails so far), not t = 0" % (t, flying))
     drawn = browser.eval("window.stwoReport.uavIds.filter(id => window.stwoReport.uavPixel(id) !== null).length")
     check(drawn == flying, "the first view draws every airborne UAV (%d of %d)" % (drawn, flying))
     check(browser.eval("window.stwoReport.selectedUav()") is None, "no UAV is selected at first")

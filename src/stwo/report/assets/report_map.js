@@ -64,11 +64,13 @@
         serv[idx] = u.serving[s];
       }
     });
-    // Airborne UAVs per step; the first view opens at the (first) busiest step.
+    // Airborne UAVs per step; the first view opens at the last step with the
+    // most airborne (all of them at t = 0 when all depart at once): the most
+    // UAVs, and the most of their trails.
     const flying = new Int32Array(steps);
     for (const u of r.uavs) for (let s = 0; s < u.path.length; ++s) ++flying[u.departure + s];
     let busiest = 0;
-    for (let s = 1; s < steps; ++s) if (flying[s] > flying[busiest]) busiest = s;
+    for (let s = 1; s < steps; ++s) if (flying[s] >= flying[busiest]) busiest = s;
     const index = new Map(r.uavs.map((u, k) => [u.id, k]));
     let maxRatio = 1;
     const ratios = r.link_loads.map((series, l) => series.map((v) => v / sc.links[l].capacity_gbps));
