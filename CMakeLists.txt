@@ -92,7 +92,7 @@ target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
 # --shard auto (Slurm job arrays).
 target_sources(stwo_core PRIVATE src/stwo/sweep/shard_env.cpp)
 
-# `stwo import` (SPEC §9): the only part that needs GDAL.
+# `stwo import` (docs/FORMATS.md): the only part that needs GDAL.
 add_library(stwo_import
   src/stwo/io/import_csv.cpp
   src/stwo/io/import_frame.cpp
@@ -122,7 +122,7 @@ target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
 # (override with the STWO_TOOLS_DIR environment variable).
 target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
 
-# Exports and the HTML report (SPEC §10, §11): PROJ turns local metres into
+# Exports and the HTML report (docs/FORMATS.md, §11): PROJ turns local metres into
 # lon/lat, GDAL's CPL escapes CSV fields and XML text.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STWO_PROJ REQUIRED IMPORTED_TARGET proj)

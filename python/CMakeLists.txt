@@ -1,4 +1,4 @@
-# The `stwo` Python module (SPEC §14): stwo/_core (pybind11, over stwo_core
+# The `stwo` Python module (docs/PYTHON.md): stwo/_core (pybind11, over stwo_core
 # and the CLI's code paths) and stwo/__init__.py, assembled in build/python/
 # so that PYTHONPATH=build/python makes `import stwo` work. Built only when
 # pybind11 and the Python headers are found. Debian's /usr/bin/python3 is

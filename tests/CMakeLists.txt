@@ -28,7 +28,7 @@ target_compile_definitions(stwo_cli_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stw
 add_dependencies(stwo_cli_tests stwo)
 gtest_discover_tests(stwo_cli_tests DISCOVERY_TIMEOUT 60)
 
-# Issue 7 regressions through the real binary (no shell between test and stwo).
+# Hardening regressions through the real binary (no shell between test and stwo).
 add_executable(stwo_cli_hardening_tests test_cli_hardening.cpp)
 target_link_libraries(stwo_cli_hardening_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(stwo_cli_hardening_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
@@ -39,7 +39,7 @@ gtest_discover_tests(stwo_cli_hardening_tests DISCOVERY_TIMEOUT 60)
 target_sources(stwo_tests PRIVATE test_shard_env.cpp)
 target_sources(stwo_cli_tests PRIVATE test_cli_shard.cpp)
 
-# Issue 7's validated input through the real binary.
+# Validated input through the real binary.
 add_executable(stwo_cli_input_tests test_cli_input.cpp)
 target_link_libraries(stwo_cli_input_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(stwo_cli_input_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
@@ -53,7 +53,8 @@ add_test(NAME Exports.OutsideTools
 add_test(NAME Report.Browser
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_report.py $<TARGET_FILE:stwo>
                  ${CMAKE_CURRENT_BINARY_DIR}/browser-work)
-set_tests_properties(Report.Browser PROPERTIES TIMEOUT 120)
+# About 30 s on a quiet machine, 4 min when the two cores are shared with builds.
+set_tests_properties(Report.Browser PROPERTIES TIMEOUT 480)
 
 # ns-3 replays the exported ns-2 trace (built only when Debian's ns-3 is found).
 find_package(PkgConfig)
@@ -84,7 +85,7 @@ target_compile_definitions(stwo_import_tests PRIVATE STWO_BINARY="$<TARGET_FILE:
 add_dependencies(stwo_import_tests stwo)
 gtest_discover_tests(stwo_import_tests DISCOVERY_TIMEOUT 60)
 
-# Beyond the paper (issue 11): the PeakLoad bound, order strategies, costs, NC.
+# Beyond the paper: the PeakLoad bound, order strategies, costs, NC.
 target_sources(stwo_tests PRIVATE test_bound.cpp test_order.cpp test_negotiated.cpp test_beyond_costs.cpp)
 target_sources(stwo_cli_tests PRIVATE test_cli_beyond.cpp)
 # Coarse cost-to-go bounds and the region DP.

@@ -218,7 +218,7 @@ class Reference {
         if (s_.links[l].name == name) u = std::max(u, (L.gbps[l][t] + L.own_gbps) / s_.links[l].capacity_gbps);
     return u + s_.cost.k * std::pow(std::max(0.0, u - s_.cost.theta), 2);
   }
-  // Node part of the step cost into (i, j) at t, and the serving BS, per SPEC §3.
+  // Node part of the step cost into (i, j) at t, and the serving BS, per docs/MODEL.md.
   std::pair<double, int> node_cost(Method m, const Loads& L, int i, int j, int t) const {
     int best = -1;
     double best_key = 0, best_rsrp = 0, best_cost = 0;
@@ -245,7 +245,7 @@ class Reference {
     return {best_cost, best};
   }
 
-  // With a handover cost the serving BS is a choice (SPEC §12): every
+  // With a handover cost the serving BS is a choice (docs/BEYOND.md): every
   // eligible BS for the load-aware methods, the rule's for the others.
   std::vector<std::pair<double, int>> choices(Method m, const Loads& L, int i, int j, int t) const {
     if (!uses_load_feedback(m)) return {node_cost(m, L, i, j, t)};

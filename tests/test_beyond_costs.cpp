@@ -1,4 +1,4 @@
-// SPEC §12's extra costs stay exact: with cost.handover_cost (the serving BS
+// docs/BEYOND.md's extra costs stay exact: with cost.handover_cost (the serving BS
 // then a choice carried in the search state) and cost.count_own_traffic
 // (each UAV plans against U with its own rate), every planner's per-UAV cost
 // equals a brute-force Dijkstra over (node, t[, BS]) under the same load, the

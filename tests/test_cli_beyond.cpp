@@ -1,4 +1,4 @@
-// The beyond-the-paper commands and options (issue 11) through the real binary.
+// The beyond-the-paper commands and options through the real binary.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -163,7 +163,7 @@ TEST_F(Beyond, HandoverCostAndOwnTrafficPlanAndPassCheck) {
 
 namespace {
 
-// tools/report.py writes issue 11's table from the beyond/ sweeps that
+// tools/report.py writes the beyond-the-paper table from the beyond/ sweeps that
 // `reproduce` runs (made here by hand, small): one row per variant, each gap
 // its PeakLoad minus the bound.
 TEST_F(Beyond, ReportAddsTheBeyondTable) {
@@ -179,7 +179,7 @@ TEST_F(Beyond, ReportAddsTheBeyondTable) {
   const std::string cmd = "'" + python + "' '" STWO_TOOLS_DIR "/report.py' '" + (dir_ / "rep").string() + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::string report = slurp(dir_ / "rep" / "REPORT.md");
-  EXPECT_NE(report.find("## Beyond the paper (issue 11)"), std::string::npos) << report;
+  EXPECT_NE(report.find("## Beyond the paper"), std::string::npos) << report;
   for (const char* row : {"| STWO-NC |", "| STWO + own traffic |", "| STWO + handover cost 50 |",
                           "| STWO + handover cost 200 |"})
     EXPECT_NE(report.find(row), std::string::npos) << row;

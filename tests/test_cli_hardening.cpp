@@ -1,4 +1,4 @@
-// Issue 7 regressions through the real binary: reproduce without a shell,
+// Hardening regressions through the real binary: reproduce without a shell,
 // damaged sweep job files, merge that writes nothing until all inputs are
 // read, foreign --out directories, Ctrl-C during a sweep, --out = an input.
 #include <gtest/gtest.h>
@@ -45,7 +45,7 @@ TEST_F(Hardening, ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed) 
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(slurp_file(path(out) / "report-argv.txt").substr(0, out.size() + 1), out + "|");
   EXPECT_FALSE(fs::exists(path("pwned"))) << "a path must never reach a shell";
-  // Issue 11's part: its three sweeps and the bound of each seed.
+  // The beyond-the-paper part: its three sweeps and the bound of each seed.
   for (const char* part : {"methods", "own", "handover"})
     EXPECT_TRUE(fs::exists(path(out) / "beyond" / part / "summary.csv")) << part;
   EXPECT_EQ(slurp_file(path(out) / "beyond" / "bound.csv").substr(0, 37), "seed,peak_load_lower_bound,at_step\n1,");

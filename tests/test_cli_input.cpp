@@ -1,4 +1,4 @@
-// Issue 7 (validated input) through the real binary: each finding of the
+// Validated input through the real binary: each finding of the
 // issue's reproducers, refused or warned about with one clear message.
 #include <nlohmann/json.hpp>
 
@@ -44,7 +44,7 @@ TEST_F(CliInput, UnknownFieldsWarnAndStrictRefuses) {
   s["motion"]["allow_waits"] = true;
   s["uavs"][0]["rate"] = 10;
   s["radio"]["rsrp_tar_dbm"] = -70;
-  s["geo"] = {{"crs", "EPSG:32633"}, {"origin", {500000, 5000000}}};  // SPEC §9: known, not flagged
+  s["geo"] = {{"crs", "EPSG:32633"}, {"origin", {500000, 5000000}}};  // docs/FORMATS.md: known, not flagged
   write("typo.json", s.dump());
   CliRun r = stwo("plan --scenario typo.json --method vanilla --out out.json");
   EXPECT_EQ(r.status, 0) << r.err;

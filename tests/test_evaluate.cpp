@@ -1,4 +1,4 @@
-// SPEC §4 metrics on a hand-computed plan, and the re-evaluator catching
+// docs/MODEL.md metrics on a hand-computed plan, and the re-evaluator catching
 // tampered plans.
 #include <gtest/gtest.h>
 

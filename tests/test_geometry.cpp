@@ -1,4 +1,4 @@
-// Polygon buildings (SPEC §9) against independent references: point in
+// Polygon buildings (docs/FORMATS.md) against independent references: point in
 // polygon by winding angle, segment-prism by dense sampling plus an interval
 // computation, on many random footprints with holes.
 #include <gtest/gtest.h>

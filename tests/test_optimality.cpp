@@ -58,7 +58,7 @@ TEST_P(Optimality, EveryUavCostEqualsBruteForceDijkstra) {
 }
 
 // The same proof on cities of polygon footprints with holes and raised parts
-// (SPEC §9): no-fly from the reference's winding-number footprint test.
+// (docs/FORMATS.md): no-fly from the reference's winding-number footprint test.
 TEST_P(Optimality, PolygonBuildingsEveryUavCostEqualsBruteForce) {
   const Method method = GetParam();
   int polygons = 0, raised = 0, uavs_checked = 0;

@@ -1,4 +1,4 @@
-// Eq. (3), Eq. (4) and the line-of-sight test on hand-computed cases (SPEC §8).
+// Eq. (3), Eq. (4) and the line-of-sight test on hand-computed cases (docs/MODEL.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

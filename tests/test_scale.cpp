@@ -1,4 +1,4 @@
-// City-scale machinery (issue 8): the bucketed line-of-sight grid equals the
+// City-scale machinery: the bucketed line-of-sight grid equals the
 // brute-force test, the sparse radio lists equal Eq. (3) over every BS, and
 // World construction gives the same lists on 1 and 2 threads.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 7 (validated input): ranges, unique names, the backhaul topology, the
+// Validated input: ranges, unique names, the backhaul topology, the
 // unknown-field finder and the memory estimate, below the command line.
 #include <gtest/gtest.h>
 
@@ -157,7 +157,7 @@ TEST(KnownFields, WhatTheWriterWritesIsKnown) {
   Scenario s = default_scenario();
   s.uav_generator->count = static_cast<int>(s.uavs.size());
   EXPECT_TRUE(unknown_scenario_fields(scenario_to_json(s)).empty());
-  // SPEC §9's fields are known although other parts parse them.
+  // docs/FORMATS.md's fields are known although other parts parse them.
   json j = scenario_to_json(s);
   j["geo"] = {{"crs", "EPSG:32633"}, {"origin", {500000, 5000000}}};
   j["buildings"][0]["footprint"] = json::array();

@@ -1,5 +1,5 @@
 // The compiled world: no-fly nodes, coverage holes, legal moves, serving-BS
-// rules and ties, and the worked step cost of SPEC §8.
+// rules and ties, and the worked step cost of docs/MODEL.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -68,7 +68,7 @@ TEST(World, SnapRoundsToTheNearestNode) {
 }
 
 TEST(World, WorkedDiagonalStepCost) {
-  // SPEC §8: a diagonal step at 10 m into the node (300, 400) served by the BS
+  // docs/MODEL.md: a diagonal step at 10 m into the node (300, 400) served by the BS
   // at (0, 0, 25) with U_max = 0.9: 14.1421 + 32.6901 + 1908 = 1954.8322.
   Scenario s;
   s.grid = {41, 41, 10.0};

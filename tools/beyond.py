@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 11's evaluation: the methods and cost variants against the PeakLoad bound.
+"""The beyond-the-paper evaluation: the methods and cost variants against the PeakLoad bound.
 
 For each case (the default scenario at N = 120/200/240, and a generated "continuous
 operations" family: 4 goals, departures over 150 steps) and seed, runs

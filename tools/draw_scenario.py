@@ -62,7 +62,7 @@ def main(argv):
         # No-fly when the solid spans the altitude; a part starting above it is flown under.
         tall = b["height_m"] >= alt and b.get("min_height_m", 0.0) <= alt
         fill = "#555" if tall else "#bbb"
-        if "footprint" in b:  # polygon form (SPEC §9): outer ring and holes, even-odd fill
+        if "footprint" in b:  # polygon form (docs/FORMATS.md): outer ring and holes, even-odd fill
             rings = [b["footprint"]] + b.get("holes", [])
             d = " ".join("M " + " L ".join(f"{X(x):.1f},{Y(y):.1f}" for x, y in r) + " Z" for r in rings)
             out.append(f'<path d="{d}" fill="{fill}" fill-rule="evenodd" stroke="#333" stroke-width="0.6"/>')

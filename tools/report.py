@@ -7,7 +7,7 @@ DIR holds the sweeps uavs/, rate/, capacity/ and ablation/, each with the
 summary.csv that `stwo sweep` writes. Writes DIR/fig2a.png ... DIR/fig4b.svg
 (mean over seeds with 95 % confidence bands, one colour per method) and
 DIR/REPORT.md (our Table II beside the paper's, the paper's headline
-reductions recomputed from ours, and, when DIR/beyond/ is there, issue 11's
+reductions recomputed from ours, and, when DIR/beyond/ is there, the beyond-the-paper
 table: NC, own traffic and handover costs against the PeakLoad bound).
 """
 import csv
@@ -205,7 +205,7 @@ def report(out, data, figs):
 
 
 def beyond_section(out):
-    """Issue 11's table from DIR/beyond/{methods,own,handover}/summary.csv and bound.csv."""
+    """The beyond-the-paper table from DIR/beyond/{methods,own,handover}/summary.csv and bound.csv."""
     base = os.path.join(out, "beyond")
     parts = [("methods", None), ("own", "count_own_traffic"), ("handover", "handover_cost")]
     paths = [os.path.join(base, p, "summary.csv") for p, _ in parts] + [os.path.join(base, "bound.csv")]
@@ -223,7 +223,7 @@ def beyond_section(out):
                 name += f" + handover cost {float(r[param]):g}"
             rows.append((name, r))
     n, uavs = rows[0][1]["n"], rows[0][1]["uavs"]
-    lines = ["## Beyond the paper (issue 11)", "",
+    lines = ["## Beyond the paper", "",
              f"N = {float(uavs):g} on the default scenario, {n} seeds. The bound is `stwo bound`'s proven lower "
              f"bound on the PeakLoad of every plan (mean {100 * bound:.2f} %); gap = PeakLoad − bound in points "
              "(a mean gap of 0 means every seed's peak is optimal). STWO-NC is negotiated-congestion "

@@ -1,4 +1,4 @@
-// stwo._core: the native half of the `stwo` Python module (SPEC §14). It runs
+// stwo._core: the native half of the `stwo` Python module (docs/PYTHON.md). It runs
 // the C++ library through the CLI's own code paths (compile_world,
 // plan_with_progress, result_to_json), so a Result's to_json() is the text
 // `stwo plan --no-timing --out` writes, byte for byte. python/stwo/__init__.py

@@ -36,7 +36,7 @@ METHODS = ("vanilla", "signal", "optical", "stwo")
 
 def load_scenario(path_or_dict):
     """A scenario from a JSON file (str or path-like) or from a dict of the
-    file's shape (SPEC §6). Checked at once, as `stwo plan` checks it."""
+    file's shape (docs/FORMATS.md). Checked at once, as `stwo plan` checks it."""
     if isinstance(path_or_dict, Scenario):
         return path_or_dict
     if isinstance(path_or_dict, dict):

@@ -1,4 +1,4 @@
-"""The Python API (SPEC §14) against the command line: the same bytes, the same
+"""The Python API (docs/PYTHON.md) against the command line: the same bytes, the same
 messages, numpy arrays of the documented shapes."""
 import json
 import os
@@ -126,7 +126,7 @@ def test_errors_raise_value_error_with_the_cli_message(cli, tmp_path, monkeypatc
         (("plan", "--method", "astar"), lambda: stwo.plan(stwo.default_scenario(uavs=2), "astar")),
         (("plan", "--uavs", 0, "--method", "stwo"), lambda: stwo.plan(stwo.default_scenario(), uavs=0)),
         (("plan", "--uavs", 2, "--horizon", 20, "--method", "stwo"),
-         lambda: stwo.plan(stwo.default_scenario(uavs=2), horizon=20)),
+         lambda: stwo.plan(stwo.default_scenario(), uavs=2, horizon=20)),
         (("plan", "--scenario", "missing.json", "--method", "stwo"),
          lambda: stwo.load_scenario("missing.json")),
     ]

@@ -1,4 +1,4 @@
-// The `stwo` command line (SPEC §7): registers one command per cli/cmd_*.cpp,
+// The `stwo` command line (docs/CLI.md): registers one command per cli/cmd_*.cpp,
 // parses, runs it and maps errors to exit statuses.
 #include <iostream>
 #include <new>

@@ -1,4 +1,4 @@
-// `stwo bound`: a certified lower bound on every plan's PeakLoad (SPEC §12).
+// `stwo bound`: a certified lower bound on every plan's PeakLoad (docs/BEYOND.md).
 #include <iostream>
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-// `stwo compare`: several methods on one scenario, one row each (SPEC §7).
+// `stwo compare`: several methods on one scenario, one row each (docs/CLI.md).
 #include <algorithm>
 #include <iomanip>
 #include <iostream>

@@ -1,4 +1,4 @@
-// `stwo export`: a result as an ns-2 trace, CSV, GeoJSON or KML (SPEC §10).
+// `stwo export`: a result as an ns-2 trace, CSV, GeoJSON or KML (docs/FORMATS.md).
 #include <cmath>
 #include <iostream>
 

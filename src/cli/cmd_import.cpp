@@ -1,4 +1,4 @@
-// `stwo import` (SPEC §9): a scenario from real buildings and cell sites.
+// `stwo import` (docs/FORMATS.md): a scenario from real buildings and cell sites.
 #include <algorithm>
 #include <cctype>
 #include <cmath>

@@ -1,4 +1,4 @@
-// `stwo plan`: plan every UAV with one method, write a result file (SPEC §6, §7).
+// `stwo plan`: plan every UAV with one method, write a result file (docs/FORMATS.md, §7).
 #include <iostream>
 #include "stwo/eval/metrics.hpp"
 #include "stwo/io/files.hpp"

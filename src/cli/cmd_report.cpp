@@ -1,4 +1,4 @@
-// `stwo report`: one self-contained interactive HTML page (SPEC §11).
+// `stwo report`: one self-contained interactive HTML page (docs/FORMATS.md).
 #include <iostream>
 
 #include "stwo/io/files.hpp"

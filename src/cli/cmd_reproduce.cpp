@@ -77,7 +77,7 @@ void run_report_builder(const std::string& tools, const std::string& out) {
                    " (its own messages are above)" + csvs);
 }
 
-// Issue 11's table (REPORT.md, "Beyond the paper") at N = `uavs`: the four
+// The beyond-the-paper table (REPORT.md, "Beyond the paper") at N = `uavs`: the four
 // methods but Optical-only plus NC, STWO with own traffic and with handover
 // costs 50 and 200, and the PeakLoad bound of each seed (beyond/bound.csv).
 void run_beyond(const Scenario& base, int uavs, int seeds, int threads, const std::string& out) {

@@ -1,4 +1,4 @@
-// `stwo scenario`: write the resolved scenario (SPEC §7).
+// `stwo scenario`: write the resolved scenario (docs/CLI.md).
 #include <iostream>
 #include "stwo/io/files.hpp"
 #include "stwo/io/scenario_io.hpp"

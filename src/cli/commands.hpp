@@ -1,4 +1,4 @@
-// The `stwo` command line (SPEC §7). Two binaries share it: `stwo` holds every
+// The `stwo` command line (docs/CLI.md). Two binaries share it: `stwo` holds every
 // command but the three that need GDAL and PROJ (import, export, report),
 // which it hands to `stwo-geo` beside it, so that the others do not load
 // GDAL's hundred shared libraries (about 0.1 s and 35 MB per run).

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks of `stwo export` with outside tools (SPEC §10): GDAL's ogrinfo opens
+"""Checks of `stwo export` with outside tools (docs/FORMATS.md): GDAL's ogrinfo opens
 the GeoJSON, the KML parses as XML with one gx:Track per UAV, CSV row counts
 equal path lengths, lon/lat agree with PROJ's cs2cs, names with commas and
 quotes survive CSV, kml is refused without a geo block.

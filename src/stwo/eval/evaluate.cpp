@@ -63,7 +63,7 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
       for (int b : u.serving) in_range = in_range && b >= 0 && b < world.bs_count();
       if (in_range) final_load.add_traffic(u.departure, u.serving, u.rate_mbps);
     }
-  // Beyond the paper (SPEC §12): with a handover cost the serving BS is a
+  // Beyond the paper (docs/BEYOND.md): with a handover cost the serving BS is a
   // choice (any the method's search may pick, the rule's at the start), and
   // each change of BS costs H; with own traffic each UAV's U includes its rate.
   const double handover = scenario.cost.handover_cost;

@@ -1,4 +1,4 @@
-// SPEC §4 metrics, computed the same way for every method from the final
+// docs/MODEL.md metrics, computed the same way for every method from the final
 // paths and serving BSs.
 #pragma once
 

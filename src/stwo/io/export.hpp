@@ -1,4 +1,4 @@
-// Exports of a result file (SPEC §10): ns-2 mobility traces for ns-3, CSV
+// Exports of a result file (docs/FORMATS.md): ns-2 mobility traces for ns-3, CSV
 // tables, GeoJSON and KML. Every format is a pure function of the result, the
 // step duration and the start time, so reruns are byte-identical.
 #pragma once

@@ -13,7 +13,7 @@ namespace stwo::exporting {
 // Shortest text that reads back as the same double ("120", "14.142135623730951").
 std::string number(double v);
 
-// A grid node's point in local metres (SPEC §1: node (i, j) at (i·res, j·res)).
+// A grid node's point in local metres (docs/MODEL.md: node (i, j) at (i·res, j·res)).
 Point2 node_point(const Scenario& s, int node);
 
 // Local metres -> (lon, lat) in degrees through PROJ, from the scenario's geo

@@ -93,7 +93,7 @@ std::string export_kml(const LoadedResult& r, const ExportOptions& o) {
   const Scenario& s = r.scenario;
   if (!s.geo)
     throw InputError("scenario.geo: missing; kml needs lon/lat, so the scenario needs a geo block "
-                     "({\"crs\": ..., \"origin\": [E, N]}, SPEC §9)");
+                     "({\"crs\": ..., \"origin\": [E, N]}, docs/FORMATS.md)");
   const GeoTransform geo(*s.geo);
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

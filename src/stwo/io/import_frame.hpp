@@ -1,4 +1,4 @@
-// The local metric frame of an import (SPEC §9): the UTM zone of the area's
+// The local metric frame of an import (docs/FORMATS.md): the UTM zone of the area's
 // centre (WGS 84, EPSG:326zz north / 327zz south), origin at the south-west
 // corner of the area's projected envelope. Reprojection through GDAL/PROJ.
 #pragma once

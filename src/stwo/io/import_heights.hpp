@@ -1,4 +1,4 @@
-// Building heights from map tags (SPEC §9): "12 m", "12.5", "40 ft", level
+// Building heights from map tags (docs/FORMATS.md): "12 m", "12.5", "40 ft", level
 // counts, lists "2;4;11" (their largest number).
 #pragma once
 

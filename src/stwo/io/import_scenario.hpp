@@ -1,4 +1,4 @@
-// `stwo import` (SPEC §9): a plannable scenario from building footprints,
+// `stwo import` (docs/FORMATS.md): a plannable scenario from building footprints,
 // cell sites and a backhaul layout, in a local UTM frame recorded in `geo`.
 #pragma once
 

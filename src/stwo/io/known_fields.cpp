@@ -11,7 +11,7 @@ using nlohmann::json;
 
 // Known keys as a json tree: null = a leaf (any value, not descended),
 // an object = its known keys, [object] = an array of such objects.
-// SPEC §6 and §9 (geo, polygon buildings) are all here, parsed or not.
+// docs/FORMATS.md and §9 (geo, polygon buildings) are all here, parsed or not.
 const json& scenario_fields() {
   static const json fields = json::parse(R"({
     "schema": null, "name": null,

@@ -1,4 +1,4 @@
-// Result files (SPEC §6): self-contained JSON that can be re-evaluated
+// Result files (docs/FORMATS.md): self-contained JSON that can be re-evaluated
 // without the scenario file.
 #pragma once
 

@@ -95,7 +95,7 @@ Point2 as_point(const json& v, const std::string& path) {
   return {as_number(v[0], path + "[0]"), as_number(v[1], path + "[1]")};
 }
 
-// ---- polygon buildings and the geo block (SPEC §9) ----
+// ---- polygon buildings and the geo block (docs/FORMATS.md) ----
 std::vector<Point2> as_ring(const json& v, const std::string& path) {
   as_array(v, path);
   std::vector<Point2> ring;

@@ -1,4 +1,4 @@
-// Scenario files (SPEC §6): JSON <-> Scenario, with messages that name the field.
+// Scenario files (docs/FORMATS.md): JSON <-> Scenario, with messages that name the field.
 #pragma once
 
 #include <nlohmann/json.hpp>

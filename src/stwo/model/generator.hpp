@@ -1,4 +1,4 @@
-// Scenario generation: UAVs from a scenario's uav_generator (SPEC §5) and, for
+// Scenario generation: UAVs from a scenario's uav_generator (docs/MODEL.md) and, for
 // benchmarks and large studies, whole synthetic cities.
 #pragma once
 
@@ -40,7 +40,7 @@ struct CityOptions {
   std::optional<double> rsrp_min_dbm;  // attach floor written to radio.rsrp_min_dbm
 };
 
-// Applies `--preset district|city` (SPEC §13) to `options`; false for an unknown
+// Applies `--preset district|city` (docs/CLI.md) to `options`; false for an unknown
 // name. Explicit options are applied after it by the caller, so they override.
 bool apply_city_preset(const std::string& name, CityOptions& options);
 

@@ -34,7 +34,7 @@ class LoadState {
   // First step from which no UAV traffic has been added: C_opt is constant after it.
   int quiet_from() const { return quiet_from_; }
 
-  // SPEC §12 cost.count_own_traffic: the per-(t, BS) tables (U_max, C_opt,
+  // docs/BEYOND.md cost.count_own_traffic: the per-(t, BS) tables (U_max, C_opt,
   // min C_opt, background C_opt) as if `rate_mbps` more flowed on every link
   // of each BS's path, i.e. the cost the planned UAV itself adds. load_mbps()
   // and utilization() stay the traffic alone. 0 (the default) is the paper's

@@ -19,7 +19,7 @@ bool segment_hits_box(const Point3& p, const Point3& q, const Building& box);
 // buckets by x0..y1, which a polygon keeps as its bounding box.
 bool segment_hits_building(const Point3& p, const Point3& q, const Building& building);
 
-// True when any building blocks the straight UAV-BS segment (SPEC §1).
+// True when any building blocks the straight UAV-BS segment (docs/MODEL.md).
 bool line_of_sight_blocked(const Point3& uav, const Point3& bs,
                            const std::vector<Building>& buildings);
 

@@ -1,4 +1,4 @@
-// The scenario as a user writes it (SPEC §1, §5, §6): plain data, no derived tables.
+// The scenario as a user writes it (docs/MODEL.md, §5, §6): plain data, no derived tables.
 #pragma once
 
 #include <cstdint>
@@ -26,7 +26,7 @@ struct GridSpec {
   double resolution_m = 10.0;
 };
 
-// A building (SPEC §1, §9), closed solid in metres. Box form: [x0,x1] x [y0,y1]
+// A building (docs/MODEL.md, §9), closed solid in metres. Box form: [x0,x1] x [y0,y1]
 // x [min_height_m, height_m]. Polygon form (footprint non-empty): the footprint
 // minus its holes, extruded over [min_height_m, height_m]; x0..y1 then hold the
 // footprint's bounding box (set on parse) so code that buckets by box still works.
@@ -42,7 +42,7 @@ struct Building {
   bool is_polygon() const { return !footprint.empty(); }
 };
 
-// The local frame's place on Earth (SPEC §9): local (x, y) = projected
+// The local frame's place on Earth (docs/FORMATS.md): local (x, y) = projected
 // (E - origin_e, N - origin_n) in `crs`.
 struct GeoFrame {
   std::string crs;
@@ -94,10 +94,10 @@ struct CostParams {
   double gamma = 1800.0;
   double theta = 0.8;
   double k = 16.0;
-  // SPEC §12 (beyond the paper): added at every step whose serving BS differs
+  // docs/BEYOND.md (beyond the paper): added at every step whose serving BS differs
   // from the previous step's; > 0 makes the serving BS part of the search state.
   double handover_cost = 0.0;
-  // SPEC §12: U includes the planned UAV's own rate, so every airborne step
+  // docs/BEYOND.md: U includes the planned UAV's own rate, so every airborne step
   // costs its marginal load.
   bool count_own_traffic = false;
 };
@@ -112,7 +112,7 @@ struct MotionParams {
   std::optional<int> horizon;  // unset: 2 * (width + height)
 };
 
-// Optional tie of the local frame to the Earth (SPEC §9): local (x, y) =
+// Optional tie of the local frame to the Earth (docs/FORMATS.md): local (x, y) =
 // projected (E - origin_E, N - origin_N) in the CRS `crs` (PROJ string or EPSG code).
 struct Scenario {
   std::string name = "unnamed";
@@ -133,7 +133,7 @@ struct Scenario {
 };
 
 // Replaces the UAV list by `count` UAVs drawn from the scenario's generator
-// (SPEC §5): uniform start nodes in the start region, avoiding no-fly nodes,
+// (docs/MODEL.md): uniform start nodes in the start region, avoiding no-fly nodes,
 // coverage holes and the goal node. Deterministic in the seed.
 void regenerate_uavs(Scenario& scenario);
 

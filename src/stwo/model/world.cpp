@@ -207,7 +207,7 @@ void World::compute_radio(int threads) {
         if (radio.rsrp_min_dbm && r < *radio.rsrp_min_dbm) continue;
         row.push_back({r, static_cast<std::uint16_t>(b)});
       }
-      // RSRP descending, then BS index ascending (SPEC §3's tie rule).
+      // RSRP descending, then BS index ascending (docs/MODEL.md's tie rule).
       std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) {
         return a.first != b.first ? a.first > b.first : a.second < b.second;
       });

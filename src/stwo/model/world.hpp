@@ -41,7 +41,7 @@ class World {
   int node_j(int n) const { return n / width_; }
   Point3 node_point(int n) const;
 
-  // Nearest node of a point (SPEC §1 rounding), or -1 when off the grid.
+  // Nearest node of a point (docs/MODEL.md rounding), or -1 when off the grid.
   int snap(Point2 p) const;
 
   bool no_fly(int n) const { return no_fly_[n] != 0; }
@@ -67,7 +67,7 @@ class World {
     return signal_cost(scenario_.radio.rsrp_target_dbm, rsrp(n, bs));
   }
   // Eligible BSs at n, by RSRP descending then index ascending: scanning in this
-  // order with a strict "<" applies SPEC §3's tie rule by itself. Their C_sig
+  // order with a strict "<" applies docs/MODEL.md's tie rule by itself. Their C_sig
   // is then non-decreasing along the list, which lets a min over BSs stop
   // early (planners.hpp). The RSRPs are the doubles of Eq. (3), not narrowed.
   std::span<const std::uint16_t> eligible(int n) const {

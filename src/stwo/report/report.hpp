@@ -1,4 +1,4 @@
-// `stwo report` (SPEC §11): one self-contained interactive HTML page for one
+// `stwo report` (docs/FORMATS.md): one self-contained interactive HTML page for one
 // or more results of the same scenario.
 #pragma once
 

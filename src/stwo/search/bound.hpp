@@ -1,5 +1,5 @@
 // A certified lower bound on the PeakLoad of every plan of a scenario's UAVs
-// (SPEC §12, `stwo bound`): no choice of legal paths within the horizon and of
+// (docs/BEYOND.md, `stwo bound`): no choice of legal paths within the horizon and of
 // eligible serving BSs has max_{l,t} U_l(t) below it.
 #pragma once
 

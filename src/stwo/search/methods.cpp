@@ -1,4 +1,4 @@
-// The methods' names (SPEC §3's table) and which of them feed load back.
+// The methods' names (docs/MODEL.md's table) and which of them feed load back.
 #include <optional>
 #include <string>
 

@@ -1,4 +1,4 @@
-// Sequential planning order (SPEC §12, `--order`): which UAV the sequential
+// Sequential planning order (docs/BEYOND.md, `--order`): which UAV the sequential
 // methods plan first. Results always list the UAVs in the scenario's order.
 #pragma once
 

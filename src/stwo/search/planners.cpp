@@ -213,7 +213,7 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     bool stale_found = false;
     bool coarse_found = false;  // solved by the coarse DP (found or proven pathless)
     if constexpr (kLoadAware<Policy>) {
-      // SPEC §12 count_own_traffic: this UAV plans against U with its own rate
+      // docs/BEYOND.md count_own_traffic: this UAV plans against U with its own rate
       // added. A new rate can lower costs, which the tables' "load only grows"
       // (stale layers stay valid bounds) does not cover: they are rebuilt.
       if (own_traffic && load.own_rate() != spec.rate_mbps) {

@@ -1,4 +1,4 @@
-// The four methods of SPEC §3 as cost policies over one space-time search,
+// The four methods of docs/MODEL.md as cost policies over one space-time search,
 // and the multi-UAV driver of Alg. 1 (sequential load feedback).
 #pragma once
 
@@ -26,7 +26,7 @@ std::string method_label(Method m);    // paper name: "Vanilla A*", ...
 std::optional<Method> parse_method(const std::string& name);
 bool uses_load_feedback(Method m);
 
-// Serving-BS rules and node costs of SPEC §3's table. All scan the eligible BSs
+// Serving-BS rules and node costs of docs/MODEL.md's table. All scan the eligible BSs
 // in RSRP order with a strict "<", which applies the tie rule (higher RSRP,
 // then lower index).
 class VanillaPolicy {

@@ -220,7 +220,7 @@ struct Heuristic {
 // minimum-cost path (Alg. 1, lines 3-14). The heuristic's M(t) must cover
 // departure + horizon.
 //
-// Handover (SPEC §12, cost.handover_cost = H > 0): the state is (node, tau,
+// Handover (docs/BEYOND.md, cost.handover_cost = H > 0): the state is (node, tau,
 // serving BS) and the policy's for_each_choice lists the BSs the method may
 // serve from at (p, t) with their node costs (every eligible BS for the
 // load-aware methods, the strongest for the others); a step whose BS differs

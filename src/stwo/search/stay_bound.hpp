@@ -1,4 +1,4 @@
-// With a handover cost H (SPEC §12) the state carries its serving BS b, and
+// With a handover cost H (docs/BEYOND.md) the state carries its serving BS b, and
 // the plain heuristic h0(p, t), blind to handovers, leaves every state within
 // k*H of the optimum in the search's band. The stay bound raises it:
 //

@@ -1,6 +1,6 @@
 // Part 2 of 2 of the page's script (after report_map.js, in the same scope):
 // charts, the UAV panel, metrics, interaction, the URL state and the test
-// hook window.stwoReport (SPEC §11).
+// hook window.stwoReport (docs/FORMATS.md).
   // Charts: a static layer per method and size, a cursor per frame.
   function sizeChart(c) {
     const w = Math.round(c.clientWidth * dpr), h = Math.round(c.clientHeight * dpr);
@@ -332,7 +332,7 @@
   buildMetrics();
   resize();
 
-  // The test hook (SPEC §11).
+  // The test hook (docs/FORMATS.md).
   window.stwoReport = {
     ready: false,
     methods: data.results.map((r) => r.name),
