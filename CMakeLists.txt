@@ -125,15 +125,19 @@ target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STWO_PROJ REQUIRED IMPORTED_TARGET proj)
 include(cmake/report_assets.cmake)
-add_library(stwo_export
+# The report page needs neither GDAL nor PROJ: its own library, which the
+# planning service (stwo serve, in the GDAL-free stwo binary) serves too.
+add_library(stwo_report
   src/stwo/io/result_file.cpp
-  src/stwo/io/export_common.cpp
-  src/stwo/io/export_text.cpp
-  src/stwo/io/export_geo.cpp
   src/stwo/report/report.cpp
   src/stwo/report/report_data.cpp)
-target_link_libraries(stwo_export PUBLIC stwo_core PRIVATE PkgConfig::STWO_PROJ GDAL::GDAL)
-stwo_embed_report_assets(stwo_export)
+target_link_libraries(stwo_report PUBLIC stwo_core)
+stwo_embed_report_assets(stwo_report)
+add_library(stwo_export
+  src/stwo/io/export_common.cpp
+  src/stwo/io/export_text.cpp
+  src/stwo/io/export_geo.cpp)
+target_link_libraries(stwo_export PUBLIC stwo_core stwo_report PRIVATE PkgConfig::STWO_PROJ GDAL::GDAL)
 
 # Two binaries (src/cli/commands.hpp): stwo runs every command without loading
 # GDAL; for import, export and report it execs stwo-geo, which lands beside it.
@@ -141,6 +145,29 @@ add_library(stwo_cli_geo src/cli/cmd_import.cpp src/cli/cmd_export.cpp src/cli/c
 target_link_libraries(stwo_cli_geo PUBLIC stwo_cli_lib stwo_import stwo_export)
 add_executable(stwo-geo src/cli/main_geo.cpp)
 target_link_libraries(stwo-geo PRIVATE stwo_cli_geo)
+# ---- stwo serve: the planning service (src/stwo/service, docs/SERVICE.md) ----
+# cpp-httplib (Debian's libcpp-httplib-dev: the header and its compiled part,
+# found with pkg-config) and SQLite.
+find_package(SQLite3 REQUIRED)
+pkg_check_modules(STWO_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+add_library(stwo_service
+  src/stwo/service/request.cpp
+  src/stwo/service/store.cpp
+  src/stwo/service/service.cpp
+  src/stwo/service/replay.cpp
+  src/stwo/service/http_server.cpp)
+target_link_libraries(stwo_service PUBLIC stwo_core stwo_report PkgConfig::STWO_HTTPLIB SQLite::SQLite3 Threads::Threads)
+target_sources(stwo_cli_lib PRIVATE src/cli/cmd_serve.cpp)
+target_link_libraries(stwo_cli_lib PUBLIC stwo_service)
+if(STWO_BUILD_BENCH)
+  # Load test: 16 clients book 200 flights (bench/bench_service.cpp).
+  add_executable(stwo_bench_service bench/bench_service.cpp)
+  target_link_libraries(stwo_bench_service PRIVATE stwo_service)
+  target_compile_definitions(stwo_bench_service PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
+  set_target_properties(stwo_bench_service PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endif()
+# ---- end stwo serve ----
+
 add_executable(stwo src/cli/main.cpp)
 target_link_libraries(stwo PRIVATE stwo_cli_lib)
 add_dependencies(stwo stwo-geo)

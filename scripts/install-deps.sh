@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(build-essential cmake nlohmann-json3-dev libcli11-dev googletest libgtest-dev
           libbenchmark-dev python3 python3-matplotlib)
 packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas)  # the Python module (python/)
+packages+=(libcpp-httplib-dev libsqlite3-dev)  # stwo serve: HTTP (header-only) and SQLite
 packages+=("$@")  # extra packages a make target needs (test-cluster: slurm-wlm munge; fuzz: clang-14 libfuzzer-14-dev)
 # Exports (PROJ, GDAL), the ns-3 trace check, the report's browser tests.
 packages+=(pkg-config libproj-dev proj-bin libgdal-dev gdal-bin ns3 libns3-dev chromium python3-pil)

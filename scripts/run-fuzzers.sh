@@ -8,7 +8,7 @@ build=${1:-build-fuzz}
 seconds=${2:-60}
 cd "$(dirname "$0")/.."
 status=0
-for harness in scenario result jobfile; do
+for harness in scenario result jobfile request; do
   corpus="$build/corpus/$harness" findings="$build/findings/$harness"
   mkdir -p "$corpus" "$findings"
   extra=()

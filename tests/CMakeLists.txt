@@ -87,3 +87,6 @@ gtest_discover_tests(stwo_import_tests DISCOVERY_TIMEOUT 60)
 # Beyond the paper (issue 11): the PeakLoad bound, order strategies, costs, NC.
 target_sources(stwo_tests PRIVATE test_bound.cpp test_order.cpp test_negotiated.cpp test_beyond_costs.cpp)
 target_sources(stwo_cli_tests PRIVATE test_cli_beyond.cpp)
+
+# stwo serve (the planning service): tests/service.
+add_subdirectory(service)

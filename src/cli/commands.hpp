@@ -25,6 +25,9 @@ bool is_geo_command(const char* name);
 // arguments; returns only on failure, with the exit status after a message.
 int exec_geo(char** argv);
 
+// `stwo serve` (cmd_serve.cpp), the planning service.
+void add_serve_command(CLI::App& app, Action& action);
+
 // Runs the CLI; returns the process exit status (0 ok, 1 bad input, 2 usage).
 int run(int argc, char** argv, GeoCommands geo);
 

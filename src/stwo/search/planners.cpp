@@ -397,3 +397,34 @@ std::optional<double> choice_cost(Method method, const World& world, const LoadS
 }
 
 }  // namespace stwo
+
+// ---- Planning one UAV that is not in the world's scenario (stwo serve) ----
+namespace stwo {
+
+SearchResult plan_spec(const World& world, Method method, const LoadState& load, const UavSpec& spec,
+                       double table_memory_mb) {
+  const int start = world.snap(spec.start), goal = world.snap(spec.goal);
+  if (start < 0 || goal < 0 || !world.passable(start) || !world.passable(goal))
+    throw InputError("plan_spec: start or goal is off the grid or not passable");
+  return with_policy(method, world, load, [&](const auto& policy) {
+    using Policy = std::decay_t<decltype(policy)>;
+    const auto& s = world.scenario();
+    HeuristicParts parts;
+    parts.to_go = static_cost_to_go(world, goal, static_lower_bounds(world, policy), s.cost.alpha);
+    parts.time_prefix = time_prefix(policy, load.time_steps());
+    if constexpr (kLoadAware<Policy>) {
+      // plan()'s table for one goal: its layers capped by the memory budget.
+      const double per_layer = CostToGoTable::bytes_for(world, 1, false);
+      const int layer_cap = static_cast<int>(
+          std::clamp(std::floor(table_memory_mb * 1024.0 * 1024.0 / per_layer), 1.0, 1e9));
+      parts.table.emplace(world, goal, std::make_shared<const SlotTerms>(world, policy.term_scale()),
+                          policy.gamma(), load, resolve_threads(0), CostToGoTable::kParallelMinCells,
+                          layer_cap, false);
+    }
+    SearchArena arena;
+    return plan_search(world, policy, parts.view(),
+                       SearchQuery{start, goal, spec.departure, s.horizon(), s.motion.allow_wait, 1.0}, arena);
+  });
+}
+
+}  // namespace stwo

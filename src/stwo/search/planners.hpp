@@ -324,3 +324,18 @@ std::optional<double> choice_cost(Method method, const World& world, const LoadS
                                   int bs);
 
 }  // namespace stwo
+
+namespace stwo {
+
+// ---- Planning one UAV that is not in the world's scenario (stwo serve) ----
+// The search plan() runs for a UAV of the scenario whose goal's exact table is
+// up to date, for `spec` under `load`: the same policy, the same cost-to-go
+// table (load-aware methods; at most table_memory_mb of layers) and the same
+// search, so the same path and cost bit for bit where plan() searches that
+// way (cost.handover_cost = 0, no stale-table or region search). `spec` must
+// be valid (on the grid, passable, rate > 0); `load` must cover its
+// departure + horizon + 1 steps. Not found: no path within the horizon.
+SearchResult plan_spec(const World& world, Method method, const LoadState& load, const UavSpec& spec,
+                       double table_memory_mb = 3072);
+
+}  // namespace stwo
