@@ -42,7 +42,7 @@ TEST_F(ServiceApi, BookGetListCancel) {
   ASSERT_EQ(assigned.status, 201) << assigned.text;
   const std::string id2 = assigned.body["id"];
   EXPECT_FALSE(id2.empty());
-  EXPECT_EQ(get("/v1/flights/alpha.1").body, b.body);
+  EXPECT_TRUE(get("/v1/flights/alpha.1").body == b.body);
   const Got list = get("/v1/flights");
   ASSERT_EQ(list.body["flights"].size(), 2u);
   EXPECT_EQ(list.body["flights"][0], json({{"id", "alpha.1"}, {"departure", 3}, {"arrival", b.body["arrival"]}}));
@@ -99,7 +99,7 @@ TEST_F(ServiceApi, IdempotencyKeys) {
   ASSERT_EQ(first.status, 201) << first.text;
   const Got retry = post(kFlight, "key-1");
   EXPECT_EQ(retry.status, 201);
-  EXPECT_EQ(retry.body, first.body);  // the first reply, not a second booking
+  EXPECT_TRUE(retry.body == first.body);  // the first reply, not a second booking
   EXPECT_EQ(get("/v1/health").body["flights"], 1);
   const Got other = post(json{{"start", {120, 100}}, {"goal", {900, 900}}}, "key-1");
   EXPECT_EQ(other.status, 409) << other.text;
@@ -113,7 +113,10 @@ TEST_F(ServiceApi, IdempotencyKeys) {
 }
 
 TEST_F(ServiceApi, NoPathWithinTheHorizonIs422) {
-  ASSERT_EQ(run_stwo({"scenario", "--horizon", "5", "--out", path("short.json").string()}, path("e").string()).first, 0);
+  ASSERT_EQ(run_stwo({"scenario", "--out", path("default.json").string()}, path("e").string()).first, 0);
+  json s = read_json(path("default.json"));
+  s["motion"]["horizon"] = 5;  // too short for the scenario's own uavs too, which are not booked
+  write("short.json", s.dump());
   serve({"--scenario", path("short.json").string()});
   const Got r = post(kFlight);
   EXPECT_EQ(r.status, 422) << r.text;
@@ -160,13 +163,13 @@ TEST_F(ServiceApi, SigtermExitsZeroAndStateSurvivesARestart) {
   EXPECT_EQ(stop(SIGTERM), 0);
   serve();
   EXPECT_EQ(get("/v1/health").body["flights"], 3);
-  for (int k : {0, 2, 3}) EXPECT_EQ(get("/v1/flights/" + booked[k]["id"].get<std::string>()).body, booked[k]);
+  for (int k : {0, 2, 3}) EXPECT_TRUE(get("/v1/flights/" + booked[k]["id"].get<std::string>()).body == booked[k]) << k;
   EXPECT_EQ(get("/v1/flights/" + booked[1]["id"].get<std::string>()).status, 404);
-  EXPECT_EQ(get("/v1/result").body, result);
+  EXPECT_TRUE(get("/v1/result").body == result) << "the result changed across the restart";
   // The retry after the restart answers the first reply without planning again.
   const Got retry = post(json{{"start", {100, 100}}, {"goal", {900, 900}}, {"rate_mbps", 2500}}, "k0");
   EXPECT_EQ(retry.status, 201);
-  EXPECT_EQ(retry.body, booked[0]);
+  EXPECT_TRUE(retry.body == booked[0]);
   EXPECT_EQ(get("/v1/health").body["flights"], 3);
   EXPECT_EQ(stop(SIGINT), 0);
 }
@@ -210,7 +213,7 @@ TEST_F(ServiceApi, ResultMetricsLinksAndReportPage) {
   EXPECT_EQ(l.body["link"], link);
   ASSERT_EQ(l.body["load_gbps"].size(), 5u);
   for (int t = 0; t < 5; ++t) EXPECT_EQ(l.body["load_gbps"][t], r.body["links"][0]["load_gbps"][t + 2]);
-  EXPECT_EQ(get("/v1/links/" + link).body["load_gbps"], r.body["links"][0]["load_gbps"]);
+  EXPECT_TRUE(get("/v1/links/" + link).body["load_gbps"] == r.body["links"][0]["load_gbps"]);
   EXPECT_EQ(get("/v1/links/NO-SUCH-LINK").status, 404);
   EXPECT_EQ(get("/v1/links/" + link + "?from=x").status, 400);
   EXPECT_EQ(get("/v1/links/" + link + "?from=5&to=2").status, 400);

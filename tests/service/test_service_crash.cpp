@@ -49,7 +49,7 @@ TEST_F(ServiceCrash, CrashLoopKeepsEveryAcknowledgedBookingAndNothingElse) {
         continue;
       }
       ASSERT_EQ(g.status, 200) << at << "acknowledged flight " << id << " is gone";
-      ASSERT_EQ(g.body, reply) << at << "flight " << id << " changed";
+      ASSERT_TRUE(g.body == reply) << at << "flight " << id << " changed";
     }
     maybe_cancelled.clear();
     // What was in flight at the kill, retried with its key: the first reply if

@@ -84,6 +84,7 @@ Service::Service(const ServiceConfig& config) : store_(std::make_unique<Store>(c
       p.serving = reply.at("serving_bs").get<std::vector<int>>();
       p.length_m = reply.at("length_m").get<double>();
       p.cost = reply.at("cost").get<double>();
+      p.expansions = reply.value("expansions", std::int64_t{0});
       add_flight(e.flight_id, std::move(p), std::move(reply));
     } else {
       release(e.flight_id);
@@ -127,7 +128,8 @@ json Service::flight_json(const std::string& id, const UavPlan& p) const {
   }
   return {{"id", id},         {"rate_mbps", p.rate_mbps}, {"departure", p.departure},
           {"arrival", p.arrival}, {"path", std::move(path)}, {"serving_bs", p.serving},
-          {"rsrp_dbm", std::move(rsrp)}, {"length_m", p.length_m}, {"cost", p.cost}};
+          {"rsrp_dbm", std::move(rsrp)}, {"length_m", p.length_m}, {"cost", p.cost},
+          {"expansions", p.expansions}};
 }
 
 std::string Service::fresh_id() {
