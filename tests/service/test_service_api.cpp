@@ -154,7 +154,9 @@ TEST_F(ServiceApi, SigtermExitsZeroAndStateSurvivesARestart) {
   serve();
   std::vector<json> booked;
   for (int k = 0; k < 4; ++k) {
-    const Got b = post(json{{"start", {100 + 40 * k, 100}}, {"goal", {900, 900}}, {"rate_mbps", 2500}}, std::string(1, 'k') + std::to_string(k));
+    std::string key = "k";  // appended: GCC 12 warns -Wrestrict falsely on "k" + temporary
+    key += std::to_string(k);
+    const Got b = post(json{{"start", {100 + 40 * k, 100}}, {"goal", {900, 900}}, {"rate_mbps", 2500}}, key);
     ASSERT_EQ(b.status, 201) << b.text;
     booked.push_back(b.body);
   }

@@ -67,9 +67,10 @@ TEST_F(ServiceCrash, CrashLoopKeepsEveryAcknowledgedBookingAndNothingElse) {
       httplib::Client c("127.0.0.1", port);
       c.set_read_timeout(10, 0);
       for (;;) {
-        const std::string id = "c" + std::to_string(next++);
+        std::string id = "c";  // appended: GCC 12 warns -Wrestrict falsely on "c" + temporary
+        id += std::to_string(next++);
         const json body = {{"id", id},
-                           {"start", {20 + 10 * static_cast<int>(r() % 50), 20 + 10 * static_cast<int>(r() % 20)}},
+                           {"start", {20 + 10 * static_cast<int>(r() % 50), 20 + 10 * static_cast<int>(r() % 18)}},  // below B1
                            {"goal", {900, 900}},
                            {"rate_mbps", 5000 + 1000 * static_cast<int>(r() % 10)}};
         pending[id] = body;

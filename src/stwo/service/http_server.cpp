@@ -134,6 +134,15 @@ int serve_http(Service& service, const ServerOptions& options) {
     res.set_content(service.report_page(), "text/html; charset=utf-8");
   }));
 
+  // cpp-httplib listens with a backlog of 5: with more clients connecting at
+  // once, the kernel drops their SYNs and they retry a second later. The
+  // socket is kept here and listened on again with the system's backlog.
+  int listen_fd = -1;
+  svr.set_socket_options([&listen_fd](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+    listen_fd = sock;
+  });
   const std::string where = "--listen " + options.listen.host + ":" + std::to_string(options.listen.port);
   int port = options.listen.port;
   if (port == 0) {
@@ -142,6 +151,7 @@ int serve_http(Service& service, const ServerOptions& options) {
   } else if (!svr.bind_to_port(options.listen.host, port)) {
     throw InputError(where + ": cannot bind (in use, or not an address of this machine)");
   }
+  if (listen_fd >= 0) ::listen(listen_fd, SOMAXCONN);
   if (options.on_listening) options.on_listening(port);
 
   std::atomic<bool> done{false};

@@ -68,6 +68,17 @@ Service::Service(const ServiceConfig& config) : store_(std::make_unique<Store>(c
     store_->init({scenario_to_json(scenario).dump(), method_name(method_)});
   }
   world_ = std::make_unique<World>(scenario);
+  replay_store();
+}
+
+void Service::replay_store() {
+  flights_.clear();
+  by_id_.clear();
+  events_.clear();
+  load_.reset();
+  latest_departure_ = 0;
+  planner_ = std::make_unique<SpecPlanner>(*world_, method_, kTableMemoryMb);
+  const std::string db = "--db " + store_->path();
   for (const auto& e : store_->events()) {
     if (e.booking) {
       json reply;
@@ -108,6 +119,7 @@ void Service::ensure_steps(int departure) {
 void Service::add_flight(const std::string& id, UavPlan plan, json reply) {
   ensure_steps(plan.departure);
   load_->add_traffic(plan.departure, plan.serving, plan.rate_mbps);
+  planner_->load_changed(plan.arrival + 1, false);
   by_id_[id] = flights_.size();
   flights_.push_back({id, std::move(plan), std::move(reply), false});
   events_.emplace_back(true, id);
@@ -116,6 +128,7 @@ void Service::add_flight(const std::string& id, UavPlan plan, json reply) {
 void Service::release(const std::string& id) {
   Flight& f = flights_.at(by_id_.at(id));
   load_->add_traffic(f.plan.departure, f.plan.serving, -f.plan.rate_mbps);  // as negotiated.cpp rips up
+  planner_->load_changed(f.plan.arrival + 1, true);
   f.cancelled = true;
   events_.emplace_back(false, id);
 }
@@ -151,19 +164,56 @@ Reply Service::health() {
 }
 
 Reply Service::book(const std::string& body_text, const std::string& key) {
+  Request q{&body_text, &key, {}};
+  {
+    std::lock_guard lock(queue_mutex_);
+    queue_.push_back(&q);
+  }
   std::lock_guard lock(mutex_);
+  if (!q.done) run_batch();  // this thread plans and commits the queue, q included
+  return q.reply;
+}
+
+void Service::run_batch() {
+  std::vector<Request*> batch;
+  {
+    std::lock_guard lock(queue_mutex_);
+    batch.swap(queue_);
+  }
+  // Planned one at a time, each against the load of those before it; every
+  // 201 of the batch is sent only after the one commit of all of them.
+  std::vector<Store::Booking> staged;
+  for (Request* q : batch) q->reply = book_one(*q, staged);
+  if (!staged.empty()) {
+    try {
+      store_->book(staged);
+    } catch (const std::exception& e) {
+      replay_store();  // memory back to what the DB holds
+      for (Request* q : batch)
+        if (q->staged) q->reply = error(500, std::string("not booked: ") + e.what());
+    }
+  }
+  for (Request* q : batch) q->done = true;
+}
+
+Reply Service::book_one(Request& q, std::vector<Store::Booking>& staged) {
+  const std::string& key = *q.key;
   if (!key.empty() && !valid_idempotency_key(key))
     return error(400, "Idempotency-Key: expected 1-128 printable ASCII characters");
   json body;
   try {
-    body = json::parse(body_text);
+    body = json::parse(*q.body);
   } catch (const json::exception& e) {  // parse_error, out_of_range (1e400)
     return error(400, std::string("(body): malformed JSON (") + e.what() + ")");
   }
   const std::string canonical = body.dump();
   if (!key.empty()) {
-    if (const auto seen = store_->idempotent(key)) {
+    // A key of this batch (not committed yet), else of the DB.
+    const auto in_batch = std::find_if(staged.begin(), staged.end(), [&](const Store::Booking& b) { return b.key == key; });
+    const auto seen = in_batch != staged.end() ? std::optional(in_batch->reply) : store_->idempotent(key);
+    if (seen) {
       if (seen->body != canonical) return error(409, "Idempotency-Key: already used with another body");
+      q.staged = in_batch != staged.end();
       return {seen->status, json::parse(seen->reply)};
     }
   }
@@ -178,7 +228,7 @@ Reply Service::book(const std::string& body_text, const std::string& key) {
   ensure_steps(req.spec.departure);
   if (world_->scenario().cost.count_own_traffic && uses_load_feedback(method_) && load_->own_rate() != req.spec.rate_mbps)
     load_->set_own_rate(req.spec.rate_mbps);
-  SearchResult r = plan_spec(*world_, method_, *load_, req.spec, kTableMemoryMb);
+  SearchResult r = planner_->plan(*load_, req.spec);
   if (!r.found)
     return error(422, "goal: no path joins start and goal within motion.horizon = " +
                           std::to_string(world_->scenario().horizon()) + " steps");
@@ -194,7 +244,8 @@ Reply Service::book(const std::string& body_text, const std::string& key) {
   p.serving = std::move(r.serving);
   json reply = flight_json(id, p);
   const std::string text = reply.dump();
-  store_->book(id, text, key, {canonical, 201, text});  // committed before the reply
+  staged.push_back({id, text, key, {canonical, 201, text}});  // committed before the reply
+  q.staged = true;
   add_flight(id, std::move(p), reply);
   return {201, std::move(reply)};
 }

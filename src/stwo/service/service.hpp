@@ -65,7 +65,19 @@ class Service {
     nlohmann::json reply;  // what POST answered, and GET answers
     bool cancelled = false;
   };
+  // A booking request waiting for the thread that plans and commits the
+  // queue (group commit: one transaction for every booking queued meanwhile).
+  struct Request {
+    const std::string* body;
+    const std::string* key;
+    Reply reply;
+    bool staged = false;  // its 201 awaits the batch's commit
+    bool done = false;
+  };
   // Under the mutex (or in the constructor):
+  void run_batch();
+  Reply book_one(Request& q, std::vector<Store::Booking>& staged);
+  void replay_store();
   void add_flight(const std::string& id, UavPlan plan, nlohmann::json reply);
   void release(const std::string& id);
   // Load arrays for every step of every booking so far and of `departure`.
@@ -79,10 +91,13 @@ class Service {
   std::string fresh_id();
 
   std::mutex mutex_;
+  std::mutex queue_mutex_;
+  std::vector<Request*> queue_;
   std::unique_ptr<Store> store_;
   std::unique_ptr<World> world_;
   Method method_ = Method::Stwo;
   std::unique_ptr<LoadState> load_;
+  std::unique_ptr<SpecPlanner> planner_;  // each goal's bound and table, kept up to date
   int latest_departure_ = 0;  // of every booking so far, cancelled ones too
   std::vector<Flight> flights_;  // booking order
   std::unordered_map<std::string, std::size_t> by_id_;

@@ -148,21 +148,22 @@ std::optional<Store::Idempotent> Store::idempotent(const std::string& key) const
   return Idempotent{q.text(0), static_cast<int>(q.integer(1)), q.text(2)};
 }
 
-void Store::book(const std::string& flight_id, const std::string& flight_json, const std::string& key,
-                 const Idempotent& reply) {
+void Store::book(const std::vector<Booking>& bookings) {
   exec("BEGIN IMMEDIATE");
   try {
-    Statement(db_, "INSERT INTO events (kind, flight_id, flight) VALUES ('book', ?1, ?2)", path_)
-        .bind(1, flight_id)
-        .bind(2, flight_json)
-        .step();
-    if (!key.empty())
-      Statement(db_, "INSERT INTO idempotency (key, body, status, reply) VALUES (?1, ?2, ?3, ?4)", path_)
-          .bind(1, key)
-          .bind(2, reply.body)
-          .bind(3, static_cast<std::int64_t>(reply.status))
-          .bind(4, reply.reply)
+    for (const Booking& b : bookings) {
+      Statement(db_, "INSERT INTO events (kind, flight_id, flight) VALUES ('book', ?1, ?2)", path_)
+          .bind(1, b.flight_id)
+          .bind(2, b.flight_json)
           .step();
+      if (!b.key.empty())
+        Statement(db_, "INSERT INTO idempotency (key, body, status, reply) VALUES (?1, ?2, ?3, ?4)", path_)
+            .bind(1, b.key)
+            .bind(2, b.reply.body)
+            .bind(3, static_cast<std::int64_t>(b.reply.status))
+            .bind(4, b.reply.reply)
+            .step();
+    }
     exec("COMMIT");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);

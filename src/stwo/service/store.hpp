@@ -45,9 +45,15 @@ class Store {
   };
   std::optional<Idempotent> idempotent(const std::string& key) const;
 
-  // One transaction each. `key` empty: no idempotency key.
-  void book(const std::string& flight_id, const std::string& flight_json, const std::string& key,
-            const Idempotent& reply);
+  // Bookings committed together in one transaction (group commit), in order.
+  struct Booking {
+    std::string flight_id;
+    std::string flight_json;
+    std::string key;  // empty: no idempotency key
+    Idempotent reply;
+  };
+  void book(const std::vector<Booking>& bookings);
+  // One transaction.
   void cancel(const std::string& flight_id);
 
   const std::string& path() const { return path_; }
