@@ -127,3 +127,46 @@ TEST_F(Replay, AChangedCostOrAnUnknownFlightFails) {
 
 }  // namespace
 }  // namespace stwo
+
+namespace stwo {
+namespace {
+
+// The kept tables, updated after added and released traffic, give the path
+// and cost a fresh search under the same load gives.
+TEST(ServiceUnits, KeptTablesAgreeWithAFreshSearchAfterReleases) {
+  Scenario s = default_scenario();
+  const World world(s);
+  LoadState load(world, 40 + s.horizon() + 1);
+  SpecPlanner kept(world, Method::Stwo);
+  std::vector<UavPlan> booked;
+  const double rate = 20000;
+  for (int k = 0; k < 12; ++k) {
+    // Departures alternate: an update from a late departure leaves the early
+    // layers as they were, which after a release would be too high.
+    const int departure = (k % 2) * 40;
+    const UavSpec spec{k, {100.0 + 20 * (k % 4), 100.0}, {900, 900}, rate, departure};
+    const SearchResult r = kept.plan(load, spec);
+    const SearchResult fresh = plan_spec(world, Method::Stwo, load, spec);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.cost, fresh.cost) << k;
+    EXPECT_EQ(r.nodes, fresh.nodes) << k;
+    EXPECT_EQ(r.serving, fresh.serving) << k;
+    const int arrival = departure + static_cast<int>(r.nodes.size()) - 1;
+    load.add_traffic(departure, r.serving, rate);
+    kept.load_changed(arrival + 1, false);
+    if (k % 3 == 2) {  // release the one before
+      const UavPlan& p = booked.back();
+      load.add_traffic(p.departure, p.serving, -rate);
+      kept.load_changed(p.arrival + 1, true);
+      booked.pop_back();
+    }
+    UavPlan p;
+    p.departure = departure;
+    p.arrival = arrival;
+    p.serving = r.serving;
+    booked.push_back(p);
+  }
+}
+
+}  // namespace
+}  // namespace stwo
