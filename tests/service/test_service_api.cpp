@@ -1,6 +1,10 @@
 // `stwo serve` through HTTP: statuses, idempotency, restarts, durability and
 // equality with `stwo plan` (each test runs its own server on a free port).
 #include <fstream>
+#include <thread>
+
+#include "stwo/io/result_io.hpp"
+#include "stwo/service/replay.hpp"
 
 #include "service_test.hpp"
 
@@ -227,6 +231,37 @@ TEST_F(ServiceApi, ResultMetricsLinksAndReportPage) {
   write("result.json", r.text);
   const auto check = run_stwo({"check", path("result.json").string()}, path("check.err").string());
   EXPECT_EQ(check.first, 0) << check.second;
+}
+
+// Concurrent clients: bookings are committed in groups, yet each is planned
+// against those before it (the replay of the events agrees) and each client
+// got what the service now serves.
+TEST_F(ServiceApi, ConcurrentBookingsReplayAndSurviveARestart) {
+  serve();
+  std::vector<std::vector<json>> got(8);
+  std::vector<std::thread> clients;
+  const int port = server_->port();
+  for (int c = 0; c < 8; ++c)
+    clients.emplace_back([&, c] {
+      httplib::Client client("127.0.0.1", port);
+      for (int k = 0; k < 5; ++k) {
+        const json body = {{"start", {40 + 60 * c, 40 + 30 * k}}, {"goal", {900, 900}}, {"rate_mbps", 8000}};
+        const auto r = client.Post("/v1/flights", body.dump(), "application/json");
+        if (r && r->status == 201) got[c].push_back(json::parse(r->body));
+      }
+    });
+  for (auto& t : clients) t.join();
+  const json result = get("/v1/result").body;
+  ASSERT_EQ(result["uavs"].size(), 40u);
+  const stwo::LoadedResult r = stwo::result_from_json(result);
+  const stwo::World world(r.scenario);
+  const auto ev = stwo::service::evaluate_events(world, r.method, r.uavs, result);
+  ASSERT_TRUE(ev.problems.empty()) << ev.problems.front();
+  stop();
+  serve();
+  for (const auto& replies : got)
+    for (const auto& reply : replies)
+      EXPECT_TRUE(get("/v1/flights/" + reply["id"].get<std::string>()).body == reply) << reply["id"];
 }
 
 // Booking a scenario's UAVs in list order gives `stwo plan`'s paths, serving BSs and costs.
