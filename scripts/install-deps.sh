@@ -18,7 +18,8 @@ set -euo pipefail
 
 group() {
   case "$1" in
-    run) echo build-essential cmake pkg-config nlohmann-json3-dev libcli11-dev libgdal-dev libproj-dev ;;
+    run) echo build-essential cmake pkg-config nlohmann-json3-dev libcli11-dev libgdal-dev libproj-dev \
+             libcpp-httplib-dev libsqlite3-dev ;;  # stwo serve: HTTP (header-only) and SQLite
     test) group run; group python
           echo googletest libgtest-dev python3-matplotlib python3-pytest python3-pandas python3-pil \
                gdal-bin proj-bin chromium ns3 libns3-dev ;;

@@ -98,3 +98,6 @@ set_source_files_properties(test_geometry_graze.cpp PROPERTIES
 
 # A new user's first hour: typo help, --out checks, reproduce --quick, check on the wrong file.
 target_sources(stwo_cli_hardening_tests PRIVATE test_cli_usability.cpp)
+
+# stwo serve (the planning service): tests/service.
+add_subdirectory(service)
