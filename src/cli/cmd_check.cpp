@@ -9,6 +9,7 @@
 #include "stwo/io/known_fields.hpp"
 #include "stwo/io/result_io.hpp"
 #include "stwo/io/scenario_io.hpp"
+#include "stwo/service/replay.hpp"
 
 #include "common.hpp"
 
@@ -101,7 +102,10 @@ int cmd_check(const std::string& file, bool strict, const std::optional<double>&
   } catch (const InputError& e) {
     throw InputError(file + ": scenario." + e.what());
   }
-  const Evaluation ev = evaluate_plans(*world, r.method, r.uavs, r.planning_order);
+  // A service's result (docs/SERVICE.md) carries its booking history: each
+  // booking is checked against the flights booked and not cancelled then.
+  const Evaluation ev = j.contains("events") ? service::evaluate_events(*world, r.method, r.uavs, j)
+                                             : evaluate_plans(*world, r.method, r.uavs, r.planning_order);
   std::vector<std::string> problems = repeated_field_problems(j, r);
   problems.insert(problems.end(), ev.problems.begin(), ev.problems.end());
   if (ev.problems.empty()) {

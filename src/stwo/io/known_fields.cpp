@@ -40,9 +40,10 @@ const json& result_fields() {
     json f = json::parse(R"({
       "schema": null, "method": null, "scenario": null,
       "uavs": [{"id": null, "rate_mbps": null, "departure": null, "arrival": null, "path": null,
-                "serving_bs": null, "rsrp_dbm": null, "length_m": null, "cost": null, "expansions": null}],
+                "serving_bs": null, "rsrp_dbm": null, "length_m": null, "cost": null, "expansions": null,
+                "flight_id": null}],
       "links": [{"name": null, "kind": null, "capacity_gbps": null, "load_gbps": null}],
-      "metrics": null, "stats": null
+      "metrics": null, "stats": null, "planning_order": null, "cancelled": null, "events": null
     })");
     f["scenario"] = scenario_fields();
     return f;
