@@ -91,6 +91,7 @@ int serve_http(Service& service, const ServerOptions& options) {
   svr.new_task_queue = [] { return new httplib::ThreadPool(32); };
   svr.set_payload_max_length(options.max_body_bytes);
   svr.set_keep_alive_timeout(2);
+  svr.set_keep_alive_max_count(1000);  // httplib's 5 makes busy clients reconnect often
   const std::string token = options.token;
   svr.set_pre_routing_handler([token](const httplib::Request& req, httplib::Response& res) {
     if (token.empty() || (req.method == "GET" && req.path == "/v1/health")) return httplib::Server::HandlerResponse::Unhandled;
