@@ -324,4 +324,16 @@ TEST_F(Import, RefusesAnOutThatIsOneOfItsInputs) {
   EXPECT_EQ(slurp(dir_ / "district_utm.dbf"), slurp(data("district_utm.dbf")));
 }
 
+// --radio names an unknown or empty item instead of dropping it (5G is NR here).
+TEST_F(Import, RadioListsNameUnknownAndEmptyItems) {
+  for (const auto& [list, needle] : {std::pair<std::string, std::string>{"LTE,5G", "unknown radio \"5G\""},
+                                     {"LTE,,NR", "empty"}}) {
+    const CliRun r = stwo("import --buildings " + data("district.geojson") + " --sites " +
+                          data("cells.csv") + " --radio " + list + " --out o.json");
+    EXPECT_EQ(r.status, 2) << list << ": " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "o.json"));
+  }
+}
+
 }  // namespace

@@ -74,9 +74,16 @@ void require(bool ok, const std::string& what) {
 int cmd_import(ImportArgs a) {
   ImportOptions& o = a.o;
   if (!a.bbox.empty()) o.bbox = parse_bbox(a.bbox);
-  std::stringstream radios(a.radio);
-  for (std::string r; std::getline(radios, r, ',');)
-    if (!r.empty()) o.site.radios.push_back(r);
+  // OpenCelliD's radio names; an unknown or empty item is named, never dropped.
+  const std::vector<std::string> known_radios = {"GSM", "UMTS", "CDMA", "LTE", "NR"};
+  if (!a.radio.empty())
+    for (const std::string& r : split_list({a.radio}, "--radio")) {
+      std::string upper = r;
+      for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      if (std::find(known_radios.begin(), known_radios.end(), upper) == known_radios.end())
+        throw UsageError(unknown_item("--radio", "radio", r, known_radios));
+      o.site.radios.push_back(r);
+    }
   require(o.resolution_m > 0 && std::isfinite(o.resolution_m), "--resolution-m must be positive");
   require(o.altitude_m > 0 && std::isfinite(o.altitude_m), "--altitude-m must be positive");
   require(o.heights.level_height_m > 0 && std::isfinite(o.heights.level_height_m), "--level-height-m must be positive");
