@@ -1,7 +1,9 @@
 // Load test of `stwo serve`: C concurrent clients book N flights (the default
 // scenario's generator drawing N UAVs) on a fresh server and DB; prints
-// bookings/s and the p50/p99 latency of POST /v1/flights.
-//   build/bench/stwo_bench_service [--method stwo|vanilla] [--flights 200] [--clients 16]
+// bookings/s and the p50/p99 latency of POST /v1/flights. With --preload P the
+// server first books P other flights (one client, not timed), so the measured
+// bookings see the load of P flights already booked.
+//   build/bench/stwo_bench_service [--method stwo|vanilla] [--flights 200] [--clients 16] [--preload 0]
 #include <httplib.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -54,19 +56,20 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   std::string method = "stwo", binary = STWO_BINARY;
-  int flights = 200, clients = 16;
+  int flights = 200, clients = 16, preload = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--method")) method = argv[i + 1];
     else if (!std::strcmp(argv[i], "--flights")) flights = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--clients")) clients = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--preload")) preload = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--stwo")) binary = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: %s [--method M] [--flights N] [--clients C] [--stwo BINARY]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--method M] [--flights N] [--clients C] [--preload P] [--stwo BINARY]\n", argv[0]);
       return 2;
     }
   }
   stwo::Scenario s = stwo::default_scenario();
-  s.uav_generator->count = flights;
+  s.uav_generator->count = preload + flights;
   stwo::regenerate_uavs(s);
   char tmpl[] = "/tmp/stwo-bench-service-XXXXXX";
   if (!::mkdtemp(tmpl)) return 1;
@@ -76,7 +79,20 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "stwo_bench_service: %s serve did not start\n", binary.c_str());
     return 1;
   }
-  std::atomic<int> next{0}, failed{0};
+  std::atomic<int> failed{0};
+  const auto body_of = [&](int k) {
+    const auto& u = s.uavs[static_cast<std::size_t>(k)];
+    return nlohmann::json{{"start", {u.start.x, u.start.y}}, {"goal", {u.goal.x, u.goal.y}}}.dump();
+  };
+  {
+    httplib::Client client("127.0.0.1", port);
+    client.set_read_timeout(600, 0);
+    for (int k = 0; k < preload; ++k) {
+      const auto r = client.Post("/v1/flights", body_of(k), "application/json");
+      if (!r || r->status != 201) ++failed;
+    }
+  }
+  std::atomic<int> next{preload};
   std::mutex m;
   std::vector<double> latency_ms;
   const auto t0 = std::chrono::steady_clock::now();
@@ -85,11 +101,10 @@ int main(int argc, char** argv) {
     threads.emplace_back([&, port = port] {
       httplib::Client client("127.0.0.1", port);
       client.set_read_timeout(600, 0);
-      for (int k; (k = next++) < flights;) {
-        const auto& u = s.uavs[static_cast<std::size_t>(k)];
-        const nlohmann::json body = {{"start", {u.start.x, u.start.y}}, {"goal", {u.goal.x, u.goal.y}}};
+      for (int k; (k = next++) < preload + flights;) {
+        const std::string body = body_of(k);
         const auto a = std::chrono::steady_clock::now();
-        const auto r = client.Post("/v1/flights", body.dump(), "application/json");
+        const auto r = client.Post("/v1/flights", body, "application/json");
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
         if (!r || r->status != 201) ++failed;
         std::lock_guard lock(m);
@@ -102,9 +117,9 @@ int main(int argc, char** argv) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   std::filesystem::remove_all(dir);
-  std::printf("method %s: %d flights, %d clients: %.1f bookings/s, p50 %.1f ms, p99 %.1f ms, %d failed, "
+  std::printf("method %s: %d flights after %d booked, %d clients: %.1f bookings/s, p50 %.1f ms, p99 %.1f ms, %d failed, "
               "server exit %d\n",
-              method.c_str(), flights, clients, flights / wall_s, percentile(latency_ms, 0.50),
+              method.c_str(), flights, preload, clients, flights / wall_s, percentile(latency_ms, 0.50),
               percentile(latency_ms, 0.99), failed.load(), WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   return failed == 0 ? 0 : 1;
 }
