@@ -6,9 +6,9 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 # Left out of `make sanitize`: the Python module (an ASan library cannot load
 # into a plain python3) and the full `reproduce` run (400 s under ASan; its
 # C++ paths are the sweep tests' paths).
-# The service's tests (ServiceApi/ServiceUnits/ServiceCrash/Replay) are left out too
-# until they have had a sanitized run of their own (docs/TESTING.md).
-SANITIZE_SKIP ?= ^(Hardening.ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed|Service.*|Replay.*)$$
+# The service's crash loop runs in the plain build only: it SIGKILLs the server
+# (nothing for a sanitizer to report) and restarts it 50 times.
+SANITIZE_SKIP ?= ^(Hardening.ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed|ServiceCrash.*)$$
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 # The test suite is configured where GoogleTest is installed (CMake requires it
