@@ -30,7 +30,7 @@ TEST(Bound, NeverAboveAnyPlannersPeakLoadOn200RandomScenarios) {
     const World world(s);
     const PeakLoadBound b = peak_load_lower_bound(world);
     positive += b.peak_load_lower_bound > 0;
-    for (Method m : kAllMethods) {
+    for (Method m : kPaperMethods) {
       const Metrics metrics = compute_metrics(world, plan(world, m).uavs);
       ASSERT_LE(b.peak_load_lower_bound, metrics.peak_load + 1e-12)
           << "seed " << seed << " " << method_name(m) << ": " << b.how;

@@ -184,9 +184,9 @@ TEST_F(Cli, PlanWritesACheckableResultAndRerunsAreByteIdentical) {
     if (std::string(field) == "serving_bs") bad["uavs"][2]["serving_bs"][0] = value[0];
     else bad["uavs"][2][field] = value;
     write("bad.json", bad.dump());
-    const CliRun c = stwo("check bad.json");
-    EXPECT_EQ(c.status, 1) << field << ": " << c.err;
-    EXPECT_NE(c.err.find("uavs[2]"), std::string::npos) << field << ": " << c.err;
+    const CliRun refused = stwo("check bad.json");
+    EXPECT_EQ(refused.status, 1) << field << ": " << refused.err;
+    EXPECT_NE(refused.err.find("uavs[2]"), std::string::npos) << field << ": " << refused.err;
   }
   json off = a;
   off["uavs"][0]["path"][0] = json::array({150, 0});  // i beyond the 100-node width
@@ -386,6 +386,9 @@ TEST_F(Cli, FigureScriptDrawsEveryPanelFromASmallSweep) {
   ASSERT_EQ(stwo("sweep --vary rate_mbps=500,1500 --uavs 6 --seeds 2 --out rep/rate").status, 0);
   ASSERT_EQ(stwo("sweep --vary agg_core_gbps=50,100 --uavs 6 --seeds 2 --out rep/capacity").status, 0);
   ASSERT_EQ(stwo("sweep --vary uavs=10 --seeds 2 --out rep/ablation").status, 0);
+  const CliRun methods = stwo("methods --format json");
+  ASSERT_EQ(methods.status, 0) << methods.err;
+  std::ofstream(path("rep") / "methods.json") << methods.out;
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string cmd = "'" + python + "' '" STWO_TOOLS_DIR "/report.py' '" + path("rep").string() + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;

@@ -175,6 +175,7 @@ TEST_F(Beyond, ReportAddsTheBeyondTable) {
   ASSERT_EQ(b.status, 0) << b.err;
   const double z = json::parse(b.out).at("peak_load_lower_bound").get<double>();
   std::ofstream(dir_ / "rep/beyond/bound.csv") << "seed,peak_load_lower_bound,at_step\n1," << z << ",0\n";
+  std::ofstream(dir_ / "rep/methods.json") << stwo("methods --format json").out;
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string cmd = "'" + python + "' '" STWO_TOOLS_DIR "/report.py' '" + (dir_ / "rep").string() + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;

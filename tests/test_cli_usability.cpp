@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_testing.hpp"
+#include "stwo/search/method_registry.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -208,6 +209,41 @@ TEST_F(FirstHour, NcShowsProgressOnATerminal) {
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("stwo: nc round "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" UAVs, "), std::string::npos) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+// `stwo methods` shows the method registry, and every list of methods a user
+// meets (the error of a wrong --method, compare's default rows) is that list.
+TEST_F(FirstHour, MethodsCommandListsTheRegistryThatErrorsAndDefaultsUse) {
+  const ProcessResult j = stwo({"methods", "--format", "json"});
+  ASSERT_EQ(j.status, 0) << j.err;
+  const json rows = json::parse(j.out);
+  ASSERT_EQ(rows.size(), std::size(stwo::kMethods));
+  std::vector<std::string> paper;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].at("name"), stwo::kMethods[i].name);
+    EXPECT_EQ(rows[i].at("label"), stwo::kMethods[i].label);
+    if (rows[i].at("paper").get<bool>()) paper.push_back(rows[i].at("name"));
+  }
+  EXPECT_EQ(paper, (std::vector<std::string>{"vanilla", "signal", "optical", "stwo"}));
+  const ProcessResult table = stwo({"methods"});
+  ASSERT_EQ(table.status, 0) << table.err;
+  for (const auto& row : rows) EXPECT_NE(table.out.find(row.at("label").get<std::string>()), std::string::npos);
+
+  const ProcessResult bad = stwo({"plan", "--method", "stwoo", "--out", "r.json"});
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_NE(bad.err.find("did you mean stwo?"), std::string::npos) << bad.err;
+  for (const auto& row : rows) EXPECT_NE(bad.err.find(row.at("name").get<std::string>()), std::string::npos) << bad.err;
+
+  const ProcessResult c = stwo({"compare", "--uavs", "4", "--format", "json"});
+  ASSERT_EQ(c.status, 0) << c.err;
+  std::vector<std::string> compared;
+  const json compare = json::parse(c.out);
+  for (const auto& row : compare.at("results")) compared.push_back(row.at("method"));
+  EXPECT_EQ(compared, paper);
 }
 
 }  // namespace

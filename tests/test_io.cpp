@@ -99,7 +99,7 @@ TEST(ResultIo, ResultFileReevaluatesToItsOwnNumbers) {
   s.uav_generator->count = 12;
   regenerate_uavs(s);
   const World world(s);
-  for (Method m : kAllMethods) {
+  for (Method m : kPaperMethods) {
     const PlanResult r = plan(world, m);
     const Metrics metrics = compute_metrics(world, r.uavs);
     const json file = json::parse(result_to_json(world, r, metrics, true).dump());

@@ -96,9 +96,9 @@ TEST(Serving, TiesGoToHigherRsrpThenLowerIndex) {
   LoadState load(w, 4);
   const int diag = w.node(2, 2), near_b = w.node(0, 3);
   ASSERT_EQ(w.rsrp(diag, 0), w.rsrp(diag, 1));
-  for (Method m : kAllMethods) EXPECT_EQ(serve_for(m, w, load, diag, 1).bs, 0) << method_name(m);
+  for (Method m : kPaperMethods) EXPECT_EQ(serve_for(m, w, load, diag, 1).bs, 0) << method_name(m);
   // Off the diagonal: equal load, so every method takes the stronger BS.
-  for (Method m : kAllMethods) EXPECT_EQ(serve_for(m, w, load, near_b, 1).bs, 1) << method_name(m);
+  for (Method m : kPaperMethods) EXPECT_EQ(serve_for(m, w, load, near_b, 1).bs, 1) << method_name(m);
   // Load B: the optical methods move to A, the others stay.
   load.add_traffic(1, {1}, 5000.0);
   EXPECT_EQ(serve_for(Method::Vanilla, w, load, near_b, 1).bs, 1);

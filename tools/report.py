@@ -11,13 +11,29 @@ reductions recomputed from ours, and, when DIR/beyond/ is there, the beyond-the-
 table: NC, own traffic and handover costs against the PeakLoad bound).
 """
 import csv
+import json
 import os
 import sys
 
-METHODS = ["vanilla", "signal", "optical", "stwo"]
-LABELS = {"vanilla": "Vanilla A*", "signal": "Signal-Aware A*",
-          "optical": "Sequential Optical-only A*", "stwo": "STWO"}
-COLOURS = {"vanilla": "#1f77b4", "signal": "#ff7f0e", "optical": "#2ca02c", "stwo": "#d62728"}
+# The methods, their labels and their order come from DIR/methods.json, which
+# `stwo reproduce` writes (`stwo methods --format json`); a method gets the palette's
+# colour of its position there.
+PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"]
+METHODS, LABELS, COLOURS = [], {}, {}
+
+
+def load_methods(out):
+    path = os.path.join(out, "methods.json")
+    try:
+        with open(path) as f:
+            rows = json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit(f"report.py: {path}: {e} (written by `stwo reproduce`)")
+    for k, row in enumerate(rows):
+        if row["paper"]:
+            METHODS.append(row["name"])
+        LABELS[row["name"]] = row["label"]
+        COLOURS[row["name"]] = PALETTE[k % len(PALETTE)]
 
 # Table II of the paper, copied as the reference: (PeakLoad %, Cong %, Hotspot %, AvgRSRP dBm, AvgLen m).
 PAPER = {
@@ -216,7 +232,7 @@ def beyond_section(out):
     rows = []
     for (part, param), path in zip(parts, paths):
         for r in load_summary(path):
-            name = {"vanilla": "Vanilla A*", "signal": "Signal-Aware A*", "stwo": "STWO", "nc": "STWO-NC"}[r["method"]]
+            name = LABELS[r["method"]]
             if param == "count_own_traffic":
                 name += " + own traffic"
             elif param == "handover_cost":
@@ -253,6 +269,7 @@ def main(argv):
     if not data:
         print(f"report.py: no sweep summaries under {out}", file=sys.stderr)
         return 1
+    load_methods(out)
     figs = figures(out, data)
     report(out, data, figs)
     return 0

@@ -197,6 +197,12 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "Native part of the stwo module; use `import stwo`.";
   translate_errors();
   m.attr("VERSION") = STWO_VERSION;
+  // The method registry (stwo/search/method_registry.hpp), one dict per method.
+  py::list registry;
+  for (const stwo::MethodInfo& i : stwo::kMethods)
+    registry.append(py::dict(py::arg("name") = std::string(i.name), py::arg("label") = std::string(i.label),
+                            py::arg("load_feedback") = i.load_feedback, py::arg("paper") = i.paper));
+  m.attr("METHOD_REGISTRY") = registry;
   m.attr("DEFAULT_TABLE_MEMORY_MB") = stwo::PlanOptions{}.table_memory_mb;
 
   py::class_<PyScenario>(m, "Scenario", "A scenario as loaded; plan() applies overrides and draws UAVs.")

@@ -31,7 +31,9 @@ from ._core import Result, Scenario
 __all__ = ["Result", "Scenario", "load_scenario", "default_scenario", "plan", "compare", "METHODS", "OPTIONS"]
 __version__ = _core.VERSION
 
-METHODS = ("vanilla", "signal", "optical", "stwo")
+# The paper's four methods, the default of compare(); every method and its
+# label are in _core.METHOD_REGISTRY.
+METHODS = tuple(m["name"] for m in _core.METHOD_REGISTRY if m["paper"])
 
 
 def load_scenario(path_or_dict):

@@ -266,3 +266,12 @@ def test_import_without_numpy_fails_at_import_with_a_clear_message(tmp_path):
     assert run.returncode == 1
     last = run.stderr.strip().splitlines()[-1]
     assert last.startswith("ImportError: stwo needs numpy (No module named 'numpy'): install it"), run.stderr
+
+
+def test_the_method_registry_is_the_cli_one(cli):
+    run = cli("methods", "--format", "json")
+    assert run.returncode == 0, run.stderr
+    rows = json.loads(run.stdout)
+    assert [{k: r[k] for k in ("name", "label", "load_feedback", "paper")} for r in rows] == \
+        stwo._core.METHOD_REGISTRY
+    assert stwo.METHODS == tuple(r["name"] for r in rows if r["paper"])

@@ -71,6 +71,7 @@ int run(int argc, char** argv, GeoCommands geo) {
   add_merge_command(app, action);
   add_reproduce_command(app, action);
   add_bound_command(app, action);
+  add_methods_command(app, action);
   add_serve_command(app, action);
   geo(app, action);
   try {

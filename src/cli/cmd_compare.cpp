@@ -112,14 +112,15 @@ void add_compare_command(CLI::App& app, Action& action) {
   struct Args {
     ScenarioOptions scenario;
     SearchArgs search;
-    std::vector<std::string> methods = {"vanilla", "signal", "optical", "stwo"};
+    std::vector<std::string> methods = paper_method_names();
     std::string format = "table";
     bool bound = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("compare", "Run several methods on one scenario, one row each");
   add_scenario_options(*cmd, a->scenario);
-  cmd->add_option("--methods", a->methods, "Comma-separated methods: vanilla, signal, optical, stwo, nc (default: the first four)");
+  cmd->add_option("--methods", a->methods, "Comma-separated methods: " + method_names(", ") + " (default: the paper's " +
+                      method_names(", ", [](const MethodInfo& i) { return i.paper; }) + ")");
   cmd->add_option("--format", a->format, "table | json | csv")->check(CLI::IsMember({"table", "json", "csv"}));
   cmd->add_flag("--bound", a->bound,
                 "Also print the certified PeakLoad lower bound and each method's gap to it");

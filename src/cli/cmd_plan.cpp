@@ -44,7 +44,7 @@ void add_plan_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("plan", "Plan every UAV with one method and write a result file");
   add_scenario_options(*cmd, a->scenario);
-  cmd->add_option("--method", a->method, "vanilla | signal | optical | stwo | nc (STWO-NC, negotiated re-planning)")->required();
+  cmd->add_option("--method", a->method, method_names(" | ") + " (nc: STWO-NC, negotiated re-planning)")->required();
   cmd->add_option("--out", a->out, "Output result JSON")->required();
   cmd->add_flag("--no-timing", a->no_timing, "Leave stats.wall_ms out (byte-identical reruns)");
   add_search_options(*cmd, a->search);

@@ -125,6 +125,12 @@ void refuse_foreign_output(const std::string& out) {
                    "uavs/sweep.json); use a new or empty directory");
 }
 
+// OUT/methods.json (`stwo methods --format json`): the report builder takes the
+// methods' names, labels and order from it, and copies no list of its own.
+void write_method_table(const std::string& out) {
+  write_file_atomic(out + "/methods.json", method_table_json().dump(2) + "\n");
+}
+
 // The paper's evaluation: four sweeps, then figures and REPORT.md (tools/report.py).
 int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figures, int beyond_uavs) {
   if (seeds < 1) throw UsageError("--seeds must be >= 1");
@@ -145,12 +151,13 @@ int cmd_reproduce(int seeds, int threads, const std::string& out, bool no_figure
     SweepSpec spec;
     spec.vary.push_back(parse_vary(part.vary));
     spec.seeds = seeds;
-    spec.methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
+    spec.methods.assign(std::begin(kPaperMethods), std::end(kPaperMethods));
     run_one_sweep(base, spec, out + "/" + part.dir, default_threads(threads), Shard{}, part.dir);
   }
   if (beyond_uavs > 0) run_beyond(base, beyond_uavs, seeds, threads, out);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "stwo: reproduce: sweeps took " << fixed(secs, 1) << " s\n";
+  write_method_table(out);
   if (no_figures) return 0;
   run_report_builder(find_tools_dir(), out);
   std::cerr << "stwo: reproduce: wrote " << out << "/REPORT.md and the figures\n";

@@ -39,8 +39,9 @@ int cmd_serve(const ServeArgs& a) {
   config.db_path = a.db;
   if (!a.method.empty()) {
     const auto m = parse_method(a.method);
-    if (!m || *m == Method::Nc)
-      throw UsageError("--method: unknown method \"" + a.method + "\" (expected stwo, vanilla, signal or optical)");
+    if (!m || !method_info(*m).bookable)
+      throw UsageError("--method: the service cannot book \"" + a.method + "\" (expected " +
+                       method_names(", ", [](const MethodInfo& i) { return i.bookable; }) + ")");
     config.method = m;
   }
   service::ServerOptions options;

@@ -22,7 +22,7 @@ using nlohmann::json;
 struct SweepArgs {
   std::vector<std::string> vary;
   int seeds = 1;
-  std::vector<std::string> methods = {"vanilla", "signal", "optical", "stwo"};
+  std::vector<std::string> methods = paper_method_names();
   int threads = 0;
   std::string shard = "1/1";
 };
@@ -171,7 +171,8 @@ void add_sweep_command(CLI::App& app, Action& action) {
                     "beta, gamma, theta, k, rsrp_min_dbm, horizon, handover_cost, count_own_traffic)")
       ->required();
   sweep->add_option("--seeds", a->seeds, "Seeds 1..K of the UAV generator")->capture_default_str();
-  sweep->add_option("--methods", a->methods, "Comma-separated methods: vanilla, signal, optical, stwo, nc (default: the first four)");
+  sweep->add_option("--methods", a->methods, "Comma-separated methods: " + method_names(", ") + " (default: the paper's " +
+                      method_names(", ", [](const MethodInfo& i) { return i.paper; }) + ")");
   sweep->add_option("--threads", a->threads, "Worker threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));

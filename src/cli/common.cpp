@@ -160,11 +160,16 @@ std::string unknown_item(const std::string& option, const std::string& what, con
          " (expected " + expected + ")";
 }
 
+std::vector<std::string> paper_method_names() {
+  std::vector<std::string> out;
+  for (Method m : kPaperMethods) out.push_back(method_name(m));
+  return out;
+}
+
 std::vector<Method> parse_methods(const std::vector<std::string>& names, const std::string& option) {
   std::vector<Method> out;
   std::vector<std::string> known;
-  for (Method m : kAllMethods) known.push_back(method_name(m));
-  known.push_back(method_name(Method::Nc));
+  for (const MethodInfo& i : kMethods) known.emplace_back(i.name);
   for (const auto& n : split_list(names, option)) {
     auto m = parse_method(n);
     if (!m) throw UsageError(unknown_item(option, "method", n, known));

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -62,6 +63,8 @@ CLI::Validator positive_mb();
 
 // Method names, each value of the option a comma-separated list (split_list);
 // an unknown one is named with the nearest known name.
+// The paper's four method names, the default of --methods.
+std::vector<std::string> paper_method_names();
 std::vector<Method> parse_methods(const std::vector<std::string>& names, const std::string& option);
 
 // The comma-separated items of an option's values ("stwo,nc", or several
@@ -128,5 +131,8 @@ void add_export_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 void add_import_command(CLI::App& app, Action& action);
 void add_bound_command(CLI::App& app, Action& action);
+void add_methods_command(CLI::App& app, Action& action);
+// The method registry as JSON rows (name, label, load_feedback, paper, bookable).
+nlohmann::json method_table_json();
 
 }  // namespace stwo::cli

@@ -1,6 +1,7 @@
 #include "stwo/service/service.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "stwo/eval/metrics.hpp"
@@ -64,7 +65,9 @@ Service::Service(const ServiceConfig& config) : store_(std::make_unique<Store>(c
       resolve_uavs(scenario);
     }
     method_ = config.method.value_or(Method::Stwo);
-    if (method_ == Method::Nc) throw InputError("--method nc: the service plans vanilla, signal, optical or stwo");
+    if (!method_info(method_).bookable)
+      throw InputError("--method " + method_name(method_) + ": the service books " +
+                       method_names(", ", [](const MethodInfo& i) { return i.bookable; }));
     store_->init({scenario_to_json(scenario).dump(), method_name(method_)});
   }
   world_ = std::make_unique<World>(scenario);
@@ -146,11 +149,10 @@ json Service::flight_json(const std::string& id, const UavPlan& p) const {
 }
 
 std::string Service::fresh_id() {
-  std::string id;
-  do {
-    id = "f";  // appended: GCC 12 warns -Wrestrict falsely on "f" + temporary
-    id += std::to_string(next_id_++);
-  } while (by_id_.count(id));
+  // Formatted, not "f" + std::to_string(): GCC 12 warns -Wrestrict falsely on that.
+  char id[32];
+  do std::snprintf(id, sizeof id, "f%lld", next_id_++);
+  while (by_id_.count(id));
   return id;
 }
 
