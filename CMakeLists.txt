@@ -28,7 +28,7 @@ find_package(GDAL CONFIG REQUIRED)  # stwo import: OGR vector formats, PROJ repr
 
 option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 
 # `make sanitize`: ASan + UBSan (float-cast-overflow is not part of gcc's
 # "undefined"), stopping at the first report so that ctest fails on it.
@@ -70,7 +70,7 @@ add_library(stwo_core
   src/stwo/search/coarse_bound.cpp
   src/stwo/search/coarse_cache.cpp
   src/stwo/search/planners.cpp
-  src/stwo/search/methods.cpp
+  src/stwo/search/spec_planner.cpp
   src/stwo/search/memory_estimate.cpp
   src/stwo/search/bound.cpp
   src/stwo/search/order.cpp
@@ -116,7 +116,8 @@ add_library(stwo_cli_lib
   src/cli/cmd_generate.cpp
   src/cli/cmd_sweep.cpp
   src/cli/cmd_reproduce.cpp
-  src/cli/cmd_bound.cpp)
+  src/cli/cmd_bound.cpp
+  src/cli/cmd_methods.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
 # `stwo reproduce` runs the figure and report script from the source tree
 # (override with the STWO_TOOLS_DIR environment variable).

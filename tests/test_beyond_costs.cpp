@@ -99,8 +99,8 @@ TEST_P(BeyondCosts, ADearerHandoverNeverGivesTheFirstUavMoreHandovers) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, BeyondCosts, ::testing::ValuesIn(kAllMethods),
-                         [](const auto& info) { return method_name(info.param); });
+INSTANTIATE_TEST_SUITE_P(AllMethods, BeyondCosts, ::testing::ValuesIn(kPaperMethods),
+                         [](const auto& param_info) { return method_name(param_info.param); });
 
 // Own traffic changes costs (a step on a path of capacity C costs at least
 // gamma * rate / C), and the evaluation tells the two models apart.

@@ -151,9 +151,8 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, Optimality,
-                         ::testing::Values(Method::Vanilla, Method::Signal, Method::Optical,
-                                           Method::Stwo),
-                         [](const auto& info) { return method_name(info.param); });
+                         ::testing::ValuesIn(kPaperMethods),
+                         [](const auto& param_info) { return method_name(param_info.param); });
 
 }  // namespace
 
@@ -189,7 +188,7 @@ TEST(Extremes, HugeWeightsKeepTheSearchExact) {
     s.cost.beta = beta;
     const World world(s);
     const Reference ref(s);
-    for (Method m : kAllMethods) {
+    for (Method m : kPaperMethods) {
       const PlanResult r = plan(world, m);
       EXPECT_TRUE(near(r.uavs[0].cost, ref.brute_force_cost(m, {}, s.uavs[0])))
           << method_name(m) << " beta " << beta << ": " << r.uavs[0].cost;

@@ -52,8 +52,8 @@ TEST_P(Bounded, CostWithinOnePlusEpsOfBruteForceAndBoundBelowIt) {
   RecordProperty("above_optimum", above_optimum);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, Bounded, ::testing::ValuesIn(kAllMethods),
-                         [](const auto& info) { return method_name(info.param); });
+INSTANTIATE_TEST_SUITE_P(AllMethods, Bounded, ::testing::ValuesIn(kPaperMethods),
+                         [](const auto& param_info) { return method_name(param_info.param); });
 
 TEST(Bounded, KeepsTheGuaranteeOnAGeneratedCity) {
   CityOptions o;

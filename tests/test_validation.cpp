@@ -126,7 +126,7 @@ TEST(Ranges, ExtremesAreRefusedWithTheFieldAndAShortNumber) {
       {[](Scenario& s) { s.uavs[0].goal.x = 1e300; }, "uavs[0] (id 0).goal[0] must be in"},
       {[](Scenario& s) { s.grid.resolution_m = 1e300; }, "grid.resolution_m must be in"},
       {[](Scenario& s) {
-         s.uav_generator = UavGenerator{3, 1, {0, 0, 1e300, 50}, {50, 0}, 1000};
+         s.uav_generator = UavGenerator{3, 1, {0, 0, 1e300, 50}, {50, 0}, 1000, {}, 0};
        }, "uav_generator.start_region[2] must be in"},
   };
   for (const auto& c : cases) {

@@ -174,11 +174,11 @@ LoadedResult result_from_json(const json& j) {
         const std::string step = w + "path[" + std::to_string(s) + "]";
         const std::vector<int> ij = ints_of(path[s], step);
         if (ij.size() != 2) fail(step, "expected [i, j]");
-        const int i = ij[0], j = ij[1];
-        if (i < 0 || j < 0 || i >= width || j >= height)
-          fail(w + "path[" + std::to_string(s) + "]", "node (" + std::to_string(i) + ", " + std::to_string(j) +
+        const int col = ij[0], row = ij[1];
+        if (col < 0 || row < 0 || col >= width || row >= height)
+          fail(w + "path[" + std::to_string(s) + "]", "node (" + std::to_string(col) + ", " + std::to_string(row) +
                                                           ") is outside the grid");
-        p.nodes.push_back(j * width + i);
+        p.nodes.push_back(row * width + col);
       }
       p.serving = ints_of(need(u, "serving_bs", w), w + "serving_bs");
       p.length_m = need(u, "length_m", w).get<double>();

@@ -48,6 +48,7 @@ class NegotiatedPolicy {
   double rate_, present_;
   const std::vector<std::vector<double>>& history_;
 };
+static_assert(SearchPolicy<NegotiatedPolicy> && !BoundedPolicy<NegotiatedPolicy>);  // plain bound only
 
 struct Candidate {
   std::vector<UavPlan> uavs;

@@ -1,5 +1,5 @@
-// The four methods of docs/MODEL.md as cost policies over one space-time search,
-// and the multi-UAV driver of Alg. 1 (sequential load feedback).
+// The multi-UAV driver of Alg. 1 (sequential load feedback) over the methods'
+// cost policies (policies.hpp) and one space-time search (search.hpp).
 #pragma once
 
 #include <cstdint>
@@ -11,172 +11,13 @@
 #include <vector>
 
 #include "stwo/model/optical.hpp"
+#include "stwo/search/method_registry.hpp"
 #include "stwo/search/order.hpp"
+#include "stwo/search/policies.hpp"
 #include "stwo/search/search.hpp"
 #include "stwo/model/world.hpp"
 
 namespace stwo {
-
-// Nc is STWO-NC (negotiated.hpp); kAllMethods are the paper's four.
-enum class Method { Vanilla, Signal, Optical, Stwo, Nc };
-
-inline constexpr Method kAllMethods[] = {Method::Vanilla, Method::Signal, Method::Optical,
-                                         Method::Stwo};
-
-std::string method_name(Method m);     // command-line name: vanilla, signal, optical, stwo, nc
-std::string method_label(Method m);    // paper name: "Vanilla A*", ...
-std::optional<Method> parse_method(const std::string& name);
-bool uses_load_feedback(Method m);
-
-// Serving-BS rules and node costs of docs/MODEL.md's table. All scan the eligible BSs
-// in RSRP order with a strict "<", which applies the tie rule (higher RSRP,
-// then lower index).
-class VanillaPolicy {
- public:
-  explicit VanillaPolicy(const World& w) : world_(w) {}
-  Serving serve(int node, int /*t*/) const { return {world_.best_rsrp_bs(node), 0.0}; }
-  // The serving BSs a handover-aware search may pick (search.hpp): the rule's only.
-  template <class F>
-  void for_each_choice(int node, int t, F&& f) const {
-    f(0, serve(node, t).bs, 0.0);
-  }
-  // The choices' node costs split into static_b(p) + time_b(t) (stay_bound.hpp).
-  template <class F>
-  void for_each_static_choice(int node, F&& f) const {
-    f(world_.best_rsrp_bs(node), 0.0);
-  }
-  double choice_time(int /*bs*/, int /*t*/) const { return 0.0; }
-  double static_lower_bound(int) const { return 0.0; }
-  double time_lower_bound(int) const { return 0.0; }
-
- private:
-  const World& world_;
-};
-
-class SignalPolicy {
- public:
-  explicit SignalPolicy(const World& w) : world_(w), beta_(w.scenario().cost.beta) {}
-  Serving serve(int node, int /*t*/) const {
-    const int b = world_.best_rsrp_bs(node);
-    return {b, beta_ * world_.csig(node, b)};
-  }
-  template <class F>
-  void for_each_choice(int node, int t, F&& f) const {
-    const Serving s = serve(node, t);
-    f(0, s.bs, s.cost);  // slot 0: the strongest BS
-  }
-  template <class F>
-  void for_each_static_choice(int node, F&& f) const {
-    const Serving s = serve(node, 0);
-    f(s.bs, s.cost);
-  }
-  double choice_time(int /*bs*/, int /*t*/) const { return 0.0; }
-  double static_lower_bound(int node) const { return beta_ * world_.min_csig(node); }
-  double time_lower_bound(int) const { return 0.0; }
-
- private:
-  const World& world_;
-  double beta_;
-};
-
-// Load-aware policies also describe their node cost as
-//   w(p, t) = min over eligible b of (bs_term(p, b) + gamma * C_opt(b, t)),
-// so that whole time layers of w can be filled in one vectorisable pass for
-// the exact cost-to-go tables (heuristic.hpp). The values are bit-identical to serve().
-class OpticalPolicy {
- public:
-  OpticalPolicy(const World& w, const LoadState& load)
-      : world_(w), load_(load), gamma_(w.scenario().cost.gamma) {}
-  Serving serve(int node, int t) const {
-    const double* copt = load_.c_opt_row(t);
-    const double least = load_.min_c_opt(t);
-    int best = -1;
-    double best_c = 0.0;
-    for (int b : world_.eligible(node)) {
-      if (best >= 0 && best_c <= least) break;  // nothing can be strictly lower: exact
-      if (best < 0 || copt[b] < best_c) best = b, best_c = copt[b];
-    }
-    return {best, gamma_ * best_c};
-  }
-  // Every eligible BS, with the node cost serve() gives it.
-  template <class F>
-  void for_each_choice(int node, int t, F&& f) const {
-    const double* copt = load_.c_opt_row(t);
-    const auto list = world_.eligible(node);
-    for (std::size_t k = 0; k < list.size(); ++k) f(static_cast<int>(k), static_cast<int>(list[k]), gamma_ * copt[list[k]]);
-  }
-  template <class F>
-  void for_each_static_choice(int node, F&& f) const {
-    for (int b : world_.eligible(node)) f(b, 0.0);
-  }
-  double choice_time(int bs, int t) const { return gamma_ * load_.c_opt(bs, t); }
-  double static_lower_bound(int) const { return 0.0; }
-  double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
-  double bs_term(int /*node*/, int /*bs*/) const { return 0.0; }
-  // bs_term(p, b) = term_scale() * C_sig(p, b) (0 * C_sig = 0: C_sig is finite).
-  double term_scale() const { return 0.0; }
-  const LoadState& load() const { return load_; }
-  double gamma() const { return gamma_; }
-
- private:
-  const World& world_;
-  const LoadState& load_;
-  double gamma_;
-};
-
-class StwoPolicy {
- public:
-  StwoPolicy(const World& w, const LoadState& load)
-      : world_(w), load_(load), beta_(w.scenario().cost.beta), gamma_(w.scenario().cost.gamma) {}
-  // Eq. (8): b* = argmin_b beta*C_sig(p, b) + gamma*C_opt(b, t); its value is
-  // the node part of Eq. (7).
-  //
-  // Exact early exit: along eligible(node) C_sig is non-decreasing (RSRP
-  // descending, and x -> max(0, target - x) is monotone in floating point too),
-  // and gamma*C_opt(b, t) >= gamma*min_b' C_opt(b', t) = floor. Rounded
-  // products and sums are monotone, so once beta*C_sig(b) + floor >= best, every
-  // later BS's cost is >= best and none is strictly lower: the strict "<" scan
-  // would never have changed best. The result (BS and value) is the full scan's.
-  Serving serve(int node, int t) const {
-    const double* copt = load_.c_opt_row(t);
-    const double floor = gamma_ * load_.min_c_opt(t);
-    const auto list = world_.eligible(node);
-    int best = -1;
-    double best_c = 0.0;
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const double sig = beta_ * world_.eligible_csig(node, k);
-      if (best >= 0 && sig + floor >= best_c) break;
-      const double c = sig + gamma_ * copt[list[k]];
-      if (best < 0 || c < best_c) best = list[k], best_c = c;
-    }
-    return {best, best_c};
-  }
-  // Every eligible BS, with the node cost serve() gives it (the same expression).
-  template <class F>
-  void for_each_choice(int node, int t, F&& f) const {
-    const double* copt = load_.c_opt_row(t);
-    const auto list = world_.eligible(node);
-    for (std::size_t k = 0; k < list.size(); ++k)
-      f(static_cast<int>(k), static_cast<int>(list[k]), beta_ * world_.eligible_csig(node, k) + gamma_ * copt[list[k]]);
-  }
-  template <class F>
-  void for_each_static_choice(int node, F&& f) const {
-    const auto list = world_.eligible(node);
-    for (std::size_t k = 0; k < list.size(); ++k) f(static_cast<int>(list[k]), beta_ * world_.eligible_csig(node, k));
-  }
-  double choice_time(int bs, int t) const { return gamma_ * load_.c_opt(bs, t); }
-  double static_lower_bound(int node) const { return beta_ * world_.min_csig(node); }
-  double time_lower_bound(int t) const { return gamma_ * load_.min_c_opt(t); }
-  double bs_term(int node, int bs) const { return beta_ * world_.csig(node, bs); }
-  double term_scale() const { return beta_; }
-  const LoadState& load() const { return load_; }
-  double gamma() const { return gamma_; }
-
- private:
-  const World& world_;
-  const LoadState& load_;
-  double beta_, gamma_;
-};
 
 struct UavPlan {
   int id = 0;
@@ -343,42 +184,5 @@ Serving serve_for(Method method, const World& world, const LoadState& load, int 
 // nullopt when it may not serve from `bs` there.
 std::optional<double> choice_cost(Method method, const World& world, const LoadState& load, int node, int t,
                                   int bs);
-
-}  // namespace stwo
-
-namespace stwo {
-
-// ---- Planning one UAV that is not in the world's scenario (stwo serve) ----
-// The search plan() runs for a UAV of the scenario whose goal's exact table is
-// up to date, for `spec` under `load`: the same policy, the same cost-to-go
-// table (load-aware methods; at most table_memory_mb of layers per goal) and
-// the same search, so the same path and cost bit for bit where plan()
-// searches that way (cost.handover_cost = 0, no stale-table or region
-// search). `spec` must be valid (on the grid, passable, rate > 0); `load`
-// must cover its departure + horizon + 1 steps. Not found: no path within the
-// horizon. Keeps each goal's static bound and table between calls (at most 8
-// goals), brought up to date the way plan() does; tell it where the load
-// changed.
-class SpecPlanner {
- public:
-  SpecPlanner(const World& world, Method method, double table_memory_mb = 3072);
-  ~SpecPlanner();
-  // Traffic was added (released: false) or released at steps < until.
-  void load_changed(int until, bool released);
-  SearchResult plan(const LoadState& load, const UavSpec& spec);
-
- private:
-  struct Goal;
-  const World& world_;
-  Method method_;
-  double table_memory_mb_;
-  std::map<int, std::unique_ptr<Goal>> goals_;
-  std::vector<int> goal_order_;  // least recently used first
-  SearchArena arena_;
-};
-
-// The same, once, without keeping anything.
-SearchResult plan_spec(const World& world, Method method, const LoadState& load, const UavSpec& spec,
-                       double table_memory_mb = 3072);
 
 }  // namespace stwo

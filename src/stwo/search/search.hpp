@@ -1,6 +1,6 @@
 // One space-time A* over states (node, t) (Eq. 1), parameterised by a cost
-// policy that supplies each state's serving BS and node cost; the four
-// planners are four policies (planners.hpp). Dense paged state tables with
+// policy that supplies each state's serving BS and node cost (the contract:
+// cost_policy.hpp; the methods' policies: policies.hpp). Dense paged state tables with
 // generation stamps are reused across UAVs, so no per-UAV clearing and no hash
 // maps in the inner loop.
 #pragma once
@@ -14,18 +14,13 @@
 #include <vector>
 
 #include "stwo/search/coarse_bound.hpp"
+#include "stwo/search/cost_policy.hpp"
 #include "stwo/search/heuristic.hpp"
 #include "stwo/search/region_table.hpp"
 #include "stwo/search/stay_bound.hpp"
 #include "stwo/model/world.hpp"
 
 namespace stwo {
-
-// The node part of a step cost (everything but alpha*C_dist) and who serves.
-struct Serving {
-  int bs = -1;
-  double cost = 0.0;
-};
 
 // g, parent move and closed flag per state (node, tau[, slot]), stored in lazily
 // allocated pages so that only touched regions cost memory. A page is a
@@ -227,7 +222,7 @@ struct Heuristic {
 // from the state's pays H more. The start state's BS is the method's rule
 // (serve()). h stays consistent: it is a lower bound of the cost without H
 // under the cheapest choice at every step, and H >= 0 only adds.
-template <class Policy, bool kHandover = false>
+template <SearchPolicy Policy, bool kHandover = false>
 SearchResult space_time_astar(const World& world, const Policy& policy, const Heuristic& h,
                               const SearchQuery& q, SearchArena& arena) {
   SearchResult result;
@@ -385,7 +380,7 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
 // The search a scenario asks for: with cost.handover_cost > 0 the serving BS
 // is part of the state (at most 256 eligible BSs per node, the width of a
 // parent slot), else the plain (node, t) search.
-template <class Policy>
+template <SearchPolicy Policy>
 SearchResult plan_search(const World& world, const Policy& policy, const Heuristic& h,
                          const SearchQuery& q, SearchArena& arena) {
   if (world.scenario().cost.handover_cost > 0) {

@@ -15,7 +15,7 @@
 
 #include "stwo/model/optical.hpp"
 #include "stwo/model/world.hpp"
-#include "stwo/search/planners.hpp"
+#include "stwo/search/spec_planner.hpp"
 #include "stwo/service/store.hpp"
 
 namespace stwo::service {

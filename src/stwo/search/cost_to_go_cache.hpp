@@ -1,0 +1,360 @@
+// The exact bounds plan() searches each UAV with, kept across UAVs, and the
+// choice among them (docs/PERFORMANCE.md). Every option gives the UAV a
+// minimum-cost path under the load it sees; they differ only in work:
+//   - the static bound alone (StaticCostToGo + M(t), heuristic.hpp), always;
+//   - one exact cost-to-go table per goal (CostToGoTable), at most kMaxTables
+//     of them within the memory budget, brought up to date before a search,
+//     or first tried stale under an expansion cap where the update is large
+//     (a stale table is a consistent lower bound: load only grows);
+//   - a region table for the UAV alone (region_table.hpp), where it is
+//     cheaper than the goal's table;
+//   - the coarse option (coarse_cache.hpp) on large grids.
+// With a handover cost a stay bound per goal (stay_bound.hpp) joins them.
+// Used by plan() for every method; the load-aware options need a
+// LoadAwarePolicy.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <vector>
+
+#include "stwo/model/parallel.hpp"
+#include "stwo/search/coarse_cache.hpp"
+#include "stwo/search/planners.hpp"
+
+namespace stwo {
+
+namespace cost_to_go_detail {
+// Work, in cell-layers, of a region table against a goal table (per state a
+// region state costs about 24 branch-free table cells, measured on the default).
+inline constexpr double kRegionWorkFactor = 24.0;
+inline constexpr double kRegionMinTableWork = 5e7;
+inline constexpr double kRegionStatesWithoutTable = 4e7;
+// A stale-table search may expand at most one state per this many cell-layers
+// of the update it would save (an expansion of a large search, with its cache
+// misses, costs about as much as 200 table cells on the district), and at most
+// this many states per step of the UAV's shortest route.
+inline constexpr double kStaleWorkFactor = 200.0;
+inline constexpr double kStaleExpansionsPerStep = 40.0;
+inline constexpr std::size_t kMaxTables = 8;
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace cost_to_go_detail
+
+// M_b(t) per BS: prefix sums of the choices' time parts (stay_bound.hpp).
+template <BoundedPolicy Policy>
+std::vector<std::vector<double>> stay_time_prefix(const World& world, const Policy& policy, int steps) {
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(world.bs_count()));
+  std::vector<double> per_step(static_cast<std::size_t>(steps));
+  for (int b = 0; b < world.bs_count(); ++b) {
+    for (int t = 0; t < steps; ++t) per_step[static_cast<std::size_t>(t)] = policy.choice_time(b, t);
+    out[static_cast<std::size_t>(b)] = prefix_sums(per_step);
+  }
+  return out;
+}
+
+template <BoundedPolicy Policy>
+class CostToGoCache {
+ public:
+  // `load` is the plan's load state; the cache reads it (and, with own
+  // traffic, sets its own rate) and is told of each booking.
+  CostToGoCache(const World& world, const Policy& policy, LoadState& load, const std::vector<UavNodes>& nodes,
+                bool sequential, const PlanOptions& options);
+
+  // The static bound to `goal` (one backward Dijkstra per distinct goal).
+  const StaticCostToGo& static_bound(int goal);
+  // The UAV's search under the load as it is now, with the cheapest exact
+  // option; counts what served it into `out`.
+  SearchResult search(const UavNodes& n, const UavSpec& spec, PlanResult& out);
+  // The load gained `p`'s traffic (Alg. 1, line 15).
+  void after_booking(const UavPlan& p);
+
+ private:
+  struct TableSlot {
+    std::unique_ptr<CostToGoTable> table;
+    int changed_until = 0;  // traffic added since the last update lies before this step
+  };
+  using Slots = std::map<int, TableSlot>;
+
+  Heuristic heuristic(const StaticCostToGo& h, const StayBound* stay, const CostToGoTable* t, const RegionTable* rt);
+  const StayBound* stay_bound(int goal, const StaticCostToGo& h);
+  void adopt_own_rate(double rate_mbps);
+  double table_work(Slots::iterator slot, int goal) const;
+  bool solve_coarse(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, SearchResult& r,
+                    PlanResult& out);
+  bool search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay, Slots::iterator slot,
+                    double work, SearchResult& r, PlanResult& out);
+  const RegionTable* build_region(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, double work,
+                                  PlanResult& out);
+  typename Slots::iterator enforce_budget(typename Slots::iterator slot, int goal, PlanResult& out);
+  const CostToGoTable* refresh_table(typename Slots::iterator slot, int goal, int departure, PlanResult& out);
+
+  const World& world_;
+  const Policy& policy_;
+  LoadState& load_;
+  const PlanOptions& options_;
+  const bool uses_tables_, own_traffic_, handover_, float_layers_;
+  const int threads_;
+  const double budget_;  // bytes the tables may take together
+  const std::vector<double> static_part_;
+  std::vector<double> prefix_;  // M(t) under the current load
+  std::map<int, StaticCostToGo> to_goal_;
+  std::shared_ptr<const SlotTerms> terms_;
+  int layer_cap_ = std::numeric_limits<int>::max();
+  Slots tables_;
+  std::set<int> over_budget_;  // goals that fell back to the plain bound
+  RegionTable region_;         // reused by every UAV
+  CoarseCache coarse_;
+  std::map<int, StayBound> stay_;
+  std::vector<std::vector<double>> stay_time_;
+  bool stay_time_stale_ = true;
+  SearchArena arena_;
+};
+
+// ---- implementation ----
+
+template <BoundedPolicy Policy>
+CostToGoCache<Policy>::CostToGoCache(const World& world, const Policy& policy, LoadState& load,
+                                     const std::vector<UavNodes>& nodes, bool sequential, const PlanOptions& options)
+    : world_(world),
+      policy_(policy),
+      load_(load),
+      options_(options),
+      uses_tables_(sequential && options.use_tables),
+      own_traffic_(sequential && world.scenario().cost.count_own_traffic),
+      handover_(world.scenario().cost.handover_cost > 0),
+      // The bounded mode keeps float table layers (heuristic.hpp): half the memory.
+      float_layers_(options.suboptimality > 0),
+      threads_(resolve_threads(options.threads)),
+      budget_(options.table_memory_mb * 1024.0 * 1024.0),
+      static_part_(static_lower_bounds(world, policy)),
+      prefix_(time_prefix(policy, load.time_steps())),
+      coarse_(options.coarse_block, options.coarse_guide_per_step) {
+  if constexpr (LoadAwarePolicy<Policy>)
+    if (uses_tables_) terms_ = std::make_shared<const SlotTerms>(world, policy.term_scale());
+  // Each table keeps at most layer_cap layers, so that the tables of all
+  // goals fit the budget together (the flat part serves beyond: still exact).
+  if (uses_tables_) {
+    std::set<int> goals;
+    for (const auto& n : nodes) goals.insert(n.goal);
+    const double per_layer = CostToGoTable::bytes_for(world, 1, float_layers_);
+    const double table_count = static_cast<double>(std::min(goals.size(), cost_to_go_detail::kMaxTables));
+    layer_cap_ = static_cast<int>(std::clamp(std::floor(budget_ / table_count / per_layer), 1.0, 1e9));
+  }
+}
+
+template <BoundedPolicy Policy>
+const StaticCostToGo& CostToGoCache<Policy>::static_bound(int goal) {
+  auto it = to_goal_.find(goal);
+  if (it == to_goal_.end())
+    it = to_goal_.emplace(goal, static_cost_to_go(world_, goal, static_part_, world_.scenario().cost.alpha)).first;
+  return it->second;
+}
+
+template <BoundedPolicy Policy>
+const StayBound* CostToGoCache<Policy>::stay_bound(int goal, const StaticCostToGo& h) {
+  if (!handover_) return nullptr;
+  auto st = stay_.find(goal);
+  if (st == stay_.end())
+    st = stay_.emplace(goal, StayBound(world_, h, world_.scenario().cost.handover_cost, [&](int n, auto&& f) {
+                         policy_.for_each_static_choice(n, f);
+                       })).first;
+  return &st->second;
+}
+
+// Built when a search starts: own traffic may change the load until then.
+template <BoundedPolicy Policy>
+Heuristic CostToGoCache<Policy>::heuristic(const StaticCostToGo& h, const StayBound* stay, const CostToGoTable* t,
+                                           const RegionTable* rt) {
+  Heuristic bound{&h, &prefix_, t, rt};
+  if (stay) {
+    if (stay_time_stale_) {
+      stay_time_ = stay_time_prefix(world_, policy_, load_.time_steps());
+      stay_time_stale_ = false;
+    }
+    bound.stay = stay;
+    bound.stay_time = &stay_time_;
+  }
+  return bound;
+}
+
+// docs/BEYOND.md count_own_traffic: the UAV plans against U with its own rate
+// added. A new rate can lower costs, which the tables' "load only grows"
+// (stale layers stay valid bounds) does not cover: they are rebuilt.
+template <BoundedPolicy Policy>
+void CostToGoCache<Policy>::adopt_own_rate(double rate_mbps) {
+  if (!own_traffic_ || load_.own_rate() == rate_mbps) return;
+  load_.set_own_rate(rate_mbps);
+  tables_.clear();
+  coarse_.reset();
+  prefix_ = time_prefix(policy_, load_.time_steps());
+  stay_time_stale_ = true;
+}
+
+// The work the goal's table needs before this search (cell-layers); +inf
+// when it is cut short of the load (it would be weak there) or cannot be kept.
+template <BoundedPolicy Policy>
+double CostToGoCache<Policy>::table_work(Slots::iterator slot, int goal) const {
+  if (CostToGoTable::layers_for(load_) > layer_cap_ || over_budget_.count(goal) ||
+      (slot == tables_.end() && tables_.size() >= cost_to_go_detail::kMaxTables))
+    return cost_to_go_detail::kInf;
+  const int layers = std::min(CostToGoTable::layers_for(load_), layer_cap_);
+  const double cells = (world_.width() + 2.0) * (world_.height() + 2.0);
+  if (slot == tables_.end()) return cells * layers;
+  return slot->second.changed_until > 0 ? cells * std::min(slot->second.changed_until, layers) : 0.0;
+}
+
+template <BoundedPolicy Policy>
+bool CostToGoCache<Policy>::solve_coarse(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h,
+                                         SearchResult& r, PlanResult& out) {
+  if (!uses_tables_ || handover_ || !coarse_serves(world_, options_)) return false;
+  const Heuristic plain{&h, &prefix_};
+  CoarseSolve c = coarse_.solve(world_, policy_, load_, h, plain, n.start, spec.departure,
+                                world_.scenario().horizon(), arena_);
+  ++out.coarse_solves;
+  out.coarse_rounds += c.rounds;
+  out.coarse_states += static_cast<double>(c.states);
+  out.coarse_block = coarse_.block();
+  r.found = c.found;
+  r.cost = c.cost;
+  r.bound = c.cost;
+  r.expansions = static_cast<std::int64_t>(c.states);
+  r.nodes = std::move(c.nodes);
+  r.serving = std::move(c.serving);
+  return true;  // found, or proven pathless
+}
+
+// Stale first: where the update is large, search with the table as it is,
+// allowed as many expansions as cost about the update's work; only when that
+// runs out is the table brought up to date (or a region built) and the search
+// redone. At worst about twice the work, and exact either way.
+template <BoundedPolicy Policy>
+bool CostToGoCache<Policy>::search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay,
+                                         Slots::iterator slot, double work, SearchResult& r, PlanResult& out) {
+  if (!uses_tables_ || slot == tables_.end() || slot->second.changed_until == 0 ||
+      work < options_.stale_first_min_work || work == cost_to_go_detail::kInf ||
+      options_.cost_to_go == PlanOptions::CostToGo::Regions)
+    return false;
+  SearchQuery capped = query;
+  // Capped twice: by the update's work, and by a few dozen expansions per
+  // step of the UAV's shortest route, since a stale table that needs more
+  // rarely finishes within the first cap (measured on the district).
+  capped.max_expansions = std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(std::min(work / cost_to_go_detail::kStaleWorkFactor,
+                                            cost_to_go_detail::kStaleExpansionsPerStep * h.steps[query.start] + 1000.0)));
+  r = plan_search(world_, policy_, heuristic(h, stay, slot->second.table.get(), nullptr), capped, arena_);
+  if (!r.capped) {
+    ++out.stale_searches;
+    return true;
+  }
+  out.stale_expansions += r.expansions;
+  return false;
+}
+
+// Auto tries a region only where the table's work is large, and gives up on
+// it as soon as it grows past the table's work. A region's U is a path's cost
+// without handovers, not an upper bound of the handover-aware optimum:
+// regions need handover_cost = 0.
+template <BoundedPolicy Policy>
+const RegionTable* CostToGoCache<Policy>::build_region(const UavNodes& n, const UavSpec& spec,
+                                                       const StaticCostToGo& h, double work, PlanResult& out) {
+  const bool forced = options_.cost_to_go == PlanOptions::CostToGo::Regions;
+  if (!uses_tables_ || handover_ ||
+      !(forced || (options_.cost_to_go == PlanOptions::CostToGo::Auto && work > cost_to_go_detail::kRegionMinTableWork)))
+    return nullptr;
+  const int horizon = world_.scenario().horizon();
+  const double upper = static_path_cost(world_, policy_, h, static_part_, n.start, spec.departure, horizon);
+  // Where the table cannot serve in full (cut to the budget), a region is
+  // still worth a few seconds of work.
+  const double against = work == cost_to_go_detail::kInf ? cost_to_go_detail::kRegionStatesWithoutTable
+                                                         : work / cost_to_go_detail::kRegionWorkFactor;
+  const double cap = std::min(budget_ / RegionTable::kBytesPerState, forced ? 1e18 : against);
+  if (!region_.prepare(world_, h, static_part_, n.start, spec.departure, horizon, upper,
+                       static_cast<std::size_t>(cap)))
+    return nullptr;
+  region_.fill(world_, policy_);
+  ++out.region_tables;
+  out.region_states += static_cast<double>(region_.volume());
+  return &region_;
+}
+
+// Past the memory budget the goal's table is dropped, and the goal falls
+// back to the plain bound for good.
+template <BoundedPolicy Policy>
+typename CostToGoCache<Policy>::Slots::iterator CostToGoCache<Policy>::enforce_budget(Slots::iterator slot, int goal,
+                                                                                     PlanResult& out) {
+  if (!uses_tables_) return slot;
+  const int layers = std::min(CostToGoTable::layers_for(load_), layer_cap_);
+  if (CostToGoTable::layers_for(load_) > layer_cap_) out.tables_truncated = true;
+  const double table_bytes = CostToGoTable::bytes_for(world_, layers, float_layers_) *
+                             static_cast<double>(tables_.size() + (slot == tables_.end()));
+  if (table_bytes > budget_ && !over_budget_.count(goal)) {
+    over_budget_.insert(goal);
+    if (slot != tables_.end()) tables_.erase(slot);
+    slot = tables_.end();
+    out.table_fallback = true;
+  }
+  return slot;
+}
+
+// The goal's table before a full search: built, or brought up to date with
+// the traffic added since its last update (layers below the departure may
+// stay stale: lower bounds).
+template <BoundedPolicy Policy>
+const CostToGoTable* CostToGoCache<Policy>::refresh_table(Slots::iterator slot, int goal, int departure,
+                                                          PlanResult& out) {
+  if (uses_tables_ && slot == tables_.end() && !over_budget_.count(goal) &&
+      tables_.size() < cost_to_go_detail::kMaxTables) {
+    slot = tables_.emplace(goal, TableSlot{}).first;
+    slot->second.table = std::make_unique<CostToGoTable>(world_, goal, terms_, policy_.gamma(), load_, threads_,
+                                                         options_.parallel_min_cells, layer_cap_, float_layers_);
+    ++out.table_builds;
+  } else if (slot != tables_.end() && slot->second.changed_until > 0) {
+    slot->second.table->update(load_, slot->second.changed_until, departure);
+    slot->second.changed_until = 0;
+    ++out.table_updates;
+  }
+  return slot != tables_.end() ? slot->second.table.get() : nullptr;
+}
+
+template <BoundedPolicy Policy>
+SearchResult CostToGoCache<Policy>::search(const UavNodes& n, const UavSpec& spec, PlanResult& out) {
+  const auto& s = world_.scenario();
+  const StaticCostToGo& h = static_bound(n.goal);
+  const StayBound* stay = stay_bound(n.goal, h);
+  const SearchQuery query{n.start, n.goal, spec.departure, s.horizon(), s.motion.allow_wait,
+                          1.0 + options_.suboptimality};
+  const CostToGoTable* table = nullptr;
+  const RegionTable* region = nullptr;
+  SearchResult r;
+  if constexpr (LoadAwarePolicy<Policy>) {
+    adopt_own_rate(spec.rate_mbps);
+    if (solve_coarse(n, spec, h, r, out)) return r;
+    auto slot = tables_.find(n.goal);
+    const double work = table_work(slot, n.goal);
+    const bool stale_found = search_stale(query, h, stay, slot, work, r, out);
+    if (!stale_found) region = build_region(n, spec, h, work, out);
+    slot = enforce_budget(slot, n.goal, out);
+    // A stale search or a region served: the goal's table stays as it is
+    // (stale tables remain valid bounds).
+    if (stale_found) return r;
+    if (!region) table = refresh_table(slot, n.goal, spec.departure, out);
+  }
+  r = plan_search(world_, policy_, heuristic(h, stay, table, region), query, arena_);
+  if (!region) ++(table ? out.table_searches : out.plain_searches);
+  return r;
+}
+
+template <BoundedPolicy Policy>
+void CostToGoCache<Policy>::after_booking(const UavPlan& p) {
+  for (auto& [goal, slot] : tables_) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
+  coarse_.after_booking(load_, p.departure, p.arrival);
+  prefix_ = time_prefix(policy_, load_.time_steps());
+  stay_time_stale_ = true;
+}
+
+}  // namespace stwo
