@@ -26,7 +26,9 @@ find_package(CLI11 2.0 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GDAL CONFIG REQUIRED)  # stwo import: OGR vector formats, PROJ reprojection
 
-option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+# Off by default, so that a build (and the Debian package) runs on any x86-64;
+# `make run` turns it on. Results are the same bytes either way (-ffp-contract=off below).
+option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

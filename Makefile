@@ -37,15 +37,19 @@ build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 # Installs the missing run packages, builds the two binaries (Release) and runs
-# the main job: all four planners on the embedded paper-default scenario.
+# the main job: all four planners on the embedded paper-default scenario. Only
+# here is the build tuned for this CPU (-march=native, faster; the same bytes
+# out, CMakeLists.txt); every other target builds for any x86-64.
 run: deps
 	$(MAKE) configure
+	@grep -q '^STWO_NATIVE:BOOL=ON$$' $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -DSTWO_NATIVE=ON
 	cmake --build $(BUILD) -j $(JOBS) --target stwo stwo-geo
 	./$(BUILD)/stwo compare
 
 # Targets that install packages configure again, so that CMake finds what they installed.
+# The suite (and CI) runs the portable build, also after a `make run`.
 test: deps-test
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DSTWO_BUILD_TESTS=ON
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DSTWO_BUILD_TESTS=ON -DSTWO_NATIVE=OFF
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
