@@ -88,8 +88,13 @@ add_library(stwo_core
   src/stwo/sweep/sweep_files.cpp
   src/stwo/sweep/sweep_params.cpp
   src/stwo/sweep/sweep_stats.cpp)
-target_include_directories(stwo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The installed headers live in include/stwo (cmake/install.cmake).
+include(GNUInstallDirs)
+target_include_directories(stwo_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+# The headers need C++20 (std::span, std::bit_cast): a consumer of the installed library gets it too.
+target_compile_features(stwo_core PUBLIC cxx_std_20)
 target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
 # --shard auto (Slurm job arrays).
 target_sources(stwo_core PRIVATE src/stwo/sweep/shard_env.cpp)
@@ -178,6 +183,10 @@ add_dependencies(stwo stwo-geo)
 # The CLI binaries land at build/stwo and build/stwo-geo whatever the generator's layout.
 set_target_properties(stwo stwo-geo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# `cmake --install` and `make package` (docs/INSTALL.md): the binaries, and the library for
+# find_package(stwo) and pkg-config (target stwo::stwo, which tests/install builds against).
+include(cmake/install.cmake)
+
 if(STWO_FUZZ)
   add_subdirectory(fuzz)
 endif()
@@ -193,12 +202,6 @@ if(STWO_BUILD_BENCH)
     message(STATUS "Google Benchmark not found: bench/ is skipped")
   endif()
 endif()
-
-# `make install` layout: bin/stwo, bin/stwo-geo and share/stwo/tools, where an installed
-# `stwo reproduce` finds report.py (README: STWO_TOOLS_DIR).
-include(GNUInstallDirs)
-install(TARGETS stwo stwo-geo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stwo/tools FILES_MATCHING PATTERN "*.py")
 
 # The Python module (python/; skipped when pybind11 is not installed).
 option(STWO_BUILD_PYTHON "Build the Python module" ON)
