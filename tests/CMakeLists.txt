@@ -101,3 +101,6 @@ target_sources(stwo_cli_hardening_tests PRIVATE test_cli_usability.cpp)
 
 # stwo serve (the planning service): tests/service.
 add_subdirectory(service)
+
+# The installed library: public headers alone, cmake --install and a consumer (tests/install).
+add_subdirectory(install)
