@@ -18,6 +18,10 @@ target_link_libraries(stwo_header_check PRIVATE stwo::stwo)
 # cmake --install into a temporary prefix, examples/consumer built against it through
 # find_package(stwo) and through pkg-config, its plan compared with the installed `stwo plan`.
 # It installs what the build made, so it needs every installed target built (the default build).
-add_test(NAME Install.Consumer
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Install.Consumer PROPERTIES LABELS install TIMEOUT 300)
+# Not in a sanitized build (`make sanitize`): its archives need the sanitizer runtimes, which a
+# consumer built with plain flags does not link; nobody installs such a build.
+if(NOT STWO_SANITIZE)
+  add_test(NAME Install.Consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.Consumer PROPERTIES LABELS install TIMEOUT 300)
+endif()
