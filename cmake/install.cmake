@@ -29,7 +29,8 @@ install(TARGETS ${STWO_PUBLIC_LIBRARIES} stwo_lib EXPORT stwoTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})  # include/ comes with stwo_core's INSTALL_INTERFACE
 # Only headers: the report's assets and the sources stay behind. The generated
 # stwo/report/report_assets.hpp is included by report.cpp alone, so it is not installed.
-install(DIRECTORY src/stwo DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY src/stwo DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
+        PATTERN assets EXCLUDE)  # else an empty include/stwo/report/assets/
 
 set(STWO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stwo)
 install(EXPORT stwoTargets NAMESPACE stwo:: FILE stwoTargets.cmake DESTINATION ${STWO_CMAKE_DIR})

@@ -20,6 +20,7 @@ done
 diff <(cd "$src/src" && find stwo -name '*.hpp' | sort) <(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort) \
   || fail "include/ differs from src/stwo's headers (< only in src, > only installed)"
 [ ! -e "$prefix/include/cli" ] || fail "the CLI's headers were installed"
+[ -z "$(find "$prefix/include" -type d -empty)" ] || fail "empty directories under include/: $(find "$prefix/include" -type d -empty)"
 
 # ccache, where installed, makes reruns cheap: paths under $tmp are hashed relative to it.
 launcher=() cxx=(g++)
