@@ -208,3 +208,6 @@ option(STWO_BUILD_PYTHON "Build the Python module" ON)
 if(STWO_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+
+# Last: CPack packages what every install() rule above installs.
+include(cmake/package.cmake)

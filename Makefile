@@ -16,7 +16,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 STWO_TESTS ?= $(if $(wildcard /usr/lib/*/cmake/GTest/GTestConfig.cmake /usr/lib/cmake/GTest/GTestConfig.cmake \
                    /usr/local/lib/cmake/GTest/GTestConfig.cmake),ON,OFF)
 
-.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize fuzz
+.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize fuzz package
 
 all: build
 
@@ -87,6 +87,14 @@ fuzz:
 	  -DSTWO_FUZZ=ON -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_TESTS=OFF -DSTWO_BUILD_BENCH=OFF
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target stwo_fuzzers
 	bash scripts/run-fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# A Debian package of the binaries and the library (docs/INSTALL.md):
+# $(BUILD)/stwo_<version>_amd64.deb, built portable (-DSTWO_NATIVE=OFF).
+package:
+	@bash scripts/install-deps.sh package
+	$(MAKE) configure
+	cmake -S . -B $(BUILD) -DSTWO_NATIVE=OFF
+	cmake --build $(BUILD) -j $(JOBS) --target package
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -11,6 +11,7 @@
 #   reproduce  run + Python 3 with matplotlib (Figures 2-4)
 #   cluster    run + Slurm and munge (`make test-cluster`)
 #   fuzz       run + clang-14 and libFuzzer (`make fuzz`)
+#   package    run + dpkg-dev and file (`make package`: dpkg-shlibdeps writes the Depends field)
 # Any other word is taken as a Debian package name. Nothing is done, and nothing goes over the
 # network, when every package is installed; otherwise apt-get installs the missing ones, as
 # root or through sudo.
@@ -28,6 +29,7 @@ group() {
     reproduce) group run; echo python3 python3-matplotlib ;;
     cluster) group run; echo python3 slurm-wlm munge ;;
     fuzz) group run; echo clang-14 libfuzzer-14-dev libclang-rt-14-dev ;;
+    package) group run; echo dpkg-dev file ;;
     *) echo "$1" ;;
   esac
 }
