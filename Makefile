@@ -9,6 +9,9 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 # The service's crash loop runs in the plain build only: it SIGKILLs the server
 # (nothing for a sanitizer to report) and restarts it 50 times.
 SANITIZE_SKIP ?= ^(Hardening.ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed|ServiceCrash.*)$$
+# NATIVE=ON: `make run` tunes the build for this CPU (-march=native; same results).
+# Off by default, so that `make run` and `make test` share one build.
+NATIVE  ?= OFF
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 # The test suite is configured where GoogleTest is installed (CMake requires it
@@ -16,7 +19,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 STWO_TESTS ?= $(if $(wildcard /usr/lib/*/cmake/GTest/GTestConfig.cmake /usr/lib/cmake/GTest/GTestConfig.cmake \
                    /usr/local/lib/cmake/GTest/GTestConfig.cmake),ON,OFF)
 
-.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize fuzz
+.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize fuzz package
 
 all: build
 
@@ -37,15 +40,19 @@ build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 # Installs the missing run packages, builds the two binaries (Release) and runs
-# the main job: all four planners on the embedded paper-default scenario.
+# the main job: all four planners on the embedded paper-default scenario. Only
+# here is the build tuned for this CPU (-march=native, faster; the same bytes
+# out, CMakeLists.txt); every other target builds for any x86-64.
 run: deps
 	$(MAKE) configure
+	@grep -q '^STWO_NATIVE:BOOL=$(NATIVE)$$' $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -DSTWO_NATIVE=$(NATIVE)
 	cmake --build $(BUILD) -j $(JOBS) --target stwo stwo-geo
 	./$(BUILD)/stwo compare
 
 # Targets that install packages configure again, so that CMake finds what they installed.
+# The suite (and CI) runs the portable build, also after a `make run`.
 test: deps-test
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DSTWO_BUILD_TESTS=ON
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DSTWO_BUILD_TESTS=ON -DSTWO_NATIVE=OFF
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
@@ -83,6 +90,14 @@ fuzz:
 	  -DSTWO_FUZZ=ON -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_TESTS=OFF -DSTWO_BUILD_BENCH=OFF
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target stwo_fuzzers
 	bash scripts/run-fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# A Debian package of the binaries and the library (docs/INSTALL.md):
+# $(BUILD)/stwo_<version>_amd64.deb, built portable (-DSTWO_NATIVE=OFF).
+package:
+	@bash scripts/install-deps.sh package
+	$(MAKE) configure
+	cmake -S . -B $(BUILD) -DSTWO_NATIVE=OFF
+	cmake --build $(BUILD) -j $(JOBS) --target package
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
