@@ -88,8 +88,7 @@ void time_plan(benchmark::State& state, const stwo::Scenario& scenario, Method m
       steps > 0 ? static_cast<double>(result.expansions) / static_cast<double>(steps) : 0.0;
   state.counters["table_updates"] = static_cast<double>(result.table_updates);
   state.counters["coarse_solves"] = static_cast<double>(result.coarse_solves);
-  state.counters["dp_states_per_step"] =
-      steps > 0 ? result.coarse_states / static_cast<double>(steps) : 0.0;
+  state.counters["dp_states_per_step"] = steps > 0 ? result.coarse_states / static_cast<double>(steps) : 0.0;
   state.SetLabel(stwo::method_name(method));
 }
 

@@ -58,13 +58,19 @@ int main(int argc, char** argv) {
   std::string method = "stwo", binary = STWO_BINARY;
   int flights = 200, clients = 16, preload = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--method")) method = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--flights")) flights = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--clients")) clients = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--preload")) preload = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--stwo")) binary = argv[i + 1];
+    if (!std::strcmp(argv[i], "--method"))
+      method = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--flights"))
+      flights = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--clients"))
+      clients = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--preload"))
+      preload = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--stwo"))
+      binary = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: %s [--method M] [--flights N] [--clients C] [--preload P] [--stwo BINARY]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--method M] [--flights N] [--clients C] [--preload P] [--stwo BINARY]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -117,9 +123,10 @@ int main(int argc, char** argv) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   std::filesystem::remove_all(dir);
-  std::printf("method %s: %d flights after %d booked, %d clients: %.1f bookings/s, p50 %.1f ms, p99 %.1f ms, %d failed, "
-              "server exit %d\n",
-              method.c_str(), flights, preload, clients, flights / wall_s, percentile(latency_ms, 0.50),
-              percentile(latency_ms, 0.99), failed.load(), WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  std::printf(
+      "method %s: %d flights after %d booked, %d clients: %.1f bookings/s, p50 %.1f ms, p99 %.1f ms, %d failed, "
+      "server exit %d\n",
+      method.c_str(), flights, preload, clients, flights / wall_s, percentile(latency_ms, 0.50),
+      percentile(latency_ms, 0.99), failed.load(), WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   return failed == 0 ? 0 : 1;
 }

@@ -52,8 +52,8 @@ inline std::string recheck(const LoadedResult& r) {
   const nlohmann::json recomputed = metrics_to_json(ev.metrics);
   for (const auto& [key, value] : recomputed.items()) {
     const nlohmann::json& got = r.reported_metrics.contains(key) ? r.reported_metrics[key] : nlohmann::json();
-    const bool same = got == value || (value.is_number() && got.is_number() &&
-                                       close(got.get<double>(), value.get<double>()));
+    const bool same =
+        got == value || (value.is_number() && got.is_number() && close(got.get<double>(), value.get<double>()));
     if (!same) return "metrics." + key + ": reported " + got.dump() + ", recomputed " + value.dump();
   }
   return "";

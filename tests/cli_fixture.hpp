@@ -40,8 +40,8 @@ class CliFixture : public TempDirTest {
   // and stderr captured.
   CliRun shell(const std::string& cmd) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string full = "cd '" + dir_.string() + "' && (" + cmd + ") >'" + out.string() + "' 2>'" +
-                             err.string() + "' </dev/null";
+    const std::string full =
+        "cd '" + dir_.string() + "' && (" + cmd + ") >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
     const auto t0 = std::chrono::steady_clock::now();
     const int raw = std::system(full.c_str());
     CliRun r;
@@ -70,7 +70,6 @@ class CliFixture : public TempDirTest {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one message: " << r.err;
     EXPECT_FALSE(fs::exists(path("out.json")));
   }
-
 };
 
 }  // namespace stwo_testing

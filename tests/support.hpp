@@ -124,7 +124,9 @@ inline Scenario random_scenario(std::uint64_t seed, const RandomOptions& o) {
       const std::string name = label("BS", static_cast<long long>(b));
       s.links.push_back({name + "-AGG", "bs_agg", 1.0 + rng.uniform_int(0, 2),
                          o.background ? std::round(rng.uniform01() * 5) / 10 : 0.0});
-      s.base_stations.push_back({name, std::round(rng.uniform01() * sx), std::round(rng.uniform01() * sy),
+      s.base_stations.push_back({name,
+                                 std::round(rng.uniform01() * sx),
+                                 std::round(rng.uniform01() * sy),
                                  20.0 + std::round(rng.uniform01() * 20),
                                  {name + "-AGG", label("AGG", static_cast<long long>(b % n_agg))}});
     }
@@ -151,7 +153,8 @@ inline Scenario random_scenario(std::uint64_t seed, const RandomOptions& o) {
         const int start = free[rng.uniform_int(0, static_cast<long long>(free.size()) - 1)];
         // Some UAVs get their own goal, most share one (as in the paper).
         const int g = rng.uniform01() < 0.3 ? free[rng.uniform_int(0, static_cast<long long>(free.size()) - 1)] : goal;
-        s.uavs.push_back({u, {w.node_i(start) * 10.0, w.node_j(start) * 10.0},
+        s.uavs.push_back({u,
+                          {w.node_i(start) * 10.0, w.node_j(start) * 10.0},
                           {w.node_i(g) * 10.0, w.node_j(g) * 10.0},
                           500.0 * static_cast<double>(rng.uniform_int(1, 3)),
                           o.departures ? static_cast<int>(rng.uniform_int(0, 4)) : 0});
@@ -186,9 +189,7 @@ class Reference {
     const double d = std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z));
     return rsrp_dbm(s_.radio.p0_dbm, d, line_of_sight_blocked(p, q, s_.buildings), s_.radio.block_loss_db);
   }
-  bool eligible(int i, int j, int b) const {
-    return !s_.radio.rsrp_min_dbm || rsrp(i, j, b) >= *s_.radio.rsrp_min_dbm;
-  }
+  bool eligible(int i, int j, int b) const { return !s_.radio.rsrp_min_dbm || rsrp(i, j, b) >= *s_.radio.rsrp_min_dbm; }
   bool passable(int i, int j) const {
     if (i < 0 || j < 0 || i >= s_.grid.width || j >= s_.grid.height || in_building(i, j)) return false;
     for (std::size_t b = 0; b < s_.base_stations.size(); ++b)
@@ -228,18 +229,33 @@ class Reference {
       const double csig = std::max(0.0, s_.radio.rsrp_target_dbm - r);
       double key = 0, cost = 0;
       switch (m) {
-        case Method::Vanilla: key = -r; cost = 0; break;
-        case Method::Signal: key = -r; cost = s_.cost.beta * csig; break;
-        case Method::Optical: key = copt(L, b, t); cost = s_.cost.gamma * key; break;
-        case Method::Stwo: key = s_.cost.beta * csig + s_.cost.gamma * copt(L, b, t); cost = key; break;
-        case Method::Nc: key = s_.cost.beta * csig + s_.cost.gamma * copt(L, b, t); cost = key; break;
+        case Method::Vanilla:
+          key = -r;
+          cost = 0;
+          break;
+        case Method::Signal:
+          key = -r;
+          cost = s_.cost.beta * csig;
+          break;
+        case Method::Optical:
+          key = copt(L, b, t);
+          cost = s_.cost.gamma * key;
+          break;
+        case Method::Stwo:
+          key = s_.cost.beta * csig + s_.cost.gamma * copt(L, b, t);
+          cost = key;
+          break;
+        case Method::Nc:
+          key = s_.cost.beta * csig + s_.cost.gamma * copt(L, b, t);
+          cost = key;
+          break;
       }
       // Lower key wins; ties: higher RSRP, then lower index (b ascending). Keys
       // within 1e-9 (relative) count as ties: this reference sums loads in Gbps
       // and so rounds where the planner's integral Mbps sums are exact.
       const double eps = 1e-9 * std::max(1.0, std::fabs(best_key));
-      const bool better = best < 0 || key < best_key - eps ||
-                          (std::fabs(key - best_key) <= eps && r > best_rsrp + 1e-12);
+      const bool better =
+          best < 0 || key < best_key - eps || (std::fabs(key - best_key) <= eps && r > best_rsrp + 1e-12);
       if (better) best = b, best_key = key, best_rsrp = r, best_cost = cost;
     }
     return {best_cost, best};
@@ -277,8 +293,7 @@ class Reference {
   // cost over (i, j, tau, serving BS) (the start's BS by the method's rule);
   // the goal is absorbing. `horizon` overrides the scenario's (for cost-to-go
   // from a later state).
-  double brute_force_cost(Method m, const std::vector<UavPlan>& earlier, const UavSpec& u,
-                          int horizon = -1) const {
+  double brute_force_cost(Method m, const std::vector<UavPlan>& earlier, const UavSpec& u, int horizon = -1) const {
     const double res = s_.grid.resolution_m;
     const int W = s_.grid.width, Hg = s_.grid.height, T = horizon >= 0 ? horizon : s_.horizon();
     const int si = static_cast<int>(std::round(u.start.x / res)), sj = static_cast<int>(std::round(u.start.y / res));
@@ -287,9 +302,7 @@ class Reference {
     if (uses_load_feedback(m) && s_.cost.count_own_traffic) L.own_gbps = u.rate_mbps / 1000.0;
     const double H = s_.cost.handover_cost;
     const int B = H > 0 ? static_cast<int>(s_.base_stations.size()) : 1;
-    auto id = [&](int i, int j, int tau, int b) {
-      return ((static_cast<std::size_t>(tau) * Hg + j) * W + i) * B + b;
-    };
+    auto id = [&](int i, int j, int tau, int b) { return ((static_cast<std::size_t>(tau) * Hg + j) * W + i) * B + b; };
     std::vector<double> dist(static_cast<std::size_t>(W) * Hg * (T + 1) * B, std::numeric_limits<double>::infinity());
     std::vector<int> free_cache(static_cast<std::size_t>(W) * Hg, -1);
     // Node costs (and serving BSs) per (i, j, tau), computed once.

@@ -68,13 +68,16 @@ Scenario tiny_scenario(std::uint64_t seed) {
     const int n_bs = static_cast<int>(rng.uniform_int(2, 3));
     const int n_agg = static_cast<int>(rng.uniform_int(1, 2));
     for (int a = 0; a < n_agg; ++a)
-      s.links.push_back({label("AGG", a), "agg_core", 1.0 + rng.uniform_int(0, 2),
-                         std::round(rng.uniform01() * 5) / 10});
+      s.links.push_back(
+          {label("AGG", a), "agg_core", 1.0 + rng.uniform_int(0, 2), std::round(rng.uniform01() * 5) / 10});
     for (int b = 0; b < n_bs; ++b) {
       const std::string name = label("BS", b);
       s.links.push_back({name + "-AGG", "bs_agg", 1.0 + rng.uniform_int(0, 1), 0.0});
-      s.base_stations.push_back({name, std::round(rng.uniform01() * sx), std::round(rng.uniform01() * sy),
-                                 30.0, {name + "-AGG", label("AGG", b % n_agg)}});
+      s.base_stations.push_back({name,
+                                 std::round(rng.uniform01() * sx),
+                                 std::round(rng.uniform01() * sy),
+                                 30.0,
+                                 {name + "-AGG", label("AGG", b % n_agg)}});
     }
     // A floor makes eligibility vary over the grid (so paths matter).
     s.radio.rsrp_min_dbm = -75.0 - std::round(rng.uniform01() * 6);
@@ -91,7 +94,8 @@ Scenario tiny_scenario(std::uint64_t seed) {
       for (int u = 0; u < n_uav; ++u) {
         const int start = free[rng.uniform_int(0, static_cast<long long>(free.size()) - 1)];
         if (start == goal) continue;
-        s.uavs.push_back({u, {w.node_i(start) * 10.0, w.node_j(start) * 10.0},
+        s.uavs.push_back({u,
+                          {w.node_i(start) * 10.0, w.node_j(start) * 10.0},
                           {w.node_i(goal) * 10.0, w.node_j(goal) * 10.0},
                           500.0 * static_cast<double>(rng.uniform_int(1, 3)),
                           static_cast<int>(rng.uniform_int(0, 1))});
@@ -105,8 +109,8 @@ Scenario tiny_scenario(std::uint64_t seed) {
 }
 
 // Every legal path of one UAV (first arrival at the goal ends it), as nodes.
-void all_paths(const World& w, int goal, int horizon, const std::vector<int>& to_goal,
-               std::vector<int>& path, std::vector<std::vector<int>>& out) {
+void all_paths(const World& w, int goal, int horizon, const std::vector<int>& to_goal, std::vector<int>& path,
+               std::vector<std::vector<int>>& out) {
   const int p = path.back();
   if (p == goal) {
     out.push_back(path);

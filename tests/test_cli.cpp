@@ -40,8 +40,8 @@ class Cli : public stwo_testing::CliFixture {
 };
 
 TEST_F(Cli, HelpAndVersion) {
-  for (const char* cmd : {"--help", "scenario --help", "plan --help", "compare --help", "check --help",
-                          "generate --help"}) {
+  for (const char* cmd :
+       {"--help", "scenario --help", "plan --help", "compare --help", "check --help", "generate --help"}) {
     const CliRun r = stwo(cmd);
     EXPECT_EQ(r.status, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
@@ -148,11 +148,11 @@ TEST_F(Cli, UnreachableGoalNamesTheUav) {
   // A ring of tall buildings around the goal (900, 900) leaves it unreachable
   // (no attach floor here, or the ring's radio shadow would make a coverage hole).
   s["radio"]["rsrp_min_dbm"] = nullptr;
-  s["buildings"] = json::array({
-      {{"name", "S"}, {"x0", 860}, {"y0", 860}, {"x1", 940}, {"y1", 860}, {"height_m", 300}},
-      {{"name", "N"}, {"x0", 860}, {"y0", 940}, {"x1", 940}, {"y1", 940}, {"height_m", 300}},
-      {{"name", "W"}, {"x0", 860}, {"y0", 860}, {"x1", 860}, {"y1", 940}, {"height_m", 300}},
-      {{"name", "E"}, {"x0", 940}, {"y0", 860}, {"x1", 940}, {"y1", 940}, {"height_m", 300}}});
+  s["buildings"] =
+      json::array({{{"name", "S"}, {"x0", 860}, {"y0", 860}, {"x1", 940}, {"y1", 860}, {"height_m", 300}},
+                   {{"name", "N"}, {"x0", 860}, {"y0", 940}, {"x1", 940}, {"y1", 940}, {"height_m", 300}},
+                   {{"name", "W"}, {"x0", 860}, {"y0", 860}, {"x1", 860}, {"y1", 940}, {"height_m", 300}},
+                   {{"name", "E"}, {"x0", 940}, {"y0", 860}, {"x1", 940}, {"y1", 940}, {"height_m", 300}}});
   expect_refused(s, "uavs[0] (id 0): no flyable path joins its start and goal");
 }
 
@@ -181,8 +181,10 @@ TEST_F(Cli, PlanWritesACheckableResultAndRerunsAreByteIdentical) {
   for (const auto& [field, value] : {std::pair<const char*, json>{"serving_bs", json::array({70000})},
                                      std::pair<const char*, json>{"length_m", json(1.0)}}) {
     json bad = a;
-    if (std::string(field) == "serving_bs") bad["uavs"][2]["serving_bs"][0] = value[0];
-    else bad["uavs"][2][field] = value;
+    if (std::string(field) == "serving_bs")
+      bad["uavs"][2]["serving_bs"][0] = value[0];
+    else
+      bad["uavs"][2][field] = value;
     write("bad.json", bad.dump());
     const CliRun refused = stwo("check bad.json");
     EXPECT_EQ(refused.status, 1) << field << ": " << refused.err;
@@ -211,8 +213,7 @@ TEST_F(Cli, ScenarioCommandRoundTrips) {
   EXPECT_EQ(s["uavs"].size(), 7u);
   EXPECT_EQ(s["uav_generator"]["seed"], 3);
   for (const auto& u : s["uavs"]) EXPECT_EQ(u["rate_mbps"], 1500.0);
-  for (const auto& l : s["links"])
-    EXPECT_EQ(l["capacity_gbps"], l["kind"] == "agg_core" ? 60.0 : 50.0);
+  for (const auto& l : s["links"]) EXPECT_EQ(l["capacity_gbps"], l["kind"] == "agg_core" ? 60.0 : 50.0);
   ASSERT_EQ(stwo("scenario --scenario s.json --out s2.json").status, 0);
   EXPECT_EQ(json::parse(slurp(path("s2.json"))), s);
 }
@@ -235,7 +236,8 @@ TEST_F(Cli, CompareFormats) {
   EXPECT_EQ(r.out.rfind("method,peak_load,", 0), 0u);
   r = stwo("compare --uavs 10");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* label : {"Vanilla A*", "Signal-Aware A*", "Sequential Optical-only A*", "STWO", "PeakLoad(%)", "AvgRSRP(dBm)"})
+  for (const char* label :
+       {"Vanilla A*", "Signal-Aware A*", "Sequential Optical-only A*", "STWO", "PeakLoad(%)", "AvgRSRP(dBm)"})
     EXPECT_NE(r.out.find(label), std::string::npos) << label;
   EXPECT_EQ(stwo("compare --format xml").status, 2);
 }
@@ -281,8 +283,7 @@ TEST_F(Cli, GenerateWritesADeterministicPlannableCity) {
 
 TEST_F(Cli, GeneratePresetTakesOverridesAndSuboptimalityRecordsBounds) {
   // The district preset, shrunk by explicit options (which override it).
-  const std::string args =
-      "generate --preset district --width 50 --height 40 --buildings 20 --bs 6 --uavs 15 --seed 3";
+  const std::string args = "generate --preset district --width 50 --height 40 --buildings 20 --bs 6 --uavs 15 --seed 3";
   ASSERT_EQ(stwo(args + " --out d.json").status, 0);
   const json d = json::parse(slurp(path("d.json")));
   EXPECT_EQ(d["grid"]["width"], 50);
@@ -333,7 +334,8 @@ TEST_F(Cli, BadVaryIsRefusedBeforeAnyRun) {
 TEST_F(Cli, SweepWithAnUnplannablePointWritesNothing) {
   const CliRun r = stwo("sweep --vary horizon=400,5 --out sw");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("job 1 (horizon=5, seed 1): uavs[0] (id 0): its goal needs at least"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("job 1 (horizon=5, seed 1): uavs[0] (id 0): its goal needs at least"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(path("sw")));
 }
 
@@ -342,8 +344,8 @@ TEST_F(Cli, KilledSweepResumesToTheSameFiles) {
   ASSERT_EQ(stwo(sweep + " --out clean").status, 0);
   // Killed part-way (or, on a fast machine, finished): a rerun completes it.
   stwo("--version");  // warm the binary
-  const std::string kill = std::string("cd '") + dir_.string() + "' && timeout -s KILL 0.4 '" +
-                           STWO_BINARY + "' " + sweep + " --out cut >/dev/null 2>&1";
+  const std::string kill = std::string("cd '") + dir_.string() + "' && timeout -s KILL 0.4 '" + STWO_BINARY + "' " +
+                           sweep + " --out cut >/dev/null 2>&1";
   (void)std::system(kill.c_str());
   const CliRun again = stwo(sweep + " --out cut");
   ASSERT_EQ(again.status, 0) << again.err;

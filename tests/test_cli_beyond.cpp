@@ -101,8 +101,9 @@ namespace {
 // --cost-to-go only changes effort: every method's costs are the same, the
 // region tables are recorded in stats, and both results pass check.
 TEST_F(Beyond, CostToGoRegionsGivesTheTablesCosts) {
-  const CliRun g = stwo("generate --width 60 --height 60 --bs 8 --aggs 3 --uavs 24 --goals 3 "
-                           "--departure-window 40 --bs-agg-gbps 5 --seed 3 --out city.json");
+  const CliRun g = stwo(
+      "generate --width 60 --height 60 --bs 8 --aggs 3 --uavs 24 --goals 3 "
+      "--departure-window 40 --bs-agg-gbps 5 --seed 3 --out city.json");
   ASSERT_EQ(g.status, 0) << g.err;
   const CliRun a = stwo("plan --scenario city.json --method stwo --cost-to-go tables --out a.json");
   const CliRun b = stwo("plan --scenario city.json --method stwo --cost-to-go regions --out b.json");
@@ -170,7 +171,8 @@ TEST_F(Beyond, ReportAddsTheBeyondTable) {
   ASSERT_EQ(stwo("sweep --vary uavs=10 --methods stwo --out rep/uavs").status, 0);
   ASSERT_EQ(stwo("sweep --vary uavs=10 --methods vanilla,signal,stwo,nc --out rep/beyond/methods").status, 0);
   ASSERT_EQ(stwo("sweep --vary uavs=10 --vary count_own_traffic=1 --methods stwo --out rep/beyond/own").status, 0);
-  ASSERT_EQ(stwo("sweep --vary uavs=10 --vary handover_cost=50,200 --methods stwo --out rep/beyond/handover").status, 0);
+  ASSERT_EQ(stwo("sweep --vary uavs=10 --vary handover_cost=50,200 --methods stwo --out rep/beyond/handover").status,
+            0);
   const CliRun b = stwo("bound --uavs 10 --seed 1");
   ASSERT_EQ(b.status, 0) << b.err;
   const double z = json::parse(b.out).at("peak_load_lower_bound").get<double>();
@@ -181,8 +183,8 @@ TEST_F(Beyond, ReportAddsTheBeyondTable) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::string report = slurp(dir_ / "rep" / "REPORT.md");
   EXPECT_NE(report.find("## Beyond the paper"), std::string::npos) << report;
-  for (const char* row : {"| STWO-NC |", "| STWO + own traffic |", "| STWO + handover cost 50 |",
-                          "| STWO + handover cost 200 |"})
+  for (const char* row :
+       {"| STWO-NC |", "| STWO + own traffic |", "| STWO + handover cost 50 |", "| STWO + handover cost 200 |"})
     EXPECT_NE(report.find(row), std::string::npos) << row;
   // The STWO row's gap is its PeakLoad minus the bound.
   const auto at = report.find("| STWO | ");

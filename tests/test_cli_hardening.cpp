@@ -40,7 +40,8 @@ TEST_F(Hardening, ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed) 
   write(path("tools") / "report.py", kRecordingReport);
   const std::string out = "dir'q $(touch pwned)";
   const std::map<std::string, std::string> env = {{"STWO_TOOLS_DIR", path("tools").string()}};
-  const std::vector<std::string> args = {"reproduce", "--seeds", "1", "--threads", "2", "--beyond-uavs", "20", "--out", out};
+  const std::vector<std::string> args = {"reproduce",     "--seeds", "1",     "--threads", "2",
+                                         "--beyond-uavs", "20",      "--out", out};
   ProcessResult r = stwo(args, env);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(slurp_file(path(out) / "report-argv.txt").substr(0, out.size() + 1), out + "|");
@@ -67,8 +68,7 @@ TEST_F(Hardening, ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed) 
   EXPECT_NE(r.err.find("cannot run /nonexistent/python3 (not found"), std::string::npos) << r.err;
   r = stwo(args, {{"STWO_TOOLS_DIR", path("nowhere").string()}});
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("STWO_TOOLS_DIR=" + path("nowhere").string() + " has no report.py"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("STWO_TOOLS_DIR=" + path("nowhere").string() + " has no report.py"), std::string::npos) << r.err;
 
   // Installed layout: PREFIX/bin/stwo finds PREFIX/share/stwo/tools.
   fs::create_directories(path("prefix/bin"));
@@ -81,8 +81,8 @@ TEST_F(Hardening, ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed) 
   EXPECT_NE(slurp_file(path(out) / "report-argv.txt").find("prefix/share/stwo/tools/report.py"), std::string::npos);
 }
 
-const std::vector<std::string> kSmallSweep = {"sweep", "--vary", "uavs=4,5,6", "--methods", "vanilla,signal",
-                                             "--threads", "2", "--out"};
+const std::vector<std::string> kSmallSweep = {"sweep",          "--vary",    "uavs=4,5,6", "--methods",
+                                              "vanilla,signal", "--threads", "2",          "--out"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& more) {
   a.insert(a.end(), more.begin(), more.end());
@@ -94,9 +94,9 @@ TEST_F(Hardening, DamagedJobFilesAreRunAgainWithAWarning) {
   fs::copy(path("clean"), path("cut"), fs::copy_options::recursive);
   const fs::path jobs = path("cut") / "jobs";
   const std::string job0 = slurp_file(jobs / "job-000000.csv");
-  write(jobs / "job-000000.csv", job0.substr(0, job0.size() - 5));  // truncated
+  write(jobs / "job-000000.csv", job0.substr(0, job0.size() - 5));    // truncated
   write(jobs / "job-000001.csv", "name,address\nalice,1 main st\n");  // foreign
-  write(jobs / "job-000002.csv", "");                                  // empty
+  write(jobs / "job-000002.csv", "");                                 // empty
   const ProcessResult r = stwo(with(kSmallSweep, {"cut"}));
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"job-000000.csv", "job-000001.csv", "job-000002.csv"})
@@ -156,8 +156,9 @@ TEST_F(Hardening, SweepAndMergeRefuseANonEmptyDirectoryThatIsNotASweep) {
 }
 
 TEST_F(Hardening, CtrlCDuringASweepSaysHowToResumeAndKeepsFinishedJobs) {
-  const std::vector<std::string> args = {STWO_BINARY, "sweep", "--vary", "uavs=20,40,60,80", "--seeds", "3",
-                                         "--methods", "stwo", "--threads", "1", "--out", "long run"};
+  const std::vector<std::string> args = {STWO_BINARY, "sweep", "--vary",    "uavs=20,40,60,80",
+                                         "--seeds",   "3",     "--methods", "stwo",
+                                         "--threads", "1",     "--out",     "long run"};
   stwo::test::Process p(args, dir_);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   const fs::path first = path("long run") / "jobs" / "job-000000.csv";

@@ -20,13 +20,15 @@ TEST_F(CliInput, BrokenBackhaulPathsAreRefusedNamingTheField) {
   expect_refused(bad, "base_stations[0] (BS1).backhaul[1]: link \"BS1-AGG1\" is already backhaul[0]");
   bad = s;
   bad["base_stations"][0]["backhaul"] = {"AGG1-CORE", "BS1-AGG1"};
-  expect_refused(bad, "base_stations[0] (BS1).backhaul[0]: link \"AGG1-CORE\" (agg_core) starts at an aggregation node");
+  expect_refused(bad,
+                 "base_stations[0] (BS1).backhaul[0]: link \"AGG1-CORE\" (agg_core) starts at an aggregation node");
   bad = s;
   bad["base_stations"][0]["backhaul"] = {"BS1-AGG1"};
   expect_refused(bad, "short of the core");
   bad = s;
   bad["base_stations"][1]["backhaul"] = {"BS1-AGG1", "AGG1-CORE"};
-  expect_refused(bad, "base_stations[1] (BS2).backhaul[0]: link \"BS1-AGG1\" is the access link of base_stations[0] (BS1)");
+  expect_refused(bad,
+                 "base_stations[1] (BS2).backhaul[0]: link \"BS1-AGG1\" is the access link of base_stations[0] (BS1)");
   bad = s;
   bad["base_stations"][1]["name"] = "BS1";
   expect_refused(bad, "base_stations[1] (BS1).name \"BS1\" is used twice");
@@ -48,15 +50,17 @@ TEST_F(CliInput, UnknownFieldsWarnAndStrictRefuses) {
   write("typo.json", s.dump());
   CliRun r = stwo("plan --scenario typo.json --method vanilla --out out.json");
   EXPECT_EQ(r.status, 0) << r.err;
-  for (const char* m : {"stwo: warning: typo.json: links[0].backgroud_gbps is not a known field (did you mean background_gbps?)",
-                        "motion.allow_waits is not a known field (did you mean allow_wait?)",
-                        "uavs[0].rate is not a known field (did you mean rate_mbps?)",
-                        "radio.rsrp_tar_dbm is not a known field (did you mean rsrp_target_dbm?)"})
+  for (const char* m :
+       {"stwo: warning: typo.json: links[0].backgroud_gbps is not a known field (did you mean background_gbps?)",
+        "motion.allow_waits is not a known field (did you mean allow_wait?)",
+        "uavs[0].rate is not a known field (did you mean rate_mbps?)",
+        "radio.rsrp_tar_dbm is not a known field (did you mean rsrp_target_dbm?)"})
     EXPECT_NE(r.err.find(m), std::string::npos) << m << "\n" << r.err;
   EXPECT_EQ(r.err.find("geo"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(path("out.json")));
-  for (const std::string cmd : {"plan --method vanilla --out strict.json", "compare --methods vanilla",
-                                "scenario --out strict.json", "sweep --vary alpha=1 --methods vanilla --out strict.json"}) {
+  for (const std::string cmd :
+       {"plan --method vanilla --out strict.json", "compare --methods vanilla", "scenario --out strict.json",
+        "sweep --vary alpha=1 --methods vanilla --out strict.json"}) {
     r = stwo(cmd + " --scenario typo.json --strict");
     EXPECT_EQ(r.status, 1) << cmd << ": " << r.err;
     EXPECT_NE(r.err.find("typo.json: "), std::string::npos) << r.err;
@@ -87,8 +91,10 @@ TEST_F(CliInput, WhichUavsWin) {
   write("edited.json", edited.dump());
   CliRun r = stwo("scenario --scenario edited.json --out resolved.json");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: edited.json: uav_generator.count is 50 but uavs lists 4 UAVs: the uavs list is planned"),
-            std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find("warning: edited.json: uav_generator.count is 50 but uavs lists 4 UAVs: the uavs list is planned"),
+      std::string::npos)
+      << r.err;
   EXPECT_EQ(json::parse(slurp(path("resolved.json")))["uavs"].size(), 4u);
   r = stwo("scenario --scenario edited.json --uavs 6 --out resolved.json");  // the generator, asked for
   EXPECT_EQ(r.status, 0) << r.err;
@@ -141,7 +147,8 @@ TEST_F(CliInput, ResultFilesWithHugeIntegersAreRefused) {
     write("bad.json", bad.dump());
     const CliRun c = stwo("check bad.json");
     EXPECT_EQ(c.status, 1) << pointer << ": " << c.err;
-    EXPECT_NE(c.err.find("expected an integer in +-2e9, got 10000000000.0"), std::string::npos) << pointer << ": " << c.err;
+    EXPECT_NE(c.err.find("expected an integer in +-2e9, got 10000000000.0"), std::string::npos)
+        << pointer << ": " << c.err;
   }
 }
 
@@ -186,7 +193,8 @@ TEST_F(CliInput, CheckNamesBssLinksAndSteps) {
   EXPECT_EQ(c.status, 1);
   const std::string other = r["scenario"]["base_stations"][(served + 1) % 5]["name"];
   EXPECT_NE(c.err.find("uavs[3] (id 3): step 5 (t=5): serving BS \"" + other + "\" is not the method's choice \""),
-            std::string::npos) << c.err;
+            std::string::npos)
+      << c.err;
   bad = r;
   bad["links"][1]["load_gbps"][2] = 42.5;
   write("bad.json", bad.dump());
@@ -201,10 +209,12 @@ TEST_F(CliInput, CheckNamesBssLinksAndSteps) {
   c = stwo("check bad.json");
   EXPECT_EQ(c.status, 1);
   EXPECT_NE(c.err.find("bad.json: scenario.base_stations[0] (BS1).backhaul[1]: link \"BS1-AGG1\" is already"),
-            std::string::npos) << c.err;
+            std::string::npos)
+      << c.err;
   // A path through a no-fly node says so, not "choice -1".
   bad = r;
-  bad["scenario"]["buildings"].push_back({{"name", "new"}, {"x0", 0}, {"y0", 0}, {"x1", 1000}, {"y1", 1000}, {"height_m", 500}});
+  bad["scenario"]["buildings"].push_back(
+      {{"name", "new"}, {"x0", 0}, {"y0", 0}, {"x1", 1000}, {"y1", 1000}, {"height_m", 500}});
   bad["scenario"]["buildings"].back()["x0"] = bad["uavs"][0]["path"][2][0].get<int>() * 10;
   bad["scenario"]["buildings"].back()["x1"] = bad["uavs"][0]["path"][2][0].get<int>() * 10;
   bad["scenario"]["buildings"].back()["y0"] = bad["uavs"][0]["path"][2][1].get<int>() * 10;

@@ -19,9 +19,10 @@ class CliShardAuto : public stwo_testing::CliFixture {
   // Runs the binary with `env` ("NAME=value ...", passed through env(1)) and
   // every SLURM_ARRAY_* variable of the test's own environment removed.
   int stwo(const std::string& env, const std::string& args, std::string* err = nullptr) {
-    const stwo_testing::CliRun r =
-        shell("env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_MIN -u SLURM_ARRAY_TASK_COUNT "
-              "-u SLURM_ARRAY_TASK_STEP " + env + " '" + STWO_BINARY + "' " + args);
+    const stwo_testing::CliRun r = shell(
+        "env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_MIN -u SLURM_ARRAY_TASK_COUNT "
+        "-u SLURM_ARRAY_TASK_STEP " +
+        env + " '" + STWO_BINARY + "' " + args);
     if (err) *err = r.err;
     return r.status;
   }
@@ -32,7 +33,8 @@ const char* kSweep = "sweep --vary uavs=3,4,5 --methods vanilla,signal --threads
 TEST_F(CliShardAuto, PicksTheSameJobsAsTheExplicitShard) {
   // Task 8 of --array=6-8 is shard 3/3.
   ASSERT_EQ(stwo("SLURM_ARRAY_TASK_ID=8 SLURM_ARRAY_TASK_MIN=6 SLURM_ARRAY_TASK_COUNT=3",
-                 std::string(kSweep) + " --shard auto --out auto"), 0);
+                 std::string(kSweep) + " --shard auto --out auto"),
+            0);
   ASSERT_EQ(stwo("", std::string(kSweep) + " --shard 3/3 --out explicit"), 0);
   const std::string a = slurp(dir_ / "auto" / "runs.csv"), b = slurp(dir_ / "explicit" / "runs.csv");
   ASSERT_FALSE(a.empty());
@@ -46,8 +48,8 @@ TEST_F(CliShardAuto, NamesTheMissingVariableAndWritesNothing) {
   EXPECT_EQ(stwo("", std::string(kSweep) + " --shard auto --out none", &err), 2);
   EXPECT_NE(err.find("--shard auto: SLURM_ARRAY_TASK_ID is not set"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir_ / "none"));
-  EXPECT_EQ(stwo("SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_MIN=1", std::string(kSweep) + " --shard auto --out none",
-                 &err), 2);
+  EXPECT_EQ(
+      stwo("SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_MIN=1", std::string(kSweep) + " --shard auto --out none", &err), 2);
   EXPECT_NE(err.find("SLURM_ARRAY_TASK_COUNT is not set"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir_ / "none"));
 }

@@ -56,7 +56,8 @@ TEST_F(FirstHour, UnknownWordsAreNamedWithTheNearestKnownOne) {
       {{"comapre"}, "stwo: unknown command 'comapre'; did you mean 'compare'? (see stwo --help)"},
       {{"exprot", "r.json"}, "stwo: unknown command 'exprot'; did you mean 'export'?"},
       {{"plan", "--methd", "stwo"}, "stwo plan: unknown option '--methd'; did you mean '--method'?"},
-      {{"plan", "--method", "stwo", "--out", "x.json", "--sed=3"}, "stwo plan: unknown option '--sed'; did you mean '--seed'?"},
+      {{"plan", "--method", "stwo", "--out", "x.json", "--sed=3"},
+       "stwo plan: unknown option '--sed'; did you mean '--seed'?"},
       {{"compare", "--uav", "20"}, "stwo compare: unknown option '--uav'; did you mean '--uavs'?"},
       {{"compare", "-uavs", "20"}, "stwo compare: unknown option '-uavs'; did you mean '--uavs'?"},
       {{"sweep", "--vary", "uavs=4", "--ot", "d"}, "stwo sweep: unknown option '--ot'; did you mean '--out'?"},
@@ -82,8 +83,9 @@ TEST_F(FirstHour, MethodListsAreStrict) {
                   "--methods: item 2 of \"stwo,,vanilla\" is empty");
   expect_one_line(stwo({"sweep", "--vary", "uavs=3", "--methods", "stwo,", "--out", "sw"}), 2,
                   "--methods: item 2 of \"stwo,\" is empty");
-  expect_one_line(stwo({"compare", "--uavs", "3", "--methods", "vanilla,stwoo"}), 2,
-                  "--methods: unknown method \"stwoo\"; did you mean stwo? (expected vanilla, signal, optical, stwo or nc)");
+  expect_one_line(
+      stwo({"compare", "--uavs", "3", "--methods", "vanilla,stwoo"}), 2,
+      "--methods: unknown method \"stwoo\"; did you mean stwo? (expected vanilla, signal, optical, stwo or nc)");
   EXPECT_FALSE(fs::exists(path("sw")));
   const ProcessResult ok = stwo({"compare", "--uavs", "3", "--methods", "vanilla,signal", "--format", "csv"});
   ASSERT_EQ(ok.status, 0) << ok.err;
@@ -203,8 +205,8 @@ TEST_F(FirstHour, ReproduceQuickRunsOneSeedWithoutTheBeyondSweeps) {
 
 TEST_F(FirstHour, NcShowsProgressOnATerminal) {
   // script(1) gives the run a terminal; the bar shows after one second.
-  const std::string line = std::string("'") + STWO_BINARY +
-                           "' plan --method nc --uavs 200 --rounds 4 --out nc.json";  // a few seconds
+  const std::string line =
+      std::string("'") + STWO_BINARY + "' plan --method nc --uavs 200 --rounds 4 --out nc.json";  // a few seconds
   const ProcessResult r = stwo::test::run_process({"script", "-qec", line, "/dev/null"}, dir_);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("stwo: nc round "), std::string::npos) << r.out;

@@ -39,8 +39,8 @@ std::vector<double> background_costs(const World& world, double scale, double ga
   for (int n = 0; n < world.node_count(); ++n) {
     const auto list = world.eligible(n);
     for (std::size_t k = 0; k < list.size(); ++k)
-      w[static_cast<std::size_t>(n)] = std::min(w[static_cast<std::size_t>(n)],
-                                                scale * world.eligible_csig(n, k) + gamma * load.background_c_opt()[list[k]]);
+      w[static_cast<std::size_t>(n)] = std::min(
+          w[static_cast<std::size_t>(n)], scale * world.eligible_csig(n, k) + gamma * load.background_c_opt()[list[k]]);
   }
   return w;
 }
@@ -74,8 +74,8 @@ TEST(Coarse, BoundNeverExceedsTheExactCostToGo) {
               if (!world.passable(p)) continue;
               const double j = exact.at(p, t), h = coarse.at(p, t);
               if (!(j < std::numeric_limits<double>::infinity())) continue;
-              ASSERT_LE(h, j * (1 + 1e-12) + 1e-12) << "seed " << seed << " block " << block << " node " << p
-                                                   << " t " << t << " " << method_name(method);
+              ASSERT_LE(h, j * (1 + 1e-12) + 1e-12)
+                  << "seed " << seed << " block " << block << " node " << p << " t " << t << " " << method_name(method);
               ++checks;
             }
         }
@@ -158,8 +158,8 @@ TEST(Coarse, GivesTheTablesCostsOnAMidSizeCity) {
     for (std::size_t k = 0; k < b.uavs.size(); ++k) {
       const SearchResult table = plan_one(world, m, load, static_cast<int>(k), true);
       ASSERT_TRUE(table.found);
-      EXPECT_TRUE(near(table.cost, b.uavs[k].cost)) << method_name(m) << " uav " << k << ": table " << table.cost
-                                                   << " coarse " << b.uavs[k].cost;
+      EXPECT_TRUE(near(table.cost, b.uavs[k].cost))
+          << method_name(m) << " uav " << k << ": table " << table.cost << " coarse " << b.uavs[k].cost;
       load.add_traffic(b.uavs[k].departure, b.uavs[k].serving, b.uavs[k].rate_mbps);
     }
   }

@@ -37,8 +37,7 @@ TEST(Metrics, HandComputedPlan) {
   EXPECT_DOUBLE_EQ(m.avg_length_m, 25.0);
   EXPECT_EQ(m.handovers, 2);  // a: 0->1 at step 2; b: 0->1 at step 1
   double rsrp_sum = 0;
-  for (auto [n, bs] : {std::pair{0, 0}, {1, 0}, {2, 1}, {3, 1}, {0, 0}, {1, 1}, {2, 1}})
-    rsrp_sum += w.rsrp(n, bs);
+  for (auto [n, bs] : {std::pair{0, 0}, {1, 0}, {2, 1}, {3, 1}, {0, 0}, {1, 1}, {2, 1}}) rsrp_sum += w.rsrp(n, bs);
   EXPECT_DOUBLE_EQ(m.avg_rsrp_dbm, rsrp_sum / 7.0);
   EXPECT_DOUBLE_EQ(m.mean_flight_steps, (3.0 + 2.0) / 2.0);
   const auto loads = link_loads_gbps(w, {a, b});

@@ -114,9 +114,7 @@ TEST(Exports, IncompleteResultsAreRefusedNamingTheUav) {
   EXPECT_THROW(report_data({{"a.json", r}}), InputError);
 }
 
-TEST(Exports, KmlNeedsGeo) {
-  EXPECT_THROW(export_result(small_result(), ExportFormat::Kml, {}), InputError);
-}
+TEST(Exports, KmlNeedsGeo) { EXPECT_THROW(export_result(small_result(), ExportFormat::Kml, {}), InputError); }
 
 TEST(Report, RefusesResultsOfDifferentScenarios) {
   const LoadedResult a = small_result();

@@ -20,7 +20,9 @@ namespace {
 class Files : public stwo_testing::TempDirTest {
  protected:
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  int entries() const { return static_cast<int>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator())); }
+  int entries() const {
+    return static_cast<int>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
 };
 
 TEST_F(Files, AtomicWriteNeverFollowsAPlantedSymlink) {

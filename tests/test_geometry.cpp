@@ -37,7 +37,7 @@ TEST(Geometry, PointInPolygonMatchesWindingOnRandomPoints) {
   for (int w = 0; w < 200; ++w) {
     Building b = test::random_polygon_building(rng, {50, 50}, 40, w % 2 == 0, "P");
     if (w % 3 == 0) std::reverse(b.footprint.begin(), b.footprint.end());  // orientation must not matter
-    if (w % 5 == 0) b.footprint.push_back(b.footprint.front());             // closed ring
+    if (w % 5 == 0) b.footprint.push_back(b.footprint.front());            // closed ring
     for (int k = 0; k < 500; ++k) {
       const Point2 p{rng.uniform01() * 100, rng.uniform01() * 100};
       if (distance_to_rings(p, b) < 1e-6) continue;  // boundary: checked below
@@ -56,11 +56,11 @@ TEST(Geometry, BoundaryIncludedHolesExcluded) {
   b.footprint = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
   b.holes = {{{4, 4}, {6, 4}, {6, 6}, {4, 6}}};
   set_bounding_box(b);
-  EXPECT_TRUE(point_in_footprint({0, 0}, b));    // vertex
-  EXPECT_TRUE(point_in_footprint({10, 5}, b));   // edge
+  EXPECT_TRUE(point_in_footprint({0, 0}, b));   // vertex
+  EXPECT_TRUE(point_in_footprint({10, 5}, b));  // edge
   EXPECT_TRUE(point_in_footprint({2, 2}, b));
-  EXPECT_FALSE(point_in_footprint({5, 5}, b));   // hole interior
-  EXPECT_TRUE(point_in_footprint({4, 5}, b));    // hole boundary belongs to the solid
+  EXPECT_FALSE(point_in_footprint({5, 5}, b));  // hole interior
+  EXPECT_TRUE(point_in_footprint({4, 5}, b));   // hole boundary belongs to the solid
   EXPECT_FALSE(point_in_footprint({10.5, 5}, b));
   EXPECT_EQ(b.x0, 0);
   EXPECT_EQ(b.y1, 10);
@@ -150,14 +150,14 @@ TEST(Geometry, PrismEdgeCases) {
   b.height_m = 30;
   b.min_height_m = 10;
   set_bounding_box(b);
-  EXPECT_FALSE(segment_hits_prism({5, 5, 0}, {5, 5, 50}, b));     // straight up through the courtyard
-  EXPECT_TRUE(segment_hits_prism({1, 1, 0}, {1, 1, 50}, b));      // up through the wall ring
-  EXPECT_FALSE(segment_hits_prism({1, 1, 0}, {1, 1, 9.9}, b));    // below the part: the gap is clear
-  EXPECT_TRUE(segment_hits_prism({1, 1, 0}, {1, 1, 10}, b));      // touching the underside
-  EXPECT_TRUE(segment_hits_prism({-5, 5, 20}, {15, 5, 20}, b));   // across, through both walls
-  EXPECT_TRUE(segment_hits_prism({-5, 0, 30}, {15, 0, 30}, b));   // grazing the top edge: closed
+  EXPECT_FALSE(segment_hits_prism({5, 5, 0}, {5, 5, 50}, b));    // straight up through the courtyard
+  EXPECT_TRUE(segment_hits_prism({1, 1, 0}, {1, 1, 50}, b));     // up through the wall ring
+  EXPECT_FALSE(segment_hits_prism({1, 1, 0}, {1, 1, 9.9}, b));   // below the part: the gap is clear
+  EXPECT_TRUE(segment_hits_prism({1, 1, 0}, {1, 1, 10}, b));     // touching the underside
+  EXPECT_TRUE(segment_hits_prism({-5, 5, 20}, {15, 5, 20}, b));  // across, through both walls
+  EXPECT_TRUE(segment_hits_prism({-5, 0, 30}, {15, 0, 30}, b));  // grazing the top edge: closed
   EXPECT_FALSE(segment_hits_prism({-5, -1, 20}, {15, -1, 20}, b));
-  EXPECT_FALSE(segment_hits_prism({3, 3, 20}, {7, 7, 25}, b));    // inside the courtyard only
+  EXPECT_FALSE(segment_hits_prism({3, 3, 20}, {7, 7, 25}, b));  // inside the courtyard only
 }
 
 TEST(Geometry, NoFlyUsesPolygonAndMinHeight) {
@@ -176,12 +176,13 @@ TEST(Geometry, NoFlyUsesPolygonAndMinHeight) {
   s.links = {{"L1", "bs_core", 10, 0}};
   const World w(s);
   EXPECT_TRUE(w.no_fly(w.node(0, 0)));
-  EXPECT_TRUE(w.no_fly(w.node(6, 3)));   // boundary vertex
+  EXPECT_TRUE(w.no_fly(w.node(6, 3)));  // boundary vertex
   EXPECT_TRUE(w.no_fly(w.node(3, 6)));
   EXPECT_FALSE(w.no_fly(w.node(4, 4)));  // in the notch
   EXPECT_FALSE(w.no_fly(w.node(8, 8)));  // under the floating part
   EXPECT_EQ(std::count_if(w.scenario().buildings.begin(), w.scenario().buildings.end(),
-                          [](const Building& b) { return b.x1 == 60 && b.y1 == 60; }), 1);
+                          [](const Building& b) { return b.x1 == 60 && b.y1 == 60; }),
+            1);
 }
 
 }  // namespace

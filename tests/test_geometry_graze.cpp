@@ -245,9 +245,8 @@ TEST(GeometryGraze, ExactAgainstRationalReferenceOnGrazingSegments) {
         ASSERT_NE(ref, Contact::None) << "the reference missed a constructed contact";
       }
       const bool expected = ref != Contact::None;
-      const auto where = ::testing::Message() << "world " << world << " segment " << k << " (" << s.p.x << ","
-                                              << s.p.y << "," << s.p.z << ")-(" << s.q.x << "," << s.q.y << ","
-                                              << s.q.z << ")";
+      const auto where = ::testing::Message() << "world " << world << " segment " << k << " (" << s.p.x << "," << s.p.y
+                                              << "," << s.p.z << ")-(" << s.q.x << "," << s.q.y << "," << s.q.z << ")";
       ASSERT_EQ(segment_hits_prism(s.p, s.q, b), expected) << where;
       ASSERT_EQ(segment_hits_prism(s.q, s.p, b), expected) << where << " reversed";
       touches += ref == Contact::Touch;
@@ -344,8 +343,8 @@ TEST(GeometryGraze, ExactPredicatesOnNearDegenerateDoubles) {
 // The reproducers: one node, one BS, LOS touching the solid at one point.
 struct Reproducer {
   const char* file;
-  int i, j;            // the node
-  double rsrp_dbm;     // blocked
+  int i, j;         // the node
+  double rsrp_dbm;  // blocked
 };
 
 TEST(GeometryGraze, ReproducersAreBlocked) {

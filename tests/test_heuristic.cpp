@@ -159,8 +159,7 @@ TEST(Heuristic, FloatLayersAreTheDoubleLayersRoundedDown) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, HeuristicTest,
-                         ::testing::Values(Method::Vanilla, Method::Signal, Method::Optical,
-                                           Method::Stwo),
+                         ::testing::Values(Method::Vanilla, Method::Signal, Method::Optical, Method::Stwo),
                          [](const auto& param_info) { return method_name(param_info.param); });
 
 }  // namespace

@@ -28,7 +28,10 @@ TEST(ImportHeights, LengthsWithUnitsAndLists) {
 
 TEST(ImportHeights, RuleOrderAndBase) {
   std::map<std::string, std::string> tags;
-  auto tag = [&](const char* k) { auto it = tags.find(k); return it == tags.end() ? std::string() : it->second; };
+  auto tag = [&](const char* k) {
+    auto it = tags.find(k);
+    return it == tags.end() ? std::string() : it->second;
+  };
   const HeightRule rule{3.0, 9.0};
   tags = {{"height", "20"}, {"building:levels", "10"}};
   EXPECT_EQ(building_height(tag, rule).source, HeightSource::Height);
@@ -62,7 +65,8 @@ TEST(ImportTags, OsmOtherTags) {
 
 TEST(ImportBackhaul, KmeansSeparatesClustersDeterministically) {
   std::vector<Point2> pts;
-  for (int k = 0; k < 5; ++k) pts.push_back({k * 1.0, 0}), pts.push_back({1000 + k * 1.0, 5}), pts.push_back({0, 800.0 + k});
+  for (int k = 0; k < 5; ++k)
+    pts.push_back({k * 1.0, 0}), pts.push_back({1000 + k * 1.0, 5}), pts.push_back({0, 800.0 + k});
   const auto a = kmeans(pts, 3), b = kmeans(pts, 3);
   EXPECT_EQ(a, b);
   for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(a[i], a[i % 3]) << i;  // each lattice column together

@@ -58,11 +58,11 @@ class Import : public stwo_testing::CliFixture {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "out.json"));
   }
-
 };
 
 TEST_F(Import, GeoJsonCountsHeightsAndSummary) {
-  const CliRun r = stwo("import --buildings " + data("district.geojson") + " --sites " + data("cells.csv") + " --out s.json");
+  const CliRun r =
+      stwo("import --buildings " + data("district.geojson") + " --sites " + data("cells.csv") + " --out s.json");
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* line : {"35 features read, 30 buildings imported", "1 a line", "1 a point", "1 building=no",
                            "1 fewer than 3 distinct points", "1 no building tag", "1 self-intersecting",
@@ -82,7 +82,8 @@ TEST_F(Import, GeoJsonCountsHeightsAndSummary) {
   EXPECT_DOUBLE_EQ((*building(s, "way/3002"))["min_height_m"].get<double>(), 7.0);  // building:min_level 2
   int parts = 0, holes = 0;
   for (const auto& b : s["buildings"])
-    if (b["source_id"] == "relation/2001") ++parts, holes += b.contains("holes") ? static_cast<int>(b["holes"].size()) : 0;
+    if (b["source_id"] == "relation/2001")
+      ++parts, holes += b.contains("holes") ? static_cast<int>(b["holes"].size()) : 0;
   EXPECT_EQ(parts, 2);
   EXPECT_EQ(holes, 1);
   ASSERT_EQ(s["base_stations"].size(), 7u);
@@ -106,8 +107,8 @@ TEST_F(Import, CoordinatesMatchCs2csAndGeoRoundTrips) {
     const auto [e, n] = cs2cs("EPSG:4326", crs, lat, lon);  // EPSG:4326 is latitude first
     EXPECT_NEAR(b["footprint"][0][0].get<double>() + oe, e, 0.5) << id;
     EXPECT_NEAR(b["footprint"][0][1].get<double>() + on, n, 0.5) << id;
-    const auto [lat2, lon2] = cs2cs(crs, "EPSG:4326", b["footprint"][0][0].get<double>() + oe,
-                                    b["footprint"][0][1].get<double>() + on);
+    const auto [lat2, lon2] =
+        cs2cs(crs, "EPSG:4326", b["footprint"][0][0].get<double>() + oe, b["footprint"][0][1].get<double>() + on);
     EXPECT_NEAR(lon2, lon, 1e-6) << id;
     EXPECT_NEAR(lat2, lat, 1e-6) << id;
     if (++checked == 6) break;
@@ -117,23 +118,26 @@ TEST_F(Import, CoordinatesMatchCs2csAndGeoRoundTrips) {
 
 TEST_F(Import, EveryFormatGivesTheSameBuildings) {
   const json geojson = imported("--buildings " + data("district.geojson") + " --sites " + data("cells.csv"), "a.json");
-  const json gpkg = imported("--buildings " + data("district.gpkg") + " --sites " + data("cells_noheader.csv"), "b.json");
+  const json gpkg =
+      imported("--buildings " + data("district.gpkg") + " --sites " + data("cells_noheader.csv"), "b.json");
   EXPECT_EQ(geojson["buildings"], gpkg["buildings"]);
   EXPECT_EQ(geojson["base_stations"], gpkg["base_stations"]);  // header line optional
   // The Shapefile is in UTM 33N and keeps only height and building.
-  const CliRun r = stwo("import --buildings " + data("district_utm.shp") + " --sites " + data("cells.csv") + " --out c.json");
+  const CliRun r =
+      stwo("import --buildings " + data("district_utm.shp") + " --sites " + data("cells.csv") + " --out c.json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("33 features read, 29 buildings imported"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("13 default, 16 height"), std::string::npos) << r.err;
   const json shp = json::parse(slurp(dir_ / "c.json"));
   EXPECT_EQ(shp["geo"]["crs"], geojson["geo"]["crs"]);
-  for (int k = 0; k < 2; ++k) EXPECT_NEAR(shp["geo"]["origin"][k].get<double>(), geojson["geo"]["origin"][k].get<double>(), 0.01);
+  for (int k = 0; k < 2; ++k)
+    EXPECT_NEAR(shp["geo"]["origin"][k].get<double>(), geojson["geo"]["origin"][k].get<double>(), 0.01);
   // The Shapefile writer may start and orient rings differently: compare extents.
   auto extent = [](const json& ring) {
     std::array<double, 4> e = {1e300, 1e300, -1e300, -1e300};
     for (const auto& p : ring)
-      e = {std::min(e[0], p[0].get<double>()), std::min(e[1], p[1].get<double>()),
-           std::max(e[2], p[0].get<double>()), std::max(e[3], p[1].get<double>())};
+      e = {std::min(e[0], p[0].get<double>()), std::min(e[1], p[1].get<double>()), std::max(e[2], p[0].get<double>()),
+           std::max(e[3], p[1].get<double>())};
     return e;
   };
   for (int b = 0; b < 25; ++b) {
@@ -143,7 +147,8 @@ TEST_F(Import, EveryFormatGivesTheSameBuildings) {
 }
 
 TEST_F(Import, OsmXmlThroughTheMultipolygonsLayer) {
-  const CliRun r = stwo("import --buildings " + data("district.osm") + " --sites " + data("cells.csv") + " --out s.json");
+  const CliRun r =
+      stwo("import --buildings " + data("district.osm") + " --sites " + data("cells.csv") + " --out s.json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("5 features read, 3 buildings imported"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("node/140: skipped (a point)"), std::string::npos) << r.err;
@@ -165,7 +170,8 @@ TEST_F(Import, SitesFilterMergeAndBackhaulFile) {
   EXPECT_EQ(s["links"].size(), 7u);
   EXPECT_DOUBLE_EQ(s["links"][0]["capacity_gbps"].get<double>(), 20.0);
   EXPECT_DOUBLE_EQ(s["links"].back()["capacity_gbps"].get<double>(), 80.0);
-  const json cells = imported("--buildings " + data("district.geojson") + " --sites " + data("sites.geojson"), "p.json");
+  const json cells =
+      imported("--buildings " + data("district.geojson") + " --sites " + data("sites.geojson"), "p.json");
   EXPECT_EQ(cells["base_stations"].size(), 4u);  // six points, two merged pairs
 }
 
@@ -197,7 +203,8 @@ TEST_F(Import, BadInputIsRefusedWithNothingWritten) {
   expect_refused("--buildings " + data("district.geojson") + " --sites " + data("cells_bad.csv"),
                  "cells_bad.csv: line 3: expected 14 columns");
   std::ofstream(dir_ / "far.csv") << "LTE,262,2,1,1,0,2.35,48.85,1000,5,1,0,0,0\n";
-  expect_refused("--buildings " + data("district.geojson") + " --sites far.csv", "far.csv: none of its 1 sites is in the area");
+  expect_refused("--buildings " + data("district.geojson") + " --sites far.csv",
+                 "far.csv: none of its 1 sites is in the area");
   expect_refused("--buildings " + data("district.geojson") + " --bbox 2.3,48.8,2.4,48.9", "no building in the area");
   expect_refused("--buildings " + data("district.geojson") + " --max-nodes 1000", "more than --max-nodes 1000");
   std::ofstream(dir_ / "points.geojson")
@@ -224,8 +231,8 @@ TEST_F(Import, ImportedCityCarriesAGeneratorThatEveryCommandRedraws) {
   ASSERT_EQ(g["goals"].size(), 2u);
   EXPECT_EQ(g["goals"][0], g["goal"]);
   const double res = s["grid"]["resolution_m"];
-  EXPECT_EQ(g["start_region"], json({0.0, 0.0, (s["grid"]["width"].get<int>() - 1) * res,
-                                     (s["grid"]["height"].get<int>() - 1) * res}));
+  EXPECT_EQ(g["start_region"],
+            json({0.0, 0.0, (s["grid"]["width"].get<int>() - 1) * res, (s["grid"]["height"].get<int>() - 1) * res}));
   ASSERT_EQ(s["uavs"].size(), 10u);
   for (std::size_t k = 0; k < s["uavs"].size(); ++k) EXPECT_EQ(s["uavs"][k]["goal"], g["goals"][k % 2]) << k;
   // The scenario reader redraws exactly the UAVs import wrote.
@@ -277,12 +284,15 @@ TEST_F(Import, AttachFloorIsDefaultAndSaid) {
 // Cells on the area's north-east, north-west and south-east corners lie on
 // the grid: it reaches the area's north and east edges.
 TEST_F(Import, GridCoversTheWholeAreaToItsNorthAndEastEdges) {
-  write("corners.csv", "LTE,262,2,1,1,0,13.4109247,52.5244045,1000,5,1,0,0,0\n"
-                       "LTE,262,2,1,2,0,13.4,52.5244045,1000,5,1,0,0,0\n"
-                       "LTE,262,2,1,3,0,13.4109247,52.52,1000,5,1,0,0,0\n");
+  write("corners.csv",
+        "LTE,262,2,1,1,0,13.4109247,52.5244045,1000,5,1,0,0,0\n"
+        "LTE,262,2,1,2,0,13.4,52.5244045,1000,5,1,0,0,0\n"
+        "LTE,262,2,1,3,0,13.4109247,52.52,1000,5,1,0,0,0\n");
   for (const char* res : {"10", "7", "25"}) {
-    const json s = imported("--buildings " + data("district.geojson") + " --sites corners.csv --site-merge-m 0 "
-                            "--bbox 13.4,52.52,13.4109247,52.5244045 --resolution-m " + std::string(res));
+    const json s = imported("--buildings " + data("district.geojson") +
+                            " --sites corners.csv --site-merge-m 0 "
+                            "--bbox 13.4,52.52,13.4109247,52.5244045 --resolution-m " +
+                            std::string(res));
     const double r = s["grid"]["resolution_m"];
     const double x1 = (s["grid"]["width"].get<int>() - 1) * r, y1 = (s["grid"]["height"].get<int>() - 1) * r;
     ASSERT_EQ(s["base_stations"].size(), 3u);
@@ -326,10 +336,10 @@ TEST_F(Import, RefusesAnOutThatIsOneOfItsInputs) {
 
 // --radio names an unknown or empty item instead of dropping it (5G is NR here).
 TEST_F(Import, RadioListsNameUnknownAndEmptyItems) {
-  for (const auto& [list, needle] : {std::pair<std::string, std::string>{"LTE,5G", "unknown radio \"5G\""},
-                                     {"LTE,,NR", "empty"}}) {
-    const CliRun r = stwo("import --buildings " + data("district.geojson") + " --sites " +
-                          data("cells.csv") + " --radio " + list + " --out o.json");
+  for (const auto& [list, needle] :
+       {std::pair<std::string, std::string>{"LTE,5G", "unknown radio \"5G\""}, {"LTE,,NR", "empty"}}) {
+    const CliRun r = stwo("import --buildings " + data("district.geojson") + " --sites " + data("cells.csv") +
+                          " --radio " + list + " --out o.json");
     EXPECT_EQ(r.status, 2) << list << ": " << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "o.json"));

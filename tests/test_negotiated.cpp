@@ -91,11 +91,12 @@ TEST(Negotiated, EveryReplanIsExactWithAHandoverCost) {
     options.on_replan = [&](int k, const LoadState& others, double present,
                             const std::vector<std::vector<double>>& history, const UavPlan& p) {
       const double rate = s.uavs[k].rate_mbps;
-      const int start_bs = negotiated_serve(w, others, rate, present, history, w.snap(s.uavs[k].start),
-                                            s.uavs[k].departure).bs;
-      const double best = brute_force_handover(w, s.uavs[k], [&](int q, int b, int t) {
-        return negotiated_choice_cost(w, others, rate, present, history, q, b, t);
-      }, start_bs);
+      const int start_bs =
+          negotiated_serve(w, others, rate, present, history, w.snap(s.uavs[k].start), s.uavs[k].departure).bs;
+      const double best = brute_force_handover(
+          w, s.uavs[k],
+          [&](int q, int b, int t) { return negotiated_choice_cost(w, others, rate, present, history, q, b, t); },
+          start_bs);
       ASSERT_TRUE(near(p.cost, best)) << "seed " << seed << " uav " << k << ": " << p.cost << " vs " << best;
       ++replans;
     };
@@ -141,7 +142,8 @@ TEST(Negotiated, ServeMatchesAnIndependentRecomputation) {
   const Reference ref(s);
   const PlanResult r = plan(w, Method::Stwo);
   LoadState others(w, time_steps_needed(w));
-  for (std::size_t k = 1; k < r.uavs.size(); ++k) others.add_traffic(r.uavs[k].departure, r.uavs[k].serving, r.uavs[k].rate_mbps);
+  for (std::size_t k = 1; k < r.uavs.size(); ++k)
+    others.add_traffic(r.uavs[k].departure, r.uavs[k].serving, r.uavs[k].rate_mbps);
   const std::vector<UavPlan> earlier(r.uavs.begin() + 1, r.uavs.end());
   const auto L = ref.loads(earlier, time_steps_needed(w));
   const double rate = s.uavs[0].rate_mbps, present = 3.0;

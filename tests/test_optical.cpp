@@ -41,9 +41,9 @@ TEST(LoadState, BackgroundAndUmaxAlongThePath) {
   EXPECT_DOUBLE_EQ(load.load_mbps(1, 1), 0.0);
   EXPECT_DOUBLE_EQ(load.load_mbps(1, 2), 2000.0);
   EXPECT_DOUBLE_EQ(load.load_mbps(2, 4), 4000.0);  // core: background 2 Gbps + 2 Gbps
-  EXPECT_DOUBLE_EQ(load.u_max(1, 3), 0.4);          // B-AGG 2/5 beats core 4/20
-  EXPECT_DOUBLE_EQ(load.u_max(0, 3), 0.2);          // A sees the shared core link: 4/20
-  EXPECT_DOUBLE_EQ(load.u_max(0, 5), 0.3);          // A-AGG 3/10
+  EXPECT_DOUBLE_EQ(load.u_max(1, 3), 0.4);         // B-AGG 2/5 beats core 4/20
+  EXPECT_DOUBLE_EQ(load.u_max(0, 3), 0.2);         // A sees the shared core link: 4/20
+  EXPECT_DOUBLE_EQ(load.u_max(0, 5), 0.3);         // A-AGG 3/10
   EXPECT_DOUBLE_EQ(load.c_opt(1, 3), optical_cost(0.4, 0.8, 16));
   EXPECT_DOUBLE_EQ(load.min_c_opt(3), optical_cost(0.2, 0.8, 16));
   EXPECT_EQ(load.quiet_from(), 6);

@@ -40,9 +40,8 @@ TEST_P(Optimality, EveryUavCostEqualsBruteForceDijkstra) {
     for (std::size_t k = 0; k < s.uavs.size(); ++k) {
       const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
       const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
-      ASSERT_TRUE(near(r.uavs[k].cost, best))
-          << method_name(method) << " seed " << seed << " uav " << k << ": planner "
-          << r.uavs[k].cost << " vs brute force " << best;
+      ASSERT_TRUE(near(r.uavs[k].cost, best)) << method_name(method) << " seed " << seed << " uav " << k << ": planner "
+                                              << r.uavs[k].cost << " vs brute force " << best;
       ++uavs_checked;
     }
     with_wait += o.allow_wait;
@@ -99,14 +98,16 @@ TEST_P(Optimality, ReportedCostsAndServingAgreeWithReevaluation) {
     const Reference ref(s);
     for (std::size_t k = 0; k < r.uavs.size(); ++k) {
       const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
-      const auto L = ref.loads(uses_load_feedback(method) ? earlier : std::vector<UavPlan>{},
-                               time_steps_needed(world) + 1);
+      const auto L =
+          ref.loads(uses_load_feedback(method) ? earlier : std::vector<UavPlan>{}, time_steps_needed(world) + 1);
       const auto& u = r.uavs[k];
       for (std::size_t t = 0; t < u.nodes.size(); ++t) {
         const int bs = ref.node_cost(method, L, world.node_i(u.nodes[t]), world.node_j(u.nodes[t]),
-                                     u.departure + static_cast<int>(t)).second;
+                                     u.departure + static_cast<int>(t))
+                           .second;
         ASSERT_EQ(bs, u.serving[t]) << "seed " << seed << " uav " << k << " step " << t << ": "
-                                    << ref.describe(method, L, world.node_i(u.nodes[t]), world.node_j(u.nodes[t]), u.departure + static_cast<int>(t));
+                                    << ref.describe(method, L, world.node_i(u.nodes[t]), world.node_j(u.nodes[t]),
+                                                    u.departure + static_cast<int>(t));
       }
     }
   }
@@ -120,9 +121,9 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
   plain.use_tables = false;  // the plain bound alone
   PlanOptions regions;       // a region table for every UAV (region_table.hpp)
   regions.cost_to_go = PlanOptions::CostToGo::Regions;
-  PlanOptions tables;        // goal tables only
+  PlanOptions tables;  // goal tables only
   tables.cost_to_go = PlanOptions::CostToGo::Tables;
-  PlanOptions stale;         // every table update first tried stale (planners.cpp)
+  PlanOptions stale;  // every table update first tried stale (planners.cpp)
   stale.stale_first_min_work = 0;
   int region_searches = 0, stale_searches = 0, stale_capped = 0;
   for (std::uint64_t seed = 200; seed < 200 + kScenarios / 2; ++seed) {
@@ -150,8 +151,7 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, Optimality,
-                         ::testing::ValuesIn(kPaperMethods),
+INSTANTIATE_TEST_SUITE_P(AllMethods, Optimality, ::testing::ValuesIn(kPaperMethods),
                          [](const auto& param_info) { return method_name(param_info.param); });
 
 }  // namespace
@@ -168,8 +168,8 @@ void expect_plain_search_agrees(const Scenario& s, Method method) {
     const SearchResult plain = plan_one(world, method, load, static_cast<int>(k), false);
     const SearchResult tabled = plan_one(world, method, load, static_cast<int>(k), true);
     ASSERT_TRUE(plain.found);
-    EXPECT_TRUE(near(plain.cost, r.uavs[k].cost)) << method_name(method) << " uav " << k << ": plain "
-                                                  << plain.cost << " vs planned " << r.uavs[k].cost;
+    EXPECT_TRUE(near(plain.cost, r.uavs[k].cost))
+        << method_name(method) << " uav " << k << ": plain " << plain.cost << " vs planned " << r.uavs[k].cost;
     EXPECT_TRUE(near(tabled.cost, r.uavs[k].cost)) << method_name(method) << " uav " << k;
     EXPECT_LE(tabled.expansions, plain.expansions) << method_name(method) << " uav " << k;
     load.add_traffic(r.uavs[k].departure, r.uavs[k].serving, r.uavs[k].rate_mbps);
@@ -231,7 +231,8 @@ TEST(MidSize, RegionTablesGiveTheTablesCostsWithAsFewExpansions) {
       // Both exact under the same earlier load as long as the paths agree;
       // where an earlier tie went the other way the loads differ: stop there.
       EXPECT_TRUE(near(a.uavs[k].cost, b.uavs[k].cost)) << method_name(m) << " uav " << k;
-      EXPECT_LE(b.uavs[k].expansions, 2 * static_cast<std::int64_t>(b.uavs[k].nodes.size())) << method_name(m) << " uav " << k;
+      EXPECT_LE(b.uavs[k].expansions, 2 * static_cast<std::int64_t>(b.uavs[k].nodes.size()))
+          << method_name(m) << " uav " << k;
       if (a.uavs[k].nodes != b.uavs[k].nodes) break;
     }
   }

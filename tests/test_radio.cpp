@@ -76,9 +76,9 @@ TEST(LineOfSight, TouchingAnEdgeCountsAsBlocked) {
 
 TEST(LineOfSight, EndpointsInsideOrShortSegments) {
   const Building b{"B", 100, 100, 200, 200, 150};
-  EXPECT_TRUE(segment_hits_box({150, 150, 50}, {150, 150, 60}, b));   // wholly inside
-  EXPECT_FALSE(segment_hits_box({0, 0, 100}, {50, 50, 100}, b));      // stops short
-  EXPECT_TRUE(segment_hits_box({150, 150, 100}, {150, 150, 100}, b)); // a point inside
+  EXPECT_TRUE(segment_hits_box({150, 150, 50}, {150, 150, 60}, b));    // wholly inside
+  EXPECT_FALSE(segment_hits_box({0, 0, 100}, {50, 50, 100}, b));       // stops short
+  EXPECT_TRUE(segment_hits_box({150, 150, 100}, {150, 150, 100}, b));  // a point inside
 }
 
 TEST(LineOfSight, AnyOfSeveralBuildings) {

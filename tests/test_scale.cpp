@@ -54,9 +54,8 @@ TEST(LosGrid, EqualsBruteForceOnRandomWorlds) {
       if (s % 10 == 1) q.y = p.y;  // horizontal
       if (s % 25 == 2) q = p;      // a point
       const bool expected = line_of_sight_blocked(p, q, buildings);
-      ASSERT_EQ(query.blocked(p, q), expected)
-          << "world " << world << " segment (" << p.x << "," << p.y << "," << p.z << ")-(" << q.x << "," << q.y
-          << "," << q.z << ")";
+      ASSERT_EQ(query.blocked(p, q), expected) << "world " << world << " segment (" << p.x << "," << p.y << "," << p.z
+                                               << ")-(" << q.x << "," << q.y << "," << q.z << ")";
       blocked += expected;
       ++total;
     }

@@ -156,7 +156,10 @@ TEST(MemoryBudget, RefusesBeforePlanningWithTheNeed) {
   EXPECT_EQ(need.table_goals, g);
   // Per goal: the layers and the flat part (8 bytes a cell each), the
   // diagonal mask (1 byte a cell) and a cell index per node; the shared slots.
-  EXPECT_NEAR(need.tables, g * (62.0 * 62 * ((time_steps_needed(world) - 1 + 1) * 8 + 1) + 4.0 * 3600) + 62.0 * 62 * 10 * world.bs_count(), 1.0);
+  EXPECT_NEAR(
+      need.tables,
+      g * (62.0 * 62 * ((time_steps_needed(world) - 1 + 1) * 8 + 1) + 4.0 * 3600) + 62.0 * 62 * 10 * world.bs_count(),
+      1.0);
   EXPECT_EQ(engine_memory_bytes(world, Method::Vanilla, PlanOptions{}).tables, 0.0);
   PlanOptions bounded = tables_only;  // float layers: 4 bytes a cell-layer
   bounded.suboptimality = 0.05;

@@ -152,9 +152,7 @@ TEST_F(Sweep, SummaryRowsAreTheStatisticsOfTheRuns) {
   for (std::stringstream a(header); std::getline(a, line, ',');) h.push_back(line);
   for (std::stringstream b(row); std::getline(b, line, ',');) r.push_back(line);
   ASSERT_EQ(h.size(), r.size());
-  auto col = [&](const std::string& name) {
-    return std::stod(r[std::find(h.begin(), h.end(), name) - h.begin()]);
-  };
+  auto col = [&](const std::string& name) { return std::stod(r[std::find(h.begin(), h.end(), name) - h.begin()]); };
   EXPECT_EQ(col("n"), 3);
   EXPECT_NEAR(col("avg_length_m_mean"), mean, 1e-9);
   EXPECT_NEAR(col("avg_length_m_sd"), sd, 1e-9);

@@ -36,7 +36,7 @@ std::string error_of(const Scenario& s) {
   return "";
 }
 
-#define EXPECT_REFUSED(scenario, needle)                                                           \
+#define EXPECT_REFUSED(scenario, needle)                                                            \
   do {                                                                                              \
     const std::string err = error_of(scenario);                                                     \
     EXPECT_NE(err.find(needle), std::string::npos) << "got: \"" << err << "\", wanted: " << needle; \
@@ -77,7 +77,8 @@ TEST(Topology, EachBrokenPathIsRefusedNamingTheField) {
   EXPECT_REFUSED(s, "base_stations[0] (BS1).backhaul[0]: link \"BS1-AGG1\" (bs_agg) ends the path short of the core");
   s = two_bs();
   s.base_stations[1].backhaul = {"BS1-AGG1", "AGG1-CORE"};
-  EXPECT_REFUSED(s, "base_stations[1] (BS2).backhaul[0]: link \"BS1-AGG1\" is the access link of base_stations[0] (BS1)");
+  EXPECT_REFUSED(s,
+                 "base_stations[1] (BS2).backhaul[0]: link \"BS1-AGG1\" is the access link of base_stations[0] (BS1)");
   s = two_bs();
   s.base_stations[0].backhaul = {"BS1-AGG1", "BS2-AGG1", "AGG1-CORE"};
   EXPECT_REFUSED(s, "backhaul[1]: link \"BS2-AGG1\" (bs_agg) leaves a BS");
@@ -113,9 +114,11 @@ TEST(Ranges, ExtremesAreRefusedWithTheFieldAndAShortNumber) {
     const char* needle;
   };
   const Case cases[] = {
-      {[](Scenario& s) { s.links[0].capacity_gbps = 1e-308; }, "links[0] (BS1-AGG1).capacity_gbps must be in [0.001, 1e+06] Gbps"},
+      {[](Scenario& s) { s.links[0].capacity_gbps = 1e-308; },
+       "links[0] (BS1-AGG1).capacity_gbps must be in [0.001, 1e+06] Gbps"},
       {[](Scenario& s) { s.links[0].capacity_gbps = 1e-300; }, "got 1e-300"},
-      {[](Scenario& s) { s.links[1].background_gbps = 1e308; }, "links[1] (BS2-AGG1).background_gbps must be in [0, 1e+06]"},
+      {[](Scenario& s) { s.links[1].background_gbps = 1e308; },
+       "links[1] (BS2-AGG1).background_gbps must be in [0, 1e+06]"},
       {[](Scenario& s) { s.uavs[0].rate_mbps = 1e308; }, "uavs[0] (id 0).rate_mbps must be in"},
       {[](Scenario& s) { s.cost.beta = 1e308; }, "cost.beta must be in [0, 1e+18]"},
       {[](Scenario& s) { s.altitude_m = 1e308; }, "altitude_m must be in"},
@@ -127,7 +130,8 @@ TEST(Ranges, ExtremesAreRefusedWithTheFieldAndAShortNumber) {
       {[](Scenario& s) { s.grid.resolution_m = 1e300; }, "grid.resolution_m must be in"},
       {[](Scenario& s) {
          s.uav_generator = UavGenerator{3, 1, {0, 0, 1e300, 50}, {50, 0}, 1000, {}, 0};
-       }, "uav_generator.start_region[2] must be in"},
+       },
+       "uav_generator.start_region[2] must be in"},
   };
   for (const auto& c : cases) {
     Scenario s = two_bs();
@@ -189,8 +193,11 @@ TEST(KnownFields, TyposGetTheirPathAndTheNearestName) {
 }
 
 TEST(KnownFields, ResultFilesAreCheckedWithTheirScenario) {
-  json r = {{"schema", "stwo.result/1"}, {"method", "stwo"}, {"scenario", {{"radio", {{"p0", 1}}}}},
-            {"uavs", {{{"id", 0}, {"serving", json::array()}}}}, {"metrics", {{"anything", 1}}}};
+  json r = {{"schema", "stwo.result/1"},
+            {"method", "stwo"},
+            {"scenario", {{"radio", {{"p0", 1}}}}},
+            {"uavs", {{{"id", 0}, {"serving", json::array()}}}},
+            {"metrics", {{"anything", 1}}}};
   std::vector<std::string> paths;
   for (const auto& u : unknown_result_fields(r)) paths.push_back(u.path);
   EXPECT_EQ(paths, (std::vector<std::string>{"scenario.radio.p0", "uavs[0].serving"}));
@@ -242,7 +249,8 @@ TEST(MemoryEstimate, TablesAreCappedByTheirBudgetAndOmittedWithout) {
       if (t.name == name) return t.bytes;
     return -1.0;
   };
-  EXPECT_GT(term(estimate_memory(s, with), "cost-to-go tables"), term(estimate_memory(s, small_budget), "cost-to-go tables"));
+  EXPECT_GT(term(estimate_memory(s, with), "cost-to-go tables"),
+            term(estimate_memory(s, small_budget), "cost-to-go tables"));
   EXPECT_EQ(term(estimate_memory(s, without), "cost-to-go tables"), -1.0);
   EXPECT_GT(term(estimate_memory(s, without), "search arrays"), term(estimate_memory(s, with), "search arrays"));
 }

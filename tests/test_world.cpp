@@ -42,8 +42,8 @@ TEST(World, NoCornerCutting) {
   EXPECT_TRUE(w.move_mask(origin) & (1u << 2));
   EXPECT_FALSE(w.move_mask(origin) & (1u << 4));  // would cut the corner of (1, 0)
   const int up = w.node(0, 1);
-  EXPECT_TRUE(w.move_mask(up) & (1u << 4));  // (0,1) -> (1,2): (1,1) and (0,2) free
-  EXPECT_FALSE(w.move_mask(up) & (1u << 5)); // (0,1) -> (1,0) is no-fly
+  EXPECT_TRUE(w.move_mask(up) & (1u << 4));   // (0,1) -> (1,2): (1,1) and (0,2) free
+  EXPECT_FALSE(w.move_mask(up) & (1u << 5));  // (0,1) -> (1,0) is no-fly
 }
 
 TEST(World, AttachFloorMakesCoverageHoles) {

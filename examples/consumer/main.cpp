@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
     double total_cost = 0;
     for (const stwo::UavPlan& uav : plan.uavs) total_cost += uav.cost;
     // %.17g: every bit of the double, so that the test can compare it with the result file exactly.
-    std::printf("%s: %zu UAVs planned, total cost %.17g, peak load %.17g\n",
-                stwo::method_name(plan.method).c_str(), plan.uavs.size(), total_cost, metrics.peak_load);
+    std::printf("%s: %zu UAVs planned, total cost %.17g, peak load %.17g\n", stwo::method_name(plan.method).c_str(),
+                plan.uavs.size(), total_cost, metrics.peak_load);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stwo_consumer: %s\n", e.what());

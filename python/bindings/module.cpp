@@ -45,9 +45,9 @@ struct PlanArgs {
 };
 
 PlanArgs plan_args(std::optional<int> uavs, std::optional<long long> seed, std::optional<double> rate_mbps,
-                   std::optional<double> agg_core_gbps, std::optional<double> bs_agg_gbps,
-                   std::optional<int> horizon, bool allow_wait, std::optional<double> handover_cost,
-                   bool own_traffic, double table_memory_mb, bool tables) {
+                   std::optional<double> agg_core_gbps, std::optional<double> bs_agg_gbps, std::optional<int> horizon,
+                   bool allow_wait, std::optional<double> handover_cost, bool own_traffic, double table_memory_mb,
+                   bool tables) {
   PlanArgs a;
   a.scenario.uavs = uavs;
   a.scenario.seed = seed;
@@ -117,9 +117,7 @@ std::string resolved_text(const PyScenario& s) {
   return scenario_to_json(world->scenario()).dump(2) + "\n";
 }
 
-py::object json_to_python(const nlohmann::json& j) {
-  return py::module_::import("json").attr("loads")(j.dump());
-}
+py::object json_to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 py::list paths(const PyResult& r) {
   py::list out;
@@ -201,14 +199,15 @@ PYBIND11_MODULE(_core, m) {
   py::list registry;
   for (const stwo::MethodInfo& i : stwo::kMethods)
     registry.append(py::dict(py::arg("name") = std::string(i.name), py::arg("label") = std::string(i.label),
-                            py::arg("load_feedback") = i.load_feedback, py::arg("paper") = i.paper));
+                             py::arg("load_feedback") = i.load_feedback, py::arg("paper") = i.paper));
   m.attr("METHOD_REGISTRY") = registry;
   m.attr("DEFAULT_TABLE_MEMORY_MB") = stwo::PlanOptions{}.table_memory_mb;
 
   py::class_<PyScenario>(m, "Scenario", "A scenario as loaded; plan() applies overrides and draws UAVs.")
       .def_property_readonly("name", [](const PyScenario& s) { return s.scenario.name; })
-      .def_property_readonly("source", [](const PyScenario& s) { return s.source; },
-                             "What error messages name: the file, 'default scenario' or 'scenario dict'.")
+      .def_property_readonly(
+          "source", [](const PyScenario& s) { return s.source; },
+          "What error messages name: the file, 'default scenario' or 'scenario dict'.")
       .def("to_json", &resolved_text, py::call_guard<py::gil_scoped_release>(),
            "The resolved scenario (UAVs listed), the text `stwo scenario --out` writes.")
       .def("__repr__", [](const PyScenario& s) {
@@ -218,28 +217,37 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<PyResult>(m, "Result", "One method's plan of every UAV (a result file, in memory).")
       .def_property_readonly("method", [](const PyResult& r) { return stwo::method_name(r.plan.method); })
-      .def_property_readonly("metrics", [](const PyResult& r) { return json_to_python(stwo::metrics_to_json(r.metrics)); })
+      .def_property_readonly("metrics",
+                             [](const PyResult& r) { return json_to_python(stwo::metrics_to_json(r.metrics)); })
       .def_property_readonly("stats", &stats)
-      .def_property_readonly("uav_ids", [](const PyResult& r) {
-        std::vector<int> ids;
-        for (const auto& u : r.plan.uavs) ids.push_back(u.id);
-        return py::array_t<std::int32_t>(py::cast(ids));
-      })
+      .def_property_readonly("uav_ids",
+                             [](const PyResult& r) {
+                               std::vector<int> ids;
+                               for (const auto& u : r.plan.uavs) ids.push_back(u.id);
+                               return py::array_t<std::int32_t>(py::cast(ids));
+                             })
       .def_property_readonly("paths", &paths, "Per UAV, int32 (T_k, 2): grid [i, j] per step.")
       .def_property_readonly("serving", &serving, "Per UAV, int32 (T_k,): serving BS index per step.")
       .def_property_readonly("rsrp", &rsrp, "Per UAV, float64 (T_k,): RSRP (dBm) at the serving BS.")
       .def_property_readonly("link_loads", &link_loads, "float64 (links, steps): load in Gbps.")
-      .def_property_readonly("link_names", [](const PyResult& r) {
-        std::vector<std::string> names;
-        for (const auto& l : r.world->scenario().links) names.push_back(l.name);
-        return names;
-      })
-      .def_property_readonly("link_capacities", [](const PyResult& r) {
-        std::vector<double> caps;
-        for (const auto& l : r.world->scenario().links) caps.push_back(l.capacity_gbps);
-        return py::array_t<double>(py::cast(caps));
-      }, "float64 (links,): capacity in Gbps.")
-      .def_property_readonly("scenario", [](const PyResult& r) { return PyScenario{r.world->scenario(), r.source}; })
+      .def_property_readonly("link_names",
+                             [](const PyResult& r) {
+                               std::vector<std::string> names;
+                               for (const auto& l : r.world->scenario().links) names.push_back(l.name);
+                               return names;
+                             })
+      .def_property_readonly(
+          "link_capacities",
+          [](const PyResult& r) {
+            std::vector<double> caps;
+            for (const auto& l : r.world->scenario().links) caps.push_back(l.capacity_gbps);
+            return py::array_t<double>(py::cast(caps));
+          },
+          "float64 (links,): capacity in Gbps.")
+      .def_property_readonly("scenario",
+                             [](const PyResult& r) {
+                               return PyScenario{r.world->scenario(), r.source};
+                             })
       .def(
           "to_json",
           [](const PyResult& r, bool timing) {
@@ -253,26 +261,23 @@ PYBIND11_MODULE(_core, m) {
       });
 
   m.def("load_scenario_file", &load_file, py::arg("path"), py::call_guard<py::gil_scoped_release>());
-  m.def("scenario_from_text", &from_text, py::arg("text"), py::arg("source"),
-        py::call_guard<py::gil_scoped_release>());
+  m.def("scenario_from_text", &from_text, py::arg("text"), py::arg("source"), py::call_guard<py::gil_scoped_release>());
   m.def("default_scenario", &embedded_default, py::arg("uavs") = py::none(), py::arg("seed") = py::none(),
         py::call_guard<py::gil_scoped_release>());
   m.def(
       "plan_methods",
       [](const PyScenario& s, const std::vector<std::string>& methods, const std::string& option,
-         std::optional<int> uavs,
-         std::optional<long long> seed, std::optional<double> rate_mbps, std::optional<double> agg_core_gbps,
-         std::optional<double> bs_agg_gbps, std::optional<int> horizon, bool allow_wait,
-         std::optional<double> handover_cost, bool own_traffic, double table_memory_mb, bool tables) {
+         std::optional<int> uavs, std::optional<long long> seed, std::optional<double> rate_mbps,
+         std::optional<double> agg_core_gbps, std::optional<double> bs_agg_gbps, std::optional<int> horizon,
+         bool allow_wait, std::optional<double> handover_cost, bool own_traffic, double table_memory_mb, bool tables) {
         return plan_methods(s, methods, option,
                             plan_args(uavs, seed, rate_mbps, agg_core_gbps, bs_agg_gbps, horizon, allow_wait,
                                       handover_cost, own_traffic, table_memory_mb, tables));
       },
       py::arg("scenario"), py::arg("methods"), py::arg("option") = "--methods", py::kw_only(),
-      py::arg("uavs") = py::none(),
-      py::arg("seed") = py::none(), py::arg("rate_mbps") = py::none(), py::arg("agg_core_gbps") = py::none(),
-      py::arg("bs_agg_gbps") = py::none(), py::arg("horizon") = py::none(), py::arg("allow_wait") = false,
-      py::arg("handover_cost") = py::none(), py::arg("own_traffic") = false,
+      py::arg("uavs") = py::none(), py::arg("seed") = py::none(), py::arg("rate_mbps") = py::none(),
+      py::arg("agg_core_gbps") = py::none(), py::arg("bs_agg_gbps") = py::none(), py::arg("horizon") = py::none(),
+      py::arg("allow_wait") = false, py::arg("handover_cost") = py::none(), py::arg("own_traffic") = false,
       py::arg("table_memory_mb") = stwo::PlanOptions{}.table_memory_mb, py::arg("tables") = true,
       py::call_guard<py::gil_scoped_release>(),
       "Plans the scenario with each method on one compiled World, the GIL released.");

@@ -38,13 +38,12 @@ std::string unknown_word_message(CLI::App& app) {
       }
       // "-uavs": one dash short of "--uavs".
       const bool one_dash_long = name.size() > 2 && name[1] != '-';
-      return where + ": unknown option '" + name + "'" +
-             did_you_mean_quoted(one_dash_long ? "-" + name : name, known) + see;
+      return where + ": unknown option '" + name + "'" + did_you_mean_quoted(one_dash_long ? "-" + name : name, known) +
+             see;
     }
     if (cmd == &app && app.get_subcommands().empty()) {
       std::vector<std::string> known;
-      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-        known.push_back(sub->get_name());
+      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) known.push_back(sub->get_name());
       return "stwo: unknown command '" + word + "'" + did_you_mean_quoted(word, known) + see;
     }
     return where + ": unexpected argument '" + word + "'" + see;
@@ -58,9 +57,8 @@ int run(int argc, char** argv, GeoCommands geo) {
   CLI::App app{"stwo: backhaul-aware multi-UAV path planning (STWO and its baselines)"};
   app.set_version_flag("--version", std::string("stwo ") + STWO_VERSION);
   app.require_subcommand(1);
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return std::string("stwo: error: ") + e.what() + " (see --help)\n";
-  });
+  app.failure_message(
+      [](const CLI::App*, const CLI::Error& e) { return std::string("stwo: error: ") + e.what() + " (see --help)\n"; });
   Action action;
   add_scenario_command(app, action);
   add_plan_command(app, action);

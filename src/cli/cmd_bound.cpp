@@ -30,8 +30,8 @@ int cmd_bound(const ScenarioOptions& so) {
 }  // namespace
 
 void add_bound_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand(
-      "bound", "Print a proven lower bound on the PeakLoad of every plan of the scenario's UAVs");
+  auto* cmd =
+      app.add_subcommand("bound", "Print a proven lower bound on the PeakLoad of every plan of the scenario's UAVs");
   auto so = std::make_shared<ScenarioOptions>();
   add_scenario_options(*cmd, *so);
   cmd->callback([&action, so] { action = [so] { return cmd_bound(*so); }; });

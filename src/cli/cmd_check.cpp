@@ -33,11 +33,13 @@ bool close(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0,
 void refuse_other_files(const json& j, const std::string& file) {
   if (!j.is_object()) return;
   const auto schema = j.find("schema");
-  const bool scenario = schema != j.end() ? *schema == kScenarioSchema
-                                          : !j.contains("method") && j.contains("base_stations");
+  const bool scenario =
+      schema != j.end() ? *schema == kScenarioSchema : !j.contains("method") && j.contains("base_stations");
   if (scenario)
-    throw InputError(file + ": a scenario, not a result: check re-evaluates what `stwo plan` writes (stwo plan "
-                            "--scenario " + file + " --method stwo --out result.json, then stwo check result.json)");
+    throw InputError(file +
+                     ": a scenario, not a result: check re-evaluates what `stwo plan` writes (stwo plan "
+                     "--scenario " +
+                     file + " --method stwo --out result.json, then stwo check result.json)");
   if (schema != j.end() && *schema != kResultSchema)
     throw InputError(file + ": not a result (schema " + schema->dump() + "; a result's is \"" + kResultSchema + "\")");
 }
@@ -48,7 +50,8 @@ std::vector<std::string> repeated_field_problems(const json& j, const LoadedResu
   auto differs = [](const json& got, const json& want) {
     return want.is_number() ? !got.is_number() || !close(got.get<double>(), want.get<double>()) : got != want;
   };
-  auto compare = [&](const json& item, const std::string& at, const char* key, const json& want, const std::string& of) {
+  auto compare = [&](const json& item, const std::string& at, const char* key, const json& want,
+                     const std::string& of) {
     if (const auto got = item.find(key); got != item.end() && differs(*got, want))
       out.push_back(at + "." + key + ": " + got->dump() + " but " + of + "." + key + " is " + want.dump());
   };
@@ -57,16 +60,16 @@ std::vector<std::string> repeated_field_problems(const json& j, const LoadedResu
     const Link& want = r.scenario.links[l];
     const std::string at = "links[" + std::to_string(l) + "]";
     if (!links[l].is_object()) continue;
-    for (const auto& [key, value] : {std::pair<const char*, json>{"name", want.name}, {"kind", want.kind},
-                                     {"capacity_gbps", want.capacity_gbps}})
+    for (const auto& [key, value] :
+         {std::pair<const char*, json>{"name", want.name}, {"kind", want.kind}, {"capacity_gbps", want.capacity_gbps}})
       compare(links[l], at, key, value, "scenario." + at);
   }
   const json& uavs = j.at("uavs");
   for (std::size_t k = 0; k < r.uavs.size() && k < r.scenario.uavs.size(); ++k) {
     const UavSpec& want = r.scenario.uavs[k];
     const std::string at = "uavs[" + std::to_string(k) + "]";
-    for (const auto& [key, value] : {std::pair<const char*, json>{"id", want.id}, {"rate_mbps", want.rate_mbps},
-                                     {"departure", want.departure}})
+    for (const auto& [key, value] :
+         {std::pair<const char*, json>{"id", want.id}, {"rate_mbps", want.rate_mbps}, {"departure", want.departure}})
       compare(uavs[k], at, key, value, "scenario." + at);
     const UavPlan& u = r.uavs[k];
     if (!u.nodes.empty() && u.arrival != u.departure + static_cast<int>(u.nodes.size()) - 1)
@@ -156,8 +159,8 @@ int cmd_check(const std::string& file, bool strict, const std::optional<double>&
         continue;
       }
       const json& got = r.reported_metrics[key];
-      const bool same = got == value || (value.is_number() && got.is_number() &&
-                                         close(got.get<double>(), value.get<double>()));
+      const bool same =
+          got == value || (value.is_number() && got.is_number() && close(got.get<double>(), value.get<double>()));
       if (!same) problems.push_back("metrics." + key + ": reported " + got.dump() + ", recomputed " + value.dump());
     }
   }

@@ -25,7 +25,8 @@ int cmd_export(const ExportArgs& a) {
   options.step_s = a.step_s;
   if (!a.start_time.empty()) {
     const auto start = parse_iso8601(a.start_time);
-    if (!start) throw UsageError("--start-time: \"" + a.start_time + "\" is not an ISO 8601 time (e.g. 2026-05-01T12:00:00Z)");
+    if (!start)
+      throw UsageError("--start-time: \"" + a.start_time + "\" is not an ISO 8601 time (e.g. 2026-05-01T12:00:00Z)");
     options.start_epoch_s = *start;
   }
   refuse_directory_output(a.out, a.format == "links-csv" ? std::string("links.csv") : "result." + a.format);

@@ -59,8 +59,7 @@ void add_generate_command(CLI::App& app, Action& action) {
   add("--seed", &CityOptions::seed, "Random seed");
   add("--goals", &CityOptions::goals, "Goals drawn from this many hub nodes");
   add("--departure-window", &CityOptions::departure_window, "Departures uniform in [0, W] steps");
-  CLI::Option* floor_opt =
-      g->add_option("--rsrp-min-dbm", *floor, "Attach floor radio.rsrp_min_dbm (default: none)");
+  CLI::Option* floor_opt = g->add_option("--rsrp-min-dbm", *floor, "Attach floor radio.rsrp_min_dbm (default: none)");
   g->add_option("--preset", *preset,
                 "district (400 x 400, 20 BSs, 300 UAVs, 4 goals) or city (1000 x 1000, 100 BSs, "
                 "1000 UAVs, 10 goals); explicit options override it")

@@ -44,7 +44,8 @@ void refuse_input_as_output(const ImportOptions& o, const std::string& out) {
   if (ext == ".shp")
     for (const char* side : {".shx", ".dbf", ".prj", ".cpg", ".SHX", ".DBF", ".PRJ", ".CPG"}) {
       std::filesystem::path p = b;
-      refuse_same_file(out, p.replace_extension(side).string(), "--buildings Shapefile's " + std::string(side) + " file");
+      refuse_same_file(out, p.replace_extension(side).string(),
+                       "--buildings Shapefile's " + std::string(side) + " file");
     }
   refuse_same_file(out, o.sites, "--sites file");
   refuse_same_file(out, o.backhaul.file, "--backhaul file");
@@ -87,10 +88,12 @@ int cmd_import(ImportArgs a) {
   require(o.resolution_m > 0 && std::isfinite(o.resolution_m), "--resolution-m must be positive");
   require(o.altitude_m > 0 && std::isfinite(o.altitude_m), "--altitude-m must be positive");
   require(o.heights.level_height_m > 0 && std::isfinite(o.heights.level_height_m), "--level-height-m must be positive");
-  require(o.heights.default_height_m > 0 && std::isfinite(o.heights.default_height_m), "--default-height-m must be positive");
+  require(o.heights.default_height_m > 0 && std::isfinite(o.heights.default_height_m),
+          "--default-height-m must be positive");
   require(o.site.height_m >= 0 && std::isfinite(o.site.height_m), "--site-height-m must be >= 0");
   require(o.site.merge_m >= 0 && std::isfinite(o.site.merge_m), "--site-merge-m must be >= 0");
-  require(o.backhaul.bs_agg_gbps > 0 && o.backhaul.agg_core_gbps > 0, "--bs-agg-gbps and --agg-core-gbps must be positive");
+  require(o.backhaul.bs_agg_gbps > 0 && o.backhaul.agg_core_gbps > 0,
+          "--bs-agg-gbps and --agg-core-gbps must be positive");
   require(o.backhaul.aggs >= 0, "--aggs must be positive");
   require(o.backhaul.file.empty() || o.backhaul.aggs == 0, "give --backhaul or --aggs, not both");
   require(o.max_nodes > 0, "--max-nodes must be positive");
@@ -119,8 +122,10 @@ void add_import_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<ImportArgs>();
   auto* c = app.add_subcommand("import", geo_command_description("import"));
   auto& o = a->o;
-  c->add_option("--buildings", o.buildings, "Building footprints: any vector file GDAL reads (GeoJSON, Shapefile, "
-                                            "GeoPackage, OSM .osm/.pbf)")->required();
+  c->add_option("--buildings", o.buildings,
+                "Building footprints: any vector file GDAL reads (GeoJSON, Shapefile, "
+                "GeoPackage, OSM .osm/.pbf)")
+      ->required();
   c->add_option("--sites", o.sites, "Cell sites: OpenCelliD CSV (.csv) or GeoJSON points");
   c->add_option("--backhaul", o.backhaul.file, "CSV bs,agg: the AGG of every base station");
   c->add_option("--aggs", o.backhaul.aggs, "AGGs by k-means of BS positions (default min(3, BSs))");
@@ -142,7 +147,8 @@ void add_import_command(CLI::App& app, Action& action) {
                    ->capture_default_str();
   c->add_option("--seed", a->seed, "Seed of the UAV placement")->capture_default_str();
   c->add_option("--goals", o.uavs.goals, "Distinct goal nodes")->capture_default_str();
-  c->add_option("--departure-window", o.uavs.departure_window, "Departures uniform in [0, W] steps")->capture_default_str();
+  c->add_option("--departure-window", o.uavs.departure_window, "Departures uniform in [0, W] steps")
+      ->capture_default_str();
   c->add_option("--rate-mbps", a->rate_mbps, "Rate of every UAV, Mbps")->capture_default_str();
   c->add_option("--max-nodes", o.max_nodes, "Refuse a grid with more nodes")->capture_default_str();
   c->add_option("--out", a->out, "Output scenario JSON")->required();

@@ -26,7 +26,8 @@ namespace {
 
 std::string method_table_text() {
   std::ostringstream out;
-  out << std::left << std::setw(9) << "name" << std::setw(28) << "label" << "properties\n";
+  out << std::left << std::setw(9) << "name" << std::setw(28) << "label"
+      << "properties\n";
   for (const MethodInfo& i : kMethods) {
     std::string props = i.load_feedback ? "load feedback" : "no load feedback";
     if (i.paper) props += ", paper";

@@ -11,8 +11,8 @@ namespace {
 
 using nlohmann::json;
 
-int cmd_plan(const ScenarioOptions& so, const SearchArgs& given, const std::string& method_text,
-             const std::string& out, bool no_timing) {
+int cmd_plan(const ScenarioOptions& so, const SearchArgs& given, const std::string& method_text, const std::string& out,
+             bool no_timing) {
   const Method method = parse_methods({method_text}, "--method").front();
   refuse_directory_output(out, "result.json");
   refuse_same_file(out, so.file, "--scenario file");
@@ -26,9 +26,8 @@ int cmd_plan(const ScenarioOptions& so, const SearchArgs& given, const std::stri
   const PlanResult r = plan_with_progress(world, method, source_name(so), search);
   const Metrics m = compute_metrics(world, r.uavs);
   write_file_atomic(out, result_to_json(world, r, m, !no_timing).dump() + "\n");
-  std::cerr << "stwo plan: " << method_name(method) << ", " << r.uavs.size() << " UAVs in "
-            << fixed(r.wall_ms, 1) << " ms, peak load " << fixed(100 * m.peak_load, 2)
-            << " %, wrote " << out << "\n";
+  std::cerr << "stwo plan: " << method_name(method) << ", " << r.uavs.size() << " UAVs in " << fixed(r.wall_ms, 1)
+            << " ms, peak load " << fixed(100 * m.peak_load, 2) << " %, wrote " << out << "\n";
   return 0;
 }
 
@@ -48,9 +47,8 @@ void add_plan_command(CLI::App& app, Action& action) {
   cmd->add_option("--out", a->out, "Output result JSON")->required();
   cmd->add_flag("--no-timing", a->no_timing, "Leave stats.wall_ms out (byte-identical reruns)");
   add_search_options(*cmd, a->search);
-  cmd->callback([&action, a] {
-    action = [a] { return cmd_plan(a->scenario, a->search, a->method, a->out, a->no_timing); };
-  });
+  cmd->callback(
+      [&action, a] { action = [a] { return cmd_plan(a->scenario, a->search, a->method, a->out, a->no_timing); }; });
 }
 
 }  // namespace stwo::cli

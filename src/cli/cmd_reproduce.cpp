@@ -50,7 +50,7 @@ void run_report_builder(const std::string& tools, const std::string& out) {
   // Debian's matplotlib belongs to /usr/bin/python3, which a python3 earlier
   // on PATH (pyenv, conda) may shadow; STWO_PYTHON overrides.
   const char* py_env = std::getenv("STWO_PYTHON");
-  const std::string python = py_env && *py_env                   ? py_env
+  const std::string python = py_env && *py_env                ? py_env
                              : fs::exists("/usr/bin/python3") ? "/usr/bin/python3"
                                                               : "python3";
   const std::string script = (fs::path(tools) / "report.py").string();
@@ -87,10 +87,9 @@ void run_beyond(const Scenario& base, int uavs, int seeds, int threads, const st
     std::vector<std::string> vary;
     std::vector<Method> methods;
   };
-  const Part parts[] = {
-      {"beyond/methods", {n}, {Method::Vanilla, Method::Signal, Method::Stwo, Method::Nc}},
-      {"beyond/own", {n, "count_own_traffic=1"}, {Method::Stwo}},
-      {"beyond/handover", {n, "handover_cost=50,200"}, {Method::Stwo}}};
+  const Part parts[] = {{"beyond/methods", {n}, {Method::Vanilla, Method::Signal, Method::Stwo, Method::Nc}},
+                        {"beyond/own", {n, "count_own_traffic=1"}, {Method::Stwo}},
+                        {"beyond/handover", {n, "handover_cost=50,200"}, {Method::Stwo}}};
   for (const auto& part : parts) {
     SweepSpec spec;
     for (const auto& v : part.vary) spec.vary.push_back(parse_vary(v));
@@ -104,7 +103,8 @@ void run_beyond(const Scenario& base, int uavs, int seeds, int threads, const st
   std::string csv = "seed,peak_load_lower_bound,at_step\n";
   for (const SweepJob& job : sweep_jobs(one)) {
     const PeakLoadBound b = peak_load_lower_bound(World(job_scenario(base, one, job)));
-    csv += std::to_string(job.seed) + "," + json(b.peak_load_lower_bound).dump() + "," + std::to_string(b.at_step) + "\n";
+    csv +=
+        std::to_string(job.seed) + "," + json(b.peak_load_lower_bound).dump() + "," + std::to_string(b.at_step) + "\n";
   }
   write_file_atomic(out + "/beyond/bound.csv", csv);
 }
@@ -174,9 +174,12 @@ void add_reproduce_command(CLI::App& app, Action& action) {
   };
   auto a = std::make_shared<Args>();
   auto* r = app.add_subcommand(
-      "reproduce", "Reproduce the paper's evaluation on the default scenario: sweeps, Table II, Figures 2-4, REPORT.md");
+      "reproduce",
+      "Reproduce the paper's evaluation on the default scenario: sweeps, Table II, Figures 2-4, REPORT.md");
   CLI::Option* seeds = r->add_option("--seeds", a->seeds, "Seeds per point")->capture_default_str();
-  r->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 1024));
+  r->add_option("--threads", a->threads, "Worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   r->add_flag("--no-figures", a->no_figures, "Write the CSVs only");
   CLI::Option* beyond =
       r->add_option("--beyond-uavs", a->beyond_uavs,

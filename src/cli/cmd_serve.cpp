@@ -29,7 +29,8 @@ std::string read_token(const std::string& path) {
   if (first == std::string::npos) throw InputError("--token-file " + path + ": the file is empty");
   t = t.substr(first, t.find_last_not_of(" \t\r\n\f\v") - first + 1);
   for (const char c : t)
-    if (c < 0x21 || c > 0x7e) throw InputError("--token-file " + path + ": the token must be printable ASCII without spaces");
+    if (c < 0x21 || c > 0x7e)
+      throw InputError("--token-file " + path + ": the token must be printable ASCII without spaces");
   return t;
 }
 
@@ -77,11 +78,13 @@ int cmd_serve(const ServeArgs& a) {
 void add_serve_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<ServeArgs>();
   auto* cmd = app.add_subcommand("serve", "Run the planning service: book flights one at a time over HTTP");
-  cmd->add_option("--scenario", a->scenario, "Scenario JSON (default: the embedded paper scenario; its uavs are not booked)");
+  cmd->add_option("--scenario", a->scenario,
+                  "Scenario JSON (default: the embedded paper scenario; its uavs are not booked)");
   cmd->add_option("--method", a->method, "stwo | vanilla | signal | optical (default: the DB's, else stwo)");
   cmd->add_option("--db", a->db, "SQLite state file (default stwo-state.sqlite)");
   cmd->add_option("--listen", a->listen, "HOST:PORT (default 127.0.0.1:8080; port 0 picks a free one)");
-  cmd->add_option("--token-file", a->token_file, "File holding the bearer token every request but GET /v1/health needs");
+  cmd->add_option("--token-file", a->token_file,
+                  "File holding the bearer token every request but GET /v1/health needs");
   cmd->add_option("--max-body-kb", a->max_body_kb, "Largest request body in KiB (default 64; larger: 413)");
   cmd->callback([&action, a] { action = [a] { return cmd_serve(*a); }; });
 }

@@ -44,8 +44,8 @@ SweepSpec sweep_spec(const SweepArgs& a, const ScenarioOptions& so) {
   if (a.seeds < 1) throw UsageError("--seeds must be >= 1, got " + std::to_string(a.seeds));
   spec.seeds = a.seeds;
   spec.methods = parse_methods(a.methods, "--methods");
-  const bool varies_uavs = std::any_of(spec.vary.begin(), spec.vary.end(),
-                                       [](const SweepParam& p) { return p.name == "uavs"; });
+  const bool varies_uavs =
+      std::any_of(spec.vary.begin(), spec.vary.end(), [](const SweepParam& p) { return p.name == "uavs"; });
   spec.regenerate = a.seeds > 1 || varies_uavs || so.seed.has_value() || so.uavs.has_value();
   for (std::size_t i = 0; i < spec.vary.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
@@ -121,8 +121,9 @@ std::string own_command_line() {
     if (end == std::string::npos) end = args.size();
     std::string arg = args.substr(start, end - start), quoted = "'";
     for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    const bool plain = !arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                             "0123456789-_=.,/:+@%") == std::string::npos;
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789-_=.,/:+@%") == std::string::npos;
     line += (line.empty() ? "" : " ") + (plain ? arg : quoted + "'");
     start = end + 1;
   }
@@ -166,17 +167,20 @@ void add_sweep_command(CLI::App& app, Action& action) {
   auto out = std::make_shared<std::string>();
   auto* sweep = app.add_subcommand("sweep", "Run a parameter sweep: values x seeds x methods, resumable");
   add_scenario_options(*sweep, *so);
-  sweep->add_option("--vary", a->vary,
-                    "PARAM=v1,v2,... (repeatable; uavs, rate_mbps, agg_core_gbps, bs_agg_gbps, alpha, "
-                    "beta, gamma, theta, k, rsrp_min_dbm, horizon, handover_cost, count_own_traffic)")
+  sweep
+      ->add_option("--vary", a->vary,
+                   "PARAM=v1,v2,... (repeatable; uavs, rate_mbps, agg_core_gbps, bs_agg_gbps, alpha, "
+                   "beta, gamma, theta, k, rsrp_min_dbm, horizon, handover_cost, count_own_traffic)")
       ->required();
   sweep->add_option("--seeds", a->seeds, "Seeds 1..K of the UAV generator")->capture_default_str();
-  sweep->add_option("--methods", a->methods, "Comma-separated methods: " + method_names(", ") + " (default: the paper's " +
-                      method_names(", ", [](const MethodInfo& i) { return i.paper; }) + ")");
+  sweep->add_option("--methods", a->methods,
+                    "Comma-separated methods: " + method_names(", ") + " (default: the paper's " +
+                        method_names(", ", [](const MethodInfo& i) { return i.paper; }) + ")");
   sweep->add_option("--threads", a->threads, "Worker threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
-  sweep->add_option("--shard", a->shard, "Run only shard i of n (i/n); auto: from the Slurm job array's variables")->capture_default_str();
+  sweep->add_option("--shard", a->shard, "Run only shard i of n (i/n); auto: from the Slurm job array's variables")
+      ->capture_default_str();
   sweep->add_option("--out", *out, "Sweep directory (a rerun resumes it)")->required();
   sweep->callback([&action, so, a, out] { action = [so, a, out] { return cmd_sweep(*so, *a, *out); }; });
 }
@@ -188,14 +192,15 @@ void add_merge_command(CLI::App& app, Action& action) {
   merge->add_option("dirs", *dirs, "Sweep directories (shards)")->required();
   merge->add_option("--out", *out, "Merged sweep directory")->required();
   auto allow_missing = std::make_shared<bool>(false);
-  merge->add_flag("--allow-missing", *allow_missing, "Merge what is there when jobs are missing (a warning lists them)");
+  merge->add_flag("--allow-missing", *allow_missing,
+                  "Merge what is there when jobs are missing (a warning lists them)");
   merge->callback([&action, dirs, out, allow_missing] {
     action = [dirs, out, allow_missing] { return cmd_merge(*dirs, *out, *allow_missing); };
   });
 }
 
-int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir, int threads,
-                  Shard shard, const std::string& label) {
+int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir, int threads, Shard shard,
+                  const std::string& label) {
   Progress progress("stwo: " + label, "jobs");
   SweepOptions options;
   options.threads = threads;
@@ -205,9 +210,8 @@ int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string
   const InterruptNotice notice(dir);
   const SweepOutcome o = run_sweep(base, spec, dir, options);
   progress.finish();
-  std::cerr << "stwo: " << label << ": " << count(o.jobs_run, "job") << " run, " << o.jobs_skipped
-            << " already done, " << o.jobs_total << " in this shard; wrote " << dir
-            << "/runs.csv and summary.csv\n";
+  std::cerr << "stwo: " << label << ": " << count(o.jobs_run, "job") << " run, " << o.jobs_skipped << " already done, "
+            << o.jobs_total << " in this shard; wrote " << dir << "/runs.csv and summary.csv\n";
   return 0;
 }
 

@@ -29,7 +29,8 @@ void add_scenario_options(CLI::App& cmd, ScenarioOptions& o) {
   cmd.add_flag("--allow-wait", o.allow_wait, "Let UAVs wait in place (motion.allow_wait)");
   cmd.add_option("--handover-cost", o.handover_cost,
                  "Cost added per change of serving BS (cost.handover_cost; the serving BS becomes a choice)");
-  cmd.add_flag("--own-traffic", o.own_traffic, "Count each UAV's own rate in the load it plans against (cost.count_own_traffic)");
+  cmd.add_flag("--own-traffic", o.own_traffic,
+               "Count each UAV's own rate in the load it plans against (cost.count_own_traffic)");
   cmd.add_flag("--strict", o.strict, "Treat warnings (unknown fields, an unused uav_generator.count) as errors");
   cmd.add_option("--memory-mb", o.memory_mb, "Refuse runs estimated to need more memory (default: 75 % of physical)")
       ->check(positive_mb());
@@ -85,9 +86,7 @@ Scenario read_scenario(const ScenarioOptions& o) {
 }
 }  // namespace
 
-std::string source_name(const ScenarioOptions& o) {
-  return o.file.empty() ? std::string("default scenario") : o.file;
-}
+std::string source_name(const ScenarioOptions& o) { return o.file.empty() ? std::string("default scenario") : o.file; }
 
 std::unique_ptr<World> load_world(const ScenarioOptions& o) {
   return compile_world(read_scenario(o), o, source_name(o));
@@ -196,7 +195,8 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
                  "(0: exact); the result records uavs[k].bound")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd.add_flag("--no-tables", a.no_tables, "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
+  cmd.add_flag("--no-tables", a.no_tables,
+               "Plain heuristic only: still optimal, far slower (ties may pick other equal-cost paths)");
   cmd.add_option("--cost-to-go", a.cost_to_go,
                  "Exact bound of the load-aware searches: auto (per UAV, the cheapest), tables (one per goal), "
                  "regions (one per UAV, over the states a path of at most the static path's cost can visit) or "
@@ -210,12 +210,12 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
 }
 
 SearchArgs resolve_table_memory(SearchArgs search, const ScenarioOptions& so) {
-  if (!search.table_memory_mb) search.table_memory_mb = 0.5 * (so.memory_mb ? *so.memory_mb : default_memory_limit_mb());
+  if (!search.table_memory_mb)
+    search.table_memory_mb = 0.5 * (so.memory_mb ? *so.memory_mb : default_memory_limit_mb());
   return search;
 }
 
-PlanResult plan_with_progress(const World& world, Method method, const std::string& source,
-                              const SearchArgs& search) {
+PlanResult plan_with_progress(const World& world, Method method, const std::string& source, const SearchArgs& search) {
   Progress progress("stwo: " + method_name(method));
   PlanOptions options;
   options.table_memory_mb = search.table_memory_mb.value_or(PlanOptions{}.table_memory_mb);
@@ -227,8 +227,8 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
   options.coarse_block = search.coarse_block;
   const auto order = parse_order(search.order);
   if (!order)
-    throw UsageError("--order: expected given, longest-first, shortest-first or random:S, got \"" +
-                     search.order + "\"");
+    throw UsageError("--order: expected given, longest-first, shortest-first or random:S, got \"" + search.order +
+                     "\"");
   options.order = *order;
   options.nc_rounds = search.rounds;
   options.suboptimality = search.suboptimality;
@@ -241,7 +241,7 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
     progress.set_label("stwo: nc round 0/" + rounds);
     auto replans = std::make_shared<long long>(0);
     options.on_replan = [&progress, replans, uavs, rounds](int, const LoadState&, double,
-                                                            const std::vector<std::vector<double>>&, const UavPlan&) {
+                                                           const std::vector<std::vector<double>>&, const UavPlan&) {
       const long long n = (*replans)++;
       const int in_round = static_cast<int>(n % uavs) + 1;
       if (in_round == 1) progress.set_label("stwo: nc round " + std::to_string(n / uavs + 1) + "/" + rounds);
@@ -257,8 +257,9 @@ PlanResult plan_with_progress(const World& world, Method method, const std::stri
     options.cost_to_go = PlanOptions::CostToGo::Tables;
   }
   if (handover && options.cost_to_go == PlanOptions::CostToGo::Coarse && uses_load_feedback(method))
-    throw UsageError("--cost-to-go coarse: not available with cost.handover_cost > 0 (its DP keeps no serving BS "
-                     "in the state); use --cost-to-go auto or tables");
+    throw UsageError(
+        "--cost-to-go coarse: not available with cost.handover_cost > 0 (its DP keeps no serving BS "
+        "in the state); use --cost-to-go auto or tables");
   if (options.cost_to_go == PlanOptions::CostToGo::Coarse && search.no_tables)
     throw UsageError("--cost-to-go coarse: not available with --no-tables (it is a cost-to-go table option)");
   if (uses_load_feedback(method) && options.use_tables && options.cost_to_go != PlanOptions::CostToGo::Regions &&

@@ -38,9 +38,9 @@ struct ScenarioOptions {
   bool allow_wait = false;
   std::optional<double> handover_cost;  // --handover-cost (cost.handover_cost)
   bool own_traffic = false;             // --own-traffic (cost.count_own_traffic)
-  bool strict = false;               // --strict: warnings (unknown fields, ...) are errors
-  std::optional<double> memory_mb;   // --memory-mb; unset: 75 % of physical memory
-  Workload workload;                 // what the command does, for the memory estimate
+  bool strict = false;                  // --strict: warnings (unknown fields, ...) are errors
+  std::optional<double> memory_mb;      // --memory-mb; unset: 75 % of physical memory
+  Workload workload;                    // what the command does, for the memory estimate
 };
 
 void add_scenario_options(CLI::App& cmd, ScenarioOptions& o);
@@ -93,8 +93,7 @@ void add_search_options(CLI::App& cmd, SearchArgs& a);
 // The search settings with --table-memory-mb filled in: half of the memory
 // limit (--memory-mb, or 75 % of physical memory) when not given.
 SearchArgs resolve_table_memory(SearchArgs search, const ScenarioOptions& so);
-PlanResult plan_with_progress(const World& world, Method method, const std::string& source,
-                              const SearchArgs& search);
+PlanResult plan_with_progress(const World& world, Method method, const std::string& source, const SearchArgs& search);
 
 // "3 jobs", "1 job".
 std::string count(long long n, const std::string& one, const std::string& many = "");
@@ -115,8 +114,8 @@ class InterruptNotice {
 };
 
 // Runs one sweep with progress and a summary line (sweep, reproduce).
-int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir, int threads,
-                  Shard shard, const std::string& label);
+int run_one_sweep(const Scenario& base, const SweepSpec& spec, const std::string& dir, int threads, Shard shard,
+                  const std::string& label);
 
 // One registration function per command (cli/cmd_*.cpp).
 void add_scenario_command(CLI::App& app, Action& action);

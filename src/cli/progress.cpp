@@ -7,7 +7,10 @@
 namespace stwo::cli {
 
 Progress::Progress(std::string label, std::string unit)
-    : label_(std::move(label)), unit_(std::move(unit)), start_(std::chrono::steady_clock::now()), enabled_(::isatty(2) == 1) {}
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      start_(std::chrono::steady_clock::now()),
+      enabled_(::isatty(2) == 1) {}
 
 Progress::~Progress() { finish(); }
 
@@ -21,8 +24,7 @@ void Progress::update(int done, int total) {
   const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
   const int width = 30, filled = total > 0 ? width * done / total : width;
   std::fprintf(stderr, "\r%s [%.*s%*s] %d/%d %s, %.1f s, ETA %.1f s   ", label_.c_str(), filled,
-               "##############################", width - filled, "", done, total, unit_.c_str(),
-               elapsed, eta);
+               "##############################", width - filled, "", done, total, unit_.c_str(), elapsed, eta);
   std::fflush(stderr);
   drawn_ = true;
 }

@@ -133,7 +133,8 @@ TEST_F(ServiceApi, BodyOverTheLimitIs413) {
   serve({"--max-body-kb", "1"});
   json big = kFlight;
   big["id"] = "x";
-  const std::string text = big.dump().substr(0, big.dump().size() - 1) + ", \"pad\": \"" + std::string(2000, 'p') + "\"}";
+  const std::string text =
+      big.dump().substr(0, big.dump().size() - 1) + ", \"pad\": \"" + std::string(2000, 'p') + "\"}";
   EXPECT_EQ(post_text(text).status, 413);
   EXPECT_EQ(post(kFlight).status, 201);
 }
@@ -185,13 +186,17 @@ TEST_F(ServiceApi, RestartWithAnotherWorldOrMethodIsRefused) {
   ASSERT_EQ(post(kFlight).status, 201);
   stop();
   auto one_line = [](const std::string& e) { return std::count(e.begin(), e.end(), '\n') == 1; };
-  const auto method = run_stwo({"serve", "--db", db(), "--method", "vanilla", "--listen", "127.0.0.1:0"}, path("e1").string());
+  const auto method =
+      run_stwo({"serve", "--db", db(), "--method", "vanilla", "--listen", "127.0.0.1:0"}, path("e1").string());
   EXPECT_EQ(method.first, 1);
   EXPECT_NE(method.second.find("--method"), std::string::npos) << method.second;
   EXPECT_TRUE(one_line(method.second)) << method.second;
-  ASSERT_EQ(run_stwo({"scenario", "--bs-agg-gbps", "40", "--out", path("other.json").string()}, path("e2").string()).first, 0);
-  const auto world = run_stwo({"serve", "--db", db(), "--scenario", path("other.json").string(), "--listen", "127.0.0.1:0"},
-                              path("e3").string());
+  ASSERT_EQ(
+      run_stwo({"scenario", "--bs-agg-gbps", "40", "--out", path("other.json").string()}, path("e2").string()).first,
+      0);
+  const auto world =
+      run_stwo({"serve", "--db", db(), "--scenario", path("other.json").string(), "--listen", "127.0.0.1:0"},
+               path("e3").string());
   EXPECT_EQ(world.first, 1);
   EXPECT_NE(world.second.find("--scenario"), std::string::npos) << world.second;
   EXPECT_NE(world.second.find("links"), std::string::npos) << world.second;
@@ -275,8 +280,10 @@ void expect_same_as_plan(ServiceTest& t, const std::string& method) {
   const json& uavs = plan["scenario"]["uavs"];
   ASSERT_EQ(uavs.size(), plan["uavs"].size());
   for (std::size_t k = 0; k < uavs.size(); ++k) {
-    const auto b = t.post(json{{"start", uavs[k]["start"]}, {"goal", uavs[k]["goal"]},
-                               {"departure", uavs[k]["departure"]}, {"rate_mbps", uavs[k]["rate_mbps"]}});
+    const auto b = t.post(json{{"start", uavs[k]["start"]},
+                               {"goal", uavs[k]["goal"]},
+                               {"departure", uavs[k]["departure"]},
+                               {"rate_mbps", uavs[k]["rate_mbps"]}});
     ASSERT_EQ(b.status, 201) << b.text;
     const json& want = plan["uavs"][k];
     EXPECT_EQ(b.body["path"], want["path"]) << method << " uav " << k;

@@ -69,13 +69,14 @@ TEST_F(ServiceCrash, CrashLoopKeepsEveryAcknowledgedBookingAndNothingElse) {
       for (;;) {
         std::string id = "c";  // appended: GCC 12 warns -Wrestrict falsely on "c" + temporary
         id += std::to_string(next++);
-        const json body = {{"id", id},
-                           {"start", {20 + 10 * static_cast<int>(r() % 50), 20 + 10 * static_cast<int>(r() % 18)}},  // below B1
-                           {"goal", {900, 900}},
-                           {"rate_mbps", 5000 + 1000 * static_cast<int>(r() % 10)}};
+        const json body = {
+            {"id", id},
+            {"start", {20 + 10 * static_cast<int>(r() % 50), 20 + 10 * static_cast<int>(r() % 18)}},  // below B1
+            {"goal", {900, 900}},
+            {"rate_mbps", 5000 + 1000 * static_cast<int>(r() % 10)}};
         pending[id] = body;
-        const auto res = c.Post("/v1/flights", httplib::Headers{{"Idempotency-Key", "key-" + id}}, body.dump(),
-                                "application/json");
+        const auto res =
+            c.Post("/v1/flights", httplib::Headers{{"Idempotency-Key", "key-" + id}}, body.dump(), "application/json");
         if (!res || res->status != 201) return;  // killed
         acked[id] = json::parse(res->body);
         pending.erase(id);

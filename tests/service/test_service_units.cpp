@@ -35,9 +35,11 @@ TEST(ServiceUnits, RequestDefaultsAndSnapping) {
   EXPECT_EQ(r.spec.departure, 0);
   EXPECT_EQ(r.spec.rate_mbps, 1000.0);
   EXPECT_EQ(world.snap(r.spec.start), world.node(10, 10));
-  EXPECT_THROW(service::parse_flight_request(std::string(R"({"start": [1e400, 0], "goal": [0, 0]})"), world), InputError);
-  EXPECT_THROW(service::parse_flight_request(std::string(R"({"start": [0, 0], "goal": [0, 0], "departure": 100001})"), world),
+  EXPECT_THROW(service::parse_flight_request(std::string(R"({"start": [1e400, 0], "goal": [0, 0]})"), world),
                InputError);
+  EXPECT_THROW(
+      service::parse_flight_request(std::string(R"({"start": [0, 0], "goal": [0, 0], "departure": 100001})"), world),
+      InputError);
 }
 
 TEST(ServiceUnits, ListenAndLoopback) {
@@ -61,12 +63,16 @@ class Replay : public TempDirTest {
     c.db_path = path("db.sqlite").string();
     service::Service s(c);
     for (int k = 0; k < 4; ++k) {
-      const auto r = s.book(json{{"id", "f" + std::to_string(k)}, {"start", {100, 100}}, {"goal", {900, 900}},
-                                 {"rate_mbps", 20000}}.dump(), "");
+      const auto r = s.book(
+          json{{"id", "f" + std::to_string(k)}, {"start", {100, 100}}, {"goal", {900, 900}}, {"rate_mbps", 20000}}
+              .dump(),
+          "");
       EXPECT_EQ(r.status, 201) << r.body.dump();
     }
     EXPECT_EQ(s.cancel("f1").status, 200);
-    EXPECT_EQ(s.book(json{{"id", "f4"}, {"start", {100, 100}}, {"goal", {900, 900}}, {"rate_mbps", 20000}}.dump(), "").status, 201);
+    EXPECT_EQ(
+        s.book(json{{"id", "f4"}, {"start", {100, 100}}, {"goal", {900, 900}}, {"rate_mbps", 20000}}.dump(), "").status,
+        201);
     return s.result().body;
   }
   std::vector<std::string> problems(const json& j) {

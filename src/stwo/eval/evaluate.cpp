@@ -47,8 +47,8 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
   std::vector<char> listed(uavs.size(), 0);
   for (int k : planning_order)
     if (k >= 0 && k < static_cast<int>(uavs.size())) listed[k] = 1;
-  if (!planning_order.empty() &&
-      (planning_order.size() != uavs.size() || std::count(listed.begin(), listed.end(), 1) != static_cast<long>(uavs.size()))) {
+  if (!planning_order.empty() && (planning_order.size() != uavs.size() ||
+                                  std::count(listed.begin(), listed.end(), 1) != static_cast<long>(uavs.size()))) {
     ev.problems.push_back("planning_order does not list every UAV");
     return ev;
   }
@@ -86,8 +86,7 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
       shaped = false;
     }
     for (std::size_t s = 0; shaped && s < u.nodes.size(); ++s)
-      if (u.nodes[s] < 0 || u.nodes[s] >= world.node_count() || u.serving[s] < 0 ||
-          u.serving[s] >= world.bs_count()) {
+      if (u.nodes[s] < 0 || u.nodes[s] >= world.node_count() || u.serving[s] < 0 || u.serving[s] >= world.bs_count()) {
         problem("step " + std::to_string(s) + ": node or serving BS index out of range (serving_bs " +
                 std::to_string(u.serving[s]) + ", " + std::to_string(world.bs_count()) + " BSs)");
         shaped = false;
@@ -121,7 +120,8 @@ Evaluation evaluate_plans(const World& world, Method method, const std::vector<U
             if (const auto c = choice_cost(method, world, load, u.nodes[s], t, u.serving[s]))
               srv = {u.serving[s], *c};
             else
-              problem(step + ": serving BS " + bs_label(world, u.serving[s]) + " is not one the method may serve from there");
+              problem(step + ": serving BS " + bs_label(world, u.serving[s]) +
+                      " is not one the method may serve from there");
           }
         }
         if (srv.bs != u.serving[s])

@@ -13,14 +13,12 @@ int latest_arrival(const std::vector<UavPlan>& uavs) {
 }
 }  // namespace
 
-std::vector<std::vector<double>> link_loads_gbps(const World& world,
-                                                 const std::vector<UavPlan>& uavs) {
+std::vector<std::vector<double>> link_loads_gbps(const World& world, const std::vector<UavPlan>& uavs) {
   const auto& links = world.scenario().links;
   const int steps = latest_arrival(uavs) + 1;
   // Summed in Mbps, then converted once, so integer rates add up exactly.
   std::vector<std::vector<double>> mbps(links.size());
-  for (std::size_t l = 0; l < links.size(); ++l)
-    mbps[l].assign(steps, links[l].background_gbps * 1000.0);
+  for (std::size_t l = 0; l < links.size(); ++l) mbps[l].assign(steps, links[l].background_gbps * 1000.0);
   for (const auto& u : uavs)
     for (std::size_t s = 0; s < u.serving.size(); ++s)
       for (int l : world.backhaul(u.serving[s])) mbps[l][u.departure + s] += u.rate_mbps;

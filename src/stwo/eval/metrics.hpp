@@ -21,14 +21,13 @@ struct Metrics {
   int makespan = 0;         // T_end, the latest arrival
   long long handovers = 0;  // steps whose serving BS differs from the step before
   // Beyond the paper:
-  double min_rsrp_dbm = 0;           // worst UAV-step
-  double below_target_ratio = 0;     // share of UAV-steps with RSRP < RSRP_tar
-  double mean_flight_steps = 0;      // mean of arrival - departure
+  double min_rsrp_dbm = 0;        // worst UAV-step
+  double below_target_ratio = 0;  // share of UAV-steps with RSRP < RSRP_tar
+  double mean_flight_steps = 0;   // mean of arrival - departure
 };
 
 // Load_l(t) in Gbps for t = 0..T_end, background included: [link][t].
-std::vector<std::vector<double>> link_loads_gbps(const World& world,
-                                                 const std::vector<UavPlan>& uavs);
+std::vector<std::vector<double>> link_loads_gbps(const World& world, const std::vector<UavPlan>& uavs);
 
 Metrics compute_metrics(const World& world, const std::vector<UavPlan>& uavs);
 

@@ -124,8 +124,8 @@ std::string format_iso8601(double epoch_s) {
   const year_month_day ymd{day};
   char buf[48];
   std::snprintf(buf, sizeof buf, "%04d-%02u-%02uT%02lld:%02lld:%02lld", static_cast<int>(ymd.year()),
-                static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()), in_day / 3600,
-                in_day / 60 % 60, in_day % 60);
+                static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()), in_day / 3600, in_day / 60 % 60,
+                in_day % 60);
   std::string out = buf;
   if (frac != 0) {
     std::snprintf(buf, sizeof buf, ".%03d", frac);
@@ -137,11 +137,16 @@ std::string format_iso8601(double epoch_s) {
 std::string export_result(const LoadedResult& r, ExportFormat format, const ExportOptions& o) {
   check_result_complete(r);
   switch (format) {
-    case ExportFormat::Ns2: return exporting::export_ns2(r, o);
-    case ExportFormat::Csv: return exporting::export_csv(r, o);
-    case ExportFormat::LinksCsv: return exporting::export_links_csv(r, o);
-    case ExportFormat::GeoJson: return exporting::export_geojson(r, o);
-    case ExportFormat::Kml: return exporting::export_kml(r, o);
+    case ExportFormat::Ns2:
+      return exporting::export_ns2(r, o);
+    case ExportFormat::Csv:
+      return exporting::export_csv(r, o);
+    case ExportFormat::LinksCsv:
+      return exporting::export_links_csv(r, o);
+    case ExportFormat::GeoJson:
+      return exporting::export_geojson(r, o);
+    case ExportFormat::Kml:
+      return exporting::export_kml(r, o);
   }
   return {};
 }

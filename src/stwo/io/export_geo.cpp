@@ -59,14 +59,18 @@ std::string export_geojson(const LoadedResult& r, const ExportOptions& o) {
     features.push_back({{"type", "Feature"},
                         {"geometry", {{"type", "LineString"}, {"coordinates", std::move(coords)}}},
                         {"properties",
-                         {{"kind", "uav"}, {"id", u.id}, {"departure", u.departure}, {"arrival", u.arrival},
-                          {"length_m", u.length_m}, {"datetimes", std::move(times)}}}});
+                         {{"kind", "uav"},
+                          {"id", u.id},
+                          {"departure", u.departure},
+                          {"arrival", u.arrival},
+                          {"length_m", u.length_m},
+                          {"datetimes", std::move(times)}}}});
   }
   for (const BaseStation& b : s.base_stations)
-    features.push_back({{"type", "Feature"},
-                        {"geometry", {{"type", "Point"}, {"coordinates", position({b.x, b.y}, b.height_m)}}},
-                        {"properties", {{"kind", "bs"}, {"name", b.name}, {"height_m", b.height_m},
-                                        {"backhaul", b.backhaul}}}});
+    features.push_back(
+        {{"type", "Feature"},
+         {"geometry", {{"type", "Point"}, {"coordinates", position({b.x, b.y}, b.height_m)}}},
+         {"properties", {{"kind", "bs"}, {"name", b.name}, {"height_m", b.height_m}, {"backhaul", b.backhaul}}}});
   for (const Building& b : s.buildings) {
     json rings = json::array();
     auto outlines = building_rings(b);
@@ -92,8 +96,9 @@ std::string export_geojson(const LoadedResult& r, const ExportOptions& o) {
 std::string export_kml(const LoadedResult& r, const ExportOptions& o) {
   const Scenario& s = r.scenario;
   if (!s.geo)
-    throw InputError("scenario.geo: missing; kml needs lon/lat, so the scenario needs a geo block "
-                     "({\"crs\": ..., \"origin\": [E, N]}, docs/FORMATS.md)");
+    throw InputError(
+        "scenario.geo: missing; kml needs lon/lat, so the scenario needs a geo block "
+        "({\"crs\": ..., \"origin\": [E, N]}, docs/FORMATS.md)");
   const GeoTransform geo(*s.geo);
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

@@ -52,10 +52,9 @@ std::string export_csv(const LoadedResult& r, const ExportOptions& o) {
         lat = number(y);
       }
       const int bs = u.serving[step];
-      out << u.id << ',' << t << ',' << number(t * o.step_s) << ',' << node % s.grid.width << ','
-          << node / s.grid.width << ',' << number(p.x) << ',' << number(p.y) << ',' << number(s.altitude_m) << ','
-          << lon << ',' << lat << ',' << bs << ',' << csv_field(s.base_stations[bs].name) << ','
-          << number(r.reported_rsrp[k][step]) << '\n';
+      out << u.id << ',' << t << ',' << number(t * o.step_s) << ',' << node % s.grid.width << ',' << node / s.grid.width
+          << ',' << number(p.x) << ',' << number(p.y) << ',' << number(s.altitude_m) << ',' << lon << ',' << lat << ','
+          << bs << ',' << csv_field(s.base_stations[bs].name) << ',' << number(r.reported_rsrp[k][step]) << '\n';
     }
   }
   return out.str();

@@ -30,7 +30,6 @@ void refuse_same_file(const std::string& out, const std::string& input, const st
 // Throws InputError "OPTION PATH names a directory; ..." when `out`, the file
 // a command is to write, is an existing directory or ends in "/": said before
 // any work, with `example` as a file name to put there ("result.json").
-void refuse_directory_output(const std::string& out, const std::string& example,
-                             const std::string& option = "--out");
+void refuse_directory_output(const std::string& out, const std::string& example, const std::string& option = "--out");
 
 }  // namespace stwo

@@ -28,7 +28,8 @@ std::vector<std::string> aggs_from_file(const std::vector<BaseStation>& stations
     const auto& r = records[k];
     if (k == 0 && r.fields.size() == 2 && r.fields[0] == "bs" && r.fields[1] == "agg") continue;
     const std::string where = path + ": line " + std::to_string(r.line);
-    if (r.fields.size() != 2) throw InputError(where + ": expected 2 columns bs,agg, got " + std::to_string(r.fields.size()));
+    if (r.fields.size() != 2)
+      throw InputError(where + ": expected 2 columns bs,agg, got " + std::to_string(r.fields.size()));
     const auto it = index.find(r.fields[0]);
     if (it == index.end()) continue;  // a site filtered out or merged away; a typo shows as a BS with no row
     if (r.fields[1].empty()) throw InputError(where + ": empty agg");
@@ -64,7 +65,8 @@ std::vector<int> kmeans(const std::vector<Point2>& points, int k) {
     if (!changed) break;
     std::vector<Point2> sum(centres.size());
     std::vector<int> n(centres.size(), 0);
-    for (std::size_t i = 0; i < points.size(); ++i) sum[of[i]].x += points[i].x, sum[of[i]].y += points[i].y, ++n[of[i]];
+    for (std::size_t i = 0; i < points.size(); ++i)
+      sum[of[i]].x += points[i].x, sum[of[i]].y += points[i].y, ++n[of[i]];
     for (std::size_t c = 0; c < centres.size(); ++c)
       if (n[c] > 0) centres[c] = {sum[c].x / n[c], sum[c].y / n[c]};
   }

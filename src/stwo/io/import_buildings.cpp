@@ -43,7 +43,8 @@ LayerInfo describe_layer(OGRLayer* layer, const std::string& path) {
     OGREnvelope env;
     if (layer->GetExtent(&env, TRUE) == OGRERR_NONE &&
         (env.MinX < -180 || env.MaxX > 180 || env.MinY < -90 || env.MaxY > 90))
-      throw InputError(what + ": no CRS and coordinates outside lon/lat range (give the file a CRS, e.g. "
+      throw InputError(what +
+                       ": no CRS and coordinates outside lon/lat range (give the file a CRS, e.g. "
                        "ogr2ogr -a_srs EPSG:XXXX)");
     info.to_lon_lat = transform_to_lon_lat(wgs84_lon_lat(), what);
   }
@@ -62,8 +63,10 @@ std::string feature_id(OGRFeature& f, OGRLayer* layer) {
   if (const std::string way = field("osm_way_id"); !way.empty()) return "way/" + way;  // OGR OSM driver
   if (const std::string osm = field("osm_id"); !osm.empty()) {  // OGR OSM driver layers, else as given
     const std::string name = layer->GetName();
-    return name == "multipolygons" ? "relation/" + osm : name == "points" ? "node/" + osm
-           : name == "lines" ? "way/" + osm : osm;
+    return name == "multipolygons" ? "relation/" + osm
+           : name == "points"      ? "node/" + osm
+           : name == "lines"       ? "way/" + osm
+                                   : osm;
   }
   if (const std::string id = field("id"); !id.empty()) return id;  // Overture and others
   return std::string(layer->GetName()) + ":" + std::to_string(f.GetFID());
@@ -154,7 +157,10 @@ std::vector<RawBuilding> read_buildings(const std::string& path, const HeightRul
       return t == other->end() ? "" : t->second;
     };
     const OGRGeometry* geom = f->GetGeometryRef();
-    if (!geom || geom->IsEmpty()) { counts.skip("no geometry", where); continue; }
+    if (!geom || geom->IsEmpty()) {
+      counts.skip("no geometry", where);
+      continue;
+    }
     const auto type = wkbFlatten(geom->getGeometryType());
     std::unique_ptr<OGRGeometry> g(geom->hasCurveGeometry() ? geom->getLinearGeometry() : geom->clone());
     const auto linear = wkbFlatten(g->getGeometryType());
@@ -196,7 +202,8 @@ std::vector<RawBuilding> read_buildings(const std::string& path, const HeightRul
       rb.where = parts.size() > 1 ? where + " part " + std::to_string(k + 1) : where;
       rb.height = height;
       rb.rings.push_back(ring_points(parts[k]->getExteriorRing()));
-      for (int h = 0; h < parts[k]->getNumInteriorRings(); ++h) rb.rings.push_back(ring_points(parts[k]->getInteriorRing(h)));
+      for (int h = 0; h < parts[k]->getNumInteriorRings(); ++h)
+        rb.rings.push_back(ring_points(parts[k]->getInteriorRing(h)));
       OGREnvelope env;
       parts[k]->getEnvelope(&env);
       rb.box = {env.MinX, env.MinY, env.MaxX, env.MaxY};
@@ -221,19 +228,28 @@ std::vector<Building> place_buildings(const std::vector<RawBuilding>& raw, const
                                       const LonLatBox& area, ImportCounts& counts) {
   std::vector<Building> out;
   for (const auto& rb : raw) {
-    if (!area.intersects(rb.box)) { counts.skip("outside the area", rb.where); continue; }
+    if (!area.intersects(rb.box)) {
+      counts.skip("outside the area", rb.where);
+      continue;
+    }
     std::vector<std::vector<Point2>> rings;
     for (const auto& ring : rb.rings) {
       std::vector<Point2> local;
       for (const Point2& p : ring) local.push_back(frame.to_local(p.x, p.y));
       rings.push_back(clean_ring(local));
     }
-    if (rings[0].size() < 3) { counts.skip("fewer than 3 distinct points", rb.where); continue; }
+    if (rings[0].size() < 3) {
+      counts.skip("fewer than 3 distinct points", rb.where);
+      continue;
+    }
     if (!std::all_of(rings.begin(), rings.end(), [](const auto& r) { return ring_is_simple(r); })) {
       counts.skip("self-intersecting or degenerate ring", rb.where);
       continue;
     }
-    if (!(rb.height.min_height_m < rb.height.height_m)) { counts.skip("min_height not below height", rb.where); continue; }
+    if (!(rb.height.min_height_m < rb.height.height_m)) {
+      counts.skip("min_height not below height", rb.where);
+      continue;
+    }
     Building b;
     b.name = rb.name;
     b.source_id = rb.source_id;

@@ -22,12 +22,12 @@ struct RawBuilding {
 };
 
 struct ImportCounts {
-  long read = 0;      // features in the file
-  long imported = 0;  // buildings written (a multipolygon gives one per part)
-  std::map<std::string, long> skipped;   // by reason
-  std::map<std::string, long> heights;   // by source
+  long read = 0;                        // features in the file
+  long imported = 0;                    // buildings written (a multipolygon gives one per part)
+  std::map<std::string, long> skipped;  // by reason
+  std::map<std::string, long> heights;  // by source
   long unparsed_heights = 0;
-  std::vector<std::string> notes;        // the first few skipped/unparsed features, named
+  std::vector<std::string> notes;  // the first few skipped/unparsed features, named
   void note(const std::string& line);
   void skip(const std::string& reason, const std::string& where);
 };

@@ -20,7 +20,8 @@ std::vector<CsvRecord> read_csv_records(const std::string& path) {
   int line = 1;
   while (true) {
     const auto offset = std::min(static_cast<std::size_t>(VSIFTellL(fp)), text.size());
-    line += static_cast<int>(std::count(text.begin() + static_cast<long>(counted_to), text.begin() + static_cast<long>(offset), '\n'));
+    line += static_cast<int>(
+        std::count(text.begin() + static_cast<long>(counted_to), text.begin() + static_cast<long>(offset), '\n'));
     counted_to = offset;
     char** fields = CSVReadParseLine3L(fp, 0, ",", true, false, false, true);
     if (!fields) break;
@@ -28,7 +29,8 @@ std::vector<CsvRecord> read_csv_records(const std::string& path) {
     r.line = line;
     for (char** f = fields; *f; ++f) r.fields.emplace_back(*f);
     CSLDestroy(fields);
-    const bool blank = r.fields.empty() || (r.fields.size() == 1 && r.fields[0].find_first_not_of(" \t\r") == std::string::npos);
+    const bool blank =
+        r.fields.empty() || (r.fields.size() == 1 && r.fields[0].find_first_not_of(" \t\r") == std::string::npos);
     if (!blank) records.push_back(std::move(r));
   }
   VSIFCloseL(fp);

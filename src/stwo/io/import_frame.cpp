@@ -44,8 +44,10 @@ LocalFrame::LocalFrame(const LonLatBox& area) {
   constexpr int kSteps = 32;
   for (int k = 0; k <= kSteps; ++k) {
     const double f = static_cast<double>(k) / kSteps;
-    const double lons[4] = {area.lon0 + f * (area.lon1 - area.lon0), area.lon0 + f * (area.lon1 - area.lon0), area.lon0, area.lon1};
-    const double lats[4] = {area.lat0, area.lat1, area.lat0 + f * (area.lat1 - area.lat0), area.lat0 + f * (area.lat1 - area.lat0)};
+    const double lons[4] = {area.lon0 + f * (area.lon1 - area.lon0), area.lon0 + f * (area.lon1 - area.lon0), area.lon0,
+                            area.lon1};
+    const double lats[4] = {area.lat0, area.lat1, area.lat0 + f * (area.lat1 - area.lat0),
+                            area.lat0 + f * (area.lat1 - area.lat0)};
     for (int s = 0; s < 4; ++s) {
       double x = lons[s], y = lats[s];
       if (!to_utm_->Transform(1, &x, &y)) throw InputError("the area cannot be projected to " + geo_.crs);
@@ -61,7 +63,8 @@ LocalFrame::LocalFrame(const LonLatBox& area) {
 Point2 LocalFrame::to_local(double lon, double lat) const {
   double x = lon, y = lat;
   if (!to_utm_->Transform(1, &x, &y) || !std::isfinite(x) || !std::isfinite(y))
-    throw InputError("cannot project lon/lat (" + std::to_string(lon) + ", " + std::to_string(lat) + ") to " + geo_.crs);
+    throw InputError("cannot project lon/lat (" + std::to_string(lon) + ", " + std::to_string(lat) + ") to " +
+                     geo_.crs);
   return {x - geo_.origin_e, y - geo_.origin_n};
 }
 

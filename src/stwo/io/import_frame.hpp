@@ -38,7 +38,7 @@ class LocalFrame {
   // Local metres of a lon/lat point; throws InputError when it cannot be projected.
   Point2 to_local(double lon, double lat) const;
   GeoFrame geo() const { return geo_; }
-  double width_m() const { return width_m_; }    // the area's projected envelope
+  double width_m() const { return width_m_; }  // the area's projected envelope
   double height_m() const { return height_m_; }
 
  private:

@@ -55,10 +55,14 @@ std::optional<double> parse_level_count(std::string_view text) { return parse_li
 
 const char* height_source_name(HeightSource s) {
   switch (s) {
-    case HeightSource::Height: return "height";
-    case HeightSource::Levels: return "building:levels";
-    case HeightSource::NumFloors: return "num_floors";
-    case HeightSource::Default: return "default";
+    case HeightSource::Height:
+      return "height";
+    case HeightSource::Levels:
+      return "building:levels";
+    case HeightSource::NumFloors:
+      return "num_floors";
+    case HeightSource::Default:
+      return "default";
   }
   return "?";
 }

@@ -41,9 +41,9 @@ std::string radio_summary(const World& w) {
   }
   std::ostringstream out;
   if (const auto& floor = w.scenario().radio.rsrp_min_dbm) {
-    out << "  radio: attach floor radio.rsrp_min_dbm " << fixed(*floor, 1) << " dBm (--rsrp-min-dbm X or none): "
-        << holes << " of " << free << " free nodes (" << fixed(free ? 100.0 * holes / free : 0.0, 1)
-        << " %) are coverage holes, which no UAV enters\n";
+    out << "  radio: attach floor radio.rsrp_min_dbm " << fixed(*floor, 1)
+        << " dBm (--rsrp-min-dbm X or none): " << holes << " of " << free << " free nodes ("
+        << fixed(free ? 100.0 * holes / free : 0.0, 1) << " %) are coverage holes, which no UAV enters\n";
   } else {
     out << "  radio: no attach floor (--rsrp-min-dbm none): every BS may serve every node, Optical-only down to "
         << fixed(weakest, 1) << " dBm; give --rsrp-min-dbm X to refuse weaker signals\n";
@@ -64,7 +64,8 @@ ImportResult import_scenario(const ImportOptions& o) {
     throw InputError(o.buildings + ": the area has no extent (give --bbox)");
   const LocalFrame frame(area);
   // Rounded up: node (w - 1, h - 1) lies at or past the area's east and north edges.
-  const double w = std::ceil(frame.width_m() / o.resolution_m) + 1, h = std::ceil(frame.height_m() / o.resolution_m) + 1;
+  const double w = std::ceil(frame.width_m() / o.resolution_m) + 1,
+               h = std::ceil(frame.height_m() / o.resolution_m) + 1;
   if (w * h > static_cast<double>(o.max_nodes))
     throw InputError(o.buildings + ": the area (" + fixed(frame.width_m() / 1000, 2) + " km x " +
                      fixed(frame.height_m() / 1000, 2) + " km) at " + fixed(o.resolution_m, 1) + " m needs " +
@@ -91,8 +92,8 @@ ImportResult import_scenario(const ImportOptions& o) {
     SiteCounts sc;
     s.base_stations = sites_to_base_stations(read_cells(o.sites), frame, area, o.site, sc, o.sites);
     attach_backhaul(s.base_stations, s.links, o.backhaul);
-    out << "  sites: " << o.sites << ": " << sc.read << " read, " << sc.other_radio << " other radio, "
-        << sc.outside << " outside the area, " << sc.kept << " kept -> " << s.base_stations.size()
+    out << "  sites: " << o.sites << ": " << sc.read << " read, " << sc.other_radio << " other radio, " << sc.outside
+        << " outside the area, " << sc.kept << " kept -> " << s.base_stations.size()
         << " base stations after merging within " << fixed(o.site.merge_m, 0) << " m\n";
     out << "  backhaul: " << s.links.size() - s.base_stations.size() << " AGGs ("
         << (o.backhaul.file.empty() ? "k-means" : o.backhaul.file) << "), " << o.backhaul.bs_agg_gbps

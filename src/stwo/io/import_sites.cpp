@@ -42,7 +42,8 @@ std::vector<Cell> read_csv_cells(const std::string& path) {
     if (static_cast<int>(r.fields.size()) != kOpenCellidColumns)
       throw InputError(where + ": expected " + std::to_string(kOpenCellidColumns) +
                        " columns (radio,mcc,net,area,cell,unit,lon,lat,range,samples,changeable,created,"
-                       "updated,averageSignal), got " + std::to_string(r.fields.size()));
+                       "updated,averageSignal), got " +
+                       std::to_string(r.fields.size()));
     Cell c;
     c.radio = r.fields[0], c.mcc = r.fields[1], c.net = r.fields[2], c.area = r.fields[3], c.cell = r.fields[4];
     c.lon = coordinate(r.fields[6], where, "lon", 180);
@@ -67,8 +68,7 @@ std::vector<Cell> read_point_cells(const std::string& path) {
     for (auto& f : *layer) {
       const std::string where = path + ": feature " + std::to_string(f->GetFID());
       const OGRGeometry* g = f->GetGeometryRef();
-      if (!g || wkbFlatten(g->getGeometryType()) != wkbPoint)
-        throw InputError(where + ": a site must be a Point");
+      if (!g || wkbFlatten(g->getGeometryType()) != wkbPoint) throw InputError(where + ": a site must be a Point");
       double x = g->toPoint()->getX(), y = g->toPoint()->getY();
       if (!ct->Transform(1, &x, &y)) throw InputError(where + ": cannot be transformed to lon/lat");
       auto field = [&](const char* key) -> std::string {
@@ -76,11 +76,12 @@ std::vector<Cell> read_point_cells(const std::string& path) {
         return i >= 0 && f->IsFieldSetAndNotNull(i) ? f->GetFieldAsString(i) : "";
       };
       Cell c;
-      c.radio = field("radio"), c.mcc = field("mcc"), c.net = field("net"), c.area = field("area"), c.cell = field("cell");
+      c.radio = field("radio"), c.mcc = field("mcc"), c.net = field("net"), c.area = field("area"),
+      c.cell = field("cell");
       c.lon = x, c.lat = y;
-      c.name = !c.cell.empty() ? c.mcc + "-" + c.net + "-" + c.area + "-" + c.cell
+      c.name = !c.cell.empty()          ? c.mcc + "-" + c.net + "-" + c.area + "-" + c.cell
                : !field("name").empty() ? field("name")
-                                         : "site-" + std::to_string(f->GetFID());
+                                        : "site-" + std::to_string(f->GetFID());
       cells.push_back(std::move(c));
     }
   }
@@ -94,8 +95,8 @@ std::vector<Cell> read_cells(const std::string& path) {
 }
 
 std::vector<BaseStation> sites_to_base_stations(const std::vector<Cell>& cells, const LocalFrame& frame,
-                                                const LonLatBox& area, const SiteOptions& o,
-                                                SiteCounts& counts, const std::string& path) {
+                                                const LonLatBox& area, const SiteOptions& o, SiteCounts& counts,
+                                                const std::string& path) {
   std::vector<std::string> radios;
   for (const auto& r : o.radios) radios.push_back(lower(r));
   struct Site {
@@ -116,9 +117,8 @@ std::vector<BaseStation> sites_to_base_stations(const std::vector<Cell>& cells, 
     }
     ++counts.kept;
     const Point2 p = frame.to_local(c.lon, c.lat);
-    auto near = std::find_if(sites.begin(), sites.end(), [&](const Site& s) {
-      return std::hypot(s.first.x - p.x, s.first.y - p.y) < o.merge_m;
-    });
+    auto near = std::find_if(sites.begin(), sites.end(),
+                             [&](const Site& s) { return std::hypot(s.first.x - p.x, s.first.y - p.y) < o.merge_m; });
     if (near == sites.end()) {
       sites.push_back({p, p, 1, c.name});
     } else {
@@ -127,9 +127,8 @@ std::vector<BaseStation> sites_to_base_stations(const std::vector<Cell>& cells, 
   }
   if (sites.empty())
     throw InputError(path + ": none of its " + std::to_string(counts.read) + " sites is in the area" +
-                     (radios.empty() ? "" : " with a radio in --radio") + " (" +
-                     std::to_string(counts.outside) + " outside, " + std::to_string(counts.other_radio) +
-                     " other radios)");
+                     (radios.empty() ? "" : " with a radio in --radio") + " (" + std::to_string(counts.outside) +
+                     " outside, " + std::to_string(counts.other_radio) + " other radios)");
   std::map<std::string, int> used;
   std::vector<BaseStation> out;
   for (const Site& s : sites) {

@@ -36,7 +36,7 @@ struct SiteCounts {
 // (the BS stands at its cells' mean position, named after its first cell).
 // Throws InputError naming the file when no cell is left.
 std::vector<BaseStation> sites_to_base_stations(const std::vector<Cell>& cells, const LocalFrame& frame,
-                                                const LonLatBox& area, const SiteOptions& options,
-                                                SiteCounts& counts, const std::string& path);
+                                                const LonLatBox& area, const SiteOptions& options, SiteCounts& counts,
+                                                const std::string& path);
 
 }  // namespace stwo

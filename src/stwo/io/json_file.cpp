@@ -19,8 +19,7 @@ std::string without_tag(const std::string& what) {
 
 nlohmann::json read_json_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path + ": is a directory, not a JSON file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a JSON file");
   const std::string text = read_text_file(path);
   try {
     return nlohmann::json::parse(text);

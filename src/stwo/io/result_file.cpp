@@ -28,7 +28,8 @@ void check_result_complete(const LoadedResult& r) {
         u.arrival - u.departure + 1 != static_cast<int>(steps) || u.departure < 0)
       throw InputError(who + ": path, serving_bs and rsrp_dbm need one entry per step departure..arrival");
     for (int b : u.serving)
-      if (b < 0 || b >= bs_count) throw InputError(who + ": serving_bs " + std::to_string(b) + " is not a base station");
+      if (b < 0 || b >= bs_count)
+        throw InputError(who + ": serving_bs " + std::to_string(b) + " is not a base station");
   }
   if (r.reported_link_loads.size() != r.scenario.links.size())
     throw InputError("links: expected one entry per scenario link");

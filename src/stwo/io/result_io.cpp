@@ -28,15 +28,17 @@ json metrics_to_json(const Metrics& m) {
 json rounds_to_json(const PlanResult& result) {
   json rounds = json::array();
   for (const auto& r : result.rounds)
-    rounds.push_back({{"round", r.round}, {"peak_load", r.peak_load},
-                      {"congestion_ratio", r.congestion_ratio}, {"total_cost", r.total_cost},
-                      {"avg_length_m", r.avg_length_m}, {"makespan", r.makespan},
+    rounds.push_back({{"round", r.round},
+                      {"peak_load", r.peak_load},
+                      {"congestion_ratio", r.congestion_ratio},
+                      {"total_cost", r.total_cost},
+                      {"avg_length_m", r.avg_length_m},
+                      {"makespan", r.makespan},
                       {"changed", r.changed}});
   return rounds;
 }
 
-json result_to_json(const World& world, const PlanResult& result, const Metrics& metrics,
-                    bool include_timing) {
+json result_to_json(const World& world, const PlanResult& result, const Metrics& metrics, bool include_timing) {
   json j;
   j["schema"] = kResultSchema;
   j["method"] = method_name(result.method);
@@ -69,10 +71,8 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
   json links = json::array();
   for (std::size_t l = 0; l < loads.size(); ++l) {
     const auto& link = world.scenario().links[l];
-    links.push_back({{"name", link.name},
-                     {"kind", link.kind},
-                     {"capacity_gbps", link.capacity_gbps},
-                     {"load_gbps", loads[l]}});
+    links.push_back(
+        {{"name", link.name}, {"kind", link.kind}, {"capacity_gbps", link.capacity_gbps}, {"load_gbps", loads[l]}});
   }
   j["links"] = std::move(links);
   j["metrics"] = metrics_to_json(metrics);
@@ -111,9 +111,7 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
 }
 
 namespace {
-[[noreturn]] void fail(const std::string& field, const std::string& what) {
-  throw InputError(field + ": " + what);
-}
+[[noreturn]] void fail(const std::string& field, const std::string& what) { throw InputError(field + ": " + what); }
 const json& need(const json& j, const std::string& key, const std::string& where) {
   if (!j.is_object() || !j.contains(key))
     fail(where + key, "missing required field" +
@@ -176,8 +174,8 @@ LoadedResult result_from_json(const json& j) {
         if (ij.size() != 2) fail(step, "expected [i, j]");
         const int col = ij[0], row = ij[1];
         if (col < 0 || row < 0 || col >= width || row >= height)
-          fail(w + "path[" + std::to_string(s) + "]", "node (" + std::to_string(col) + ", " + std::to_string(row) +
-                                                          ") is outside the grid");
+          fail(w + "path[" + std::to_string(s) + "]",
+               "node (" + std::to_string(col) + ", " + std::to_string(row) + ") is outside the grid");
         p.nodes.push_back(row * width + col);
       }
       p.serving = ints_of(need(u, "serving_bs", w), w + "serving_bs");

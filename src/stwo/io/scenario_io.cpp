@@ -12,19 +12,13 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw InputError(path + ": " + what);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw InputError(path + ": " + what); }
 
 std::string type_of(const json& v) { return v.is_null() ? "null" : v.type_name(); }
 
-std::string join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
-std::string at_index(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
+std::string at_index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 const json* find(const json& obj, const std::string& key) {
   auto it = obj.find(key);
@@ -58,8 +52,7 @@ long long as_integer(const json& v, const std::string& path) {
   if (v.is_number_integer()) return v.get<long long>();
   if (v.is_number_float()) {
     const double d = v.get<double>();
-    if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 9e15)
-      return static_cast<long long>(d);
+    if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 9e15) return static_cast<long long>(d);
   }
   fail(path, "expected an integer, got " + (v.is_number() ? v.dump() : type_of(v)));
 }
@@ -210,8 +203,7 @@ UavGenerator parse_generator(const json& v, const std::string& path) {
   const json& r = as_array(require(v, path, "start_region"), rp);
   if (r.size() != 4) fail(rp, "expected [x0, y0, x1, y1]");
   for (int i = 0; i < 4; ++i) g.region[i] = as_number(r[i], at_index(rp, i));
-  if (g.region[0] > g.region[2] || g.region[1] > g.region[3])
-    fail(rp, "needs x0 <= x1 and y0 <= y1");
+  if (g.region[0] > g.region[2] || g.region[1] > g.region[3]) fail(rp, "needs x0 <= x1 and y0 <= y1");
   // "goals" (optional) lists every goal, "goal" first; either may stand alone.
   if (const json* gs = find(v, "goals")) {
     const std::string gp = join(path, "goals");
@@ -257,10 +249,12 @@ Scenario scenario_from_json(const json& j) {
 
   if (const json* b = find(j, "buildings")) {
     as_array(*b, "buildings");
-    for (std::size_t i = 0; i < b->size(); ++i) s.buildings.push_back(parse_building((*b)[i], at_index("buildings", i)));
+    for (std::size_t i = 0; i < b->size(); ++i)
+      s.buildings.push_back(parse_building((*b)[i], at_index("buildings", i)));
   }
   const json& bss = as_array(require(j, "", "base_stations"), "base_stations");
-  for (std::size_t i = 0; i < bss.size(); ++i) s.base_stations.push_back(parse_bs(bss[i], at_index("base_stations", i)));
+  for (std::size_t i = 0; i < bss.size(); ++i)
+    s.base_stations.push_back(parse_bs(bss[i], at_index("base_stations", i)));
   const json& links = as_array(require(j, "", "links"), "links");
   for (std::size_t i = 0; i < links.size(); ++i) s.links.push_back(parse_link(links[i], at_index("links", i)));
 
@@ -270,9 +264,9 @@ Scenario scenario_from_json(const json& j) {
     as_array(*u, "uavs");
     // An empty list does not fall back to the generator: that would plan
     // UAVs the file does not list (README, "which wins").
-    if (u->empty())
-      fail("uavs", "the list is empty; remove \"uavs\" to draw the UAVs from uav_generator");
-    for (std::size_t i = 0; i < u->size(); ++i) s.uavs.push_back(parse_uav((*u)[i], at_index("uavs", i), static_cast<int>(i)));
+    if (u->empty()) fail("uavs", "the list is empty; remove \"uavs\" to draw the UAVs from uav_generator");
+    for (std::size_t i = 0; i < u->size(); ++i)
+      s.uavs.push_back(parse_uav((*u)[i], at_index("uavs", i), static_cast<int>(i)));
   } else if (!s.uav_generator) {
     fail("uavs", "missing: give \"uavs\" or \"uav_generator\"");
   }
@@ -293,8 +287,7 @@ Scenario scenario_from_json(const json& j) {
     s.cost.theta = number_or(*c, "cost", "theta", s.cost.theta);
     s.cost.k = number_or(*c, "cost", "k", s.cost.k);
     s.cost.handover_cost = number_or(*c, "cost", "handover_cost", s.cost.handover_cost);
-    if (const json* o = find(*c, "count_own_traffic"))
-      s.cost.count_own_traffic = as_bool(*o, "cost.count_own_traffic");
+    if (const json* o = find(*c, "count_own_traffic")) s.cost.count_own_traffic = as_bool(*o, "cost.count_own_traffic");
   }
   if (const json* m = find(j, "metrics")) {
     as_object(*m, "metrics");
@@ -327,19 +320,28 @@ json scenario_to_json(const Scenario& s) {
   }
   j["base_stations"] = json::array();
   for (const auto& b : s.base_stations)
-    j["base_stations"].push_back({{"name", b.name}, {"x", b.x}, {"y", b.y}, {"height_m", b.height_m}, {"backhaul", b.backhaul}});
+    j["base_stations"].push_back(
+        {{"name", b.name}, {"x", b.x}, {"y", b.y}, {"height_m", b.height_m}, {"backhaul", b.backhaul}});
   j["links"] = json::array();
   for (const auto& l : s.links)
-    j["links"].push_back({{"name", l.name}, {"kind", l.kind}, {"capacity_gbps", l.capacity_gbps}, {"background_gbps", l.background_gbps}});
+    j["links"].push_back({{"name", l.name},
+                          {"kind", l.kind},
+                          {"capacity_gbps", l.capacity_gbps},
+                          {"background_gbps", l.background_gbps}});
   j["uavs"] = json::array();
   for (const auto& u : s.uavs)
-    j["uavs"].push_back({{"id", u.id}, {"start", {u.start.x, u.start.y}}, {"goal", {u.goal.x, u.goal.y}},
-                         {"rate_mbps", u.rate_mbps}, {"departure", u.departure}});
+    j["uavs"].push_back({{"id", u.id},
+                         {"start", {u.start.x, u.start.y}},
+                         {"goal", {u.goal.x, u.goal.y}},
+                         {"rate_mbps", u.rate_mbps},
+                         {"departure", u.departure}});
   if (s.uav_generator) {
     const auto& g = *s.uav_generator;
-    j["uav_generator"] = {{"count", g.count}, {"seed", g.seed},
+    j["uav_generator"] = {{"count", g.count},
+                          {"seed", g.seed},
                           {"start_region", {g.region[0], g.region[1], g.region[2], g.region[3]}},
-                          {"goal", {g.goal.x, g.goal.y}}, {"rate_mbps", g.rate_mbps}};
+                          {"goal", {g.goal.x, g.goal.y}},
+                          {"rate_mbps", g.rate_mbps}};
     // Written only when set, so that single-goal generators keep their shape.
     if (g.goals.size() > 1) {
       json& goals = j["uav_generator"]["goals"] = json::array();
@@ -347,11 +349,15 @@ json scenario_to_json(const Scenario& s) {
     }
     if (g.departure_window > 0) j["uav_generator"]["departure_window"] = g.departure_window;
   }
-  j["radio"] = {{"p0_dbm", s.radio.p0_dbm}, {"block_loss_db", s.radio.block_loss_db},
+  j["radio"] = {{"p0_dbm", s.radio.p0_dbm},
+                {"block_loss_db", s.radio.block_loss_db},
                 {"rsrp_target_dbm", s.radio.rsrp_target_dbm},
                 {"rsrp_min_dbm", s.radio.rsrp_min_dbm ? json(*s.radio.rsrp_min_dbm) : json(nullptr)}};
-  j["cost"] = {{"alpha", s.cost.alpha}, {"beta", s.cost.beta}, {"gamma", s.cost.gamma},
-               {"theta", s.cost.theta}, {"k", s.cost.k}};
+  j["cost"] = {{"alpha", s.cost.alpha},
+               {"beta", s.cost.beta},
+               {"gamma", s.cost.gamma},
+               {"theta", s.cost.theta},
+               {"k", s.cost.k}};
   // Written only when set, so that files of the paper's model keep their shape.
   if (s.cost.handover_cost != 0) j["cost"]["handover_cost"] = s.cost.handover_cost;
   if (s.cost.count_own_traffic) j["cost"]["count_own_traffic"] = true;

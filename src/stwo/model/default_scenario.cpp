@@ -20,16 +20,13 @@ Scenario default_scenario() {
   // Signal-Aware match the paper's Table II at N = 200 (mean of seeds 1-3) and
   // the foundation's claims hold with room; see README "The default scenario".
   s.base_stations = {
-      {"BS1", 240, 260, 60, {"BS1-AGG1", "AGG1-CORE"}},
-      {"BS2", 410, 160, 45, {"BS2-AGG1", "AGG1-CORE"}},
-      {"BS3", 260, 400, 60, {"BS3-AGG2", "AGG2-CORE"}},
-      {"BS4", 500, 600, 30, {"BS4-AGG2", "AGG2-CORE"}},
+      {"BS1", 240, 260, 60, {"BS1-AGG1", "AGG1-CORE"}}, {"BS2", 410, 160, 45, {"BS2-AGG1", "AGG1-CORE"}},
+      {"BS3", 260, 400, 60, {"BS3-AGG2", "AGG2-CORE"}}, {"BS4", 500, 600, 30, {"BS4-AGG2", "AGG2-CORE"}},
       {"BS5", 830, 890, 60, {"BS5-AGG3", "AGG3-CORE"}},
   };
   s.links = {
-      {"BS1-AGG1", "bs_agg", 50, 0}, {"BS2-AGG1", "bs_agg", 50, 0},
-      {"BS3-AGG2", "bs_agg", 50, 0}, {"BS4-AGG2", "bs_agg", 50, 0},
-      {"BS5-AGG3", "bs_agg", 50, 0}, {"AGG1-CORE", "agg_core", 100, 0},
+      {"BS1-AGG1", "bs_agg", 50, 0},     {"BS2-AGG1", "bs_agg", 50, 0},     {"BS3-AGG2", "bs_agg", 50, 0},
+      {"BS4-AGG2", "bs_agg", 50, 0},     {"BS5-AGG3", "bs_agg", 50, 0},     {"AGG1-CORE", "agg_core", 100, 0},
       {"AGG2-CORE", "agg_core", 100, 0}, {"AGG3-CORE", "agg_core", 100, 0},
   };
   UavGenerator g;

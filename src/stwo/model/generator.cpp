@@ -68,14 +68,14 @@ void draw_hub_uavs(Scenario& s, const std::vector<Point2>& hubs, int window, std
   for (int j = 0; j <= std::min(j1, world.height() - 1); ++j)
     for (int i = 0; i <= std::min(i1, world.width() - 1); ++i) {
       const int n = world.node(i, j);
-      if (world.passable(n) && std::find(hub_nodes.begin(), hub_nodes.end(), n) == hub_nodes.end())
-        starts.push_back(n);
+      if (world.passable(n) && std::find(hub_nodes.begin(), hub_nodes.end(), n) == hub_nodes.end()) starts.push_back(n);
     }
   if (starts.empty()) throw InputError("generate: the start region has no flyable node");
   SplitMix64 rng(seed);
   for (int k = 0; k < g.count; ++k) {
     const int n = starts[static_cast<std::size_t>(rng.uniform_int(0, static_cast<long long>(starts.size()) - 1))];
-    const int goal = hub_nodes[static_cast<std::size_t>(rng.uniform_int(0, static_cast<long long>(hub_nodes.size()) - 1))];
+    const int goal =
+        hub_nodes[static_cast<std::size_t>(rng.uniform_int(0, static_cast<long long>(hub_nodes.size()) - 1))];
     UavSpec u;
     u.id = k;
     u.start = {world.node_i(n) * res, world.node_j(n) * res};
@@ -116,15 +116,13 @@ bool apply_city_preset(const std::string& name, CityOptions& o) {
 }
 
 void regenerate_uavs(Scenario& scenario) {
-  if (!scenario.uav_generator)
-    throw InputError("uav_generator: the scenario has no UAV generator to draw UAVs from");
+  if (!scenario.uav_generator) throw InputError("uav_generator: the scenario has no UAV generator to draw UAVs from");
   scenario.uavs.clear();
   regenerate_uavs(scenario, World(scenario));
 }
 
 void regenerate_uavs(Scenario& scenario, const World& world) {
-  if (!scenario.uav_generator)
-    throw InputError("uav_generator: the scenario has no UAV generator to draw UAVs from");
+  if (!scenario.uav_generator) throw InputError("uav_generator: the scenario has no UAV generator to draw UAVs from");
   const UavGenerator& g = *scenario.uav_generator;
   scenario.uavs.clear();
   if (g.departure_window < 0 || g.departure_window > kMaxSteps)
@@ -155,7 +153,8 @@ void regenerate_uavs(Scenario& scenario, const World& world) {
   for (std::size_t k = 0; k < used_goals; ++k) {
     bool any = false;
     for (long long j = j0; j <= j1 && !any; ++j)
-      for (long long i = i0; i <= i1 && !any; ++i) any = usable(world.node(static_cast<int>(i), static_cast<int>(j)), k);
+      for (long long i = i0; i <= i1 && !any; ++i)
+        any = usable(world.node(static_cast<int>(i), static_cast<int>(j)), k);
     if (!any)
       throw InputError("uav_generator.start_region has no flyable node that reaches " +
                        std::string(g.goals.empty() ? "the goal" : "goal " + std::to_string(k)) +
@@ -232,13 +231,12 @@ Scenario generate_city(const CityOptions& o) {
       box.y1 = std::round(box.y0 + h);
       const double margin = 3 * o.resolution_m;
       const bool clear = std::all_of(hubs.begin(), hubs.end(), [&](const Point2& g) {
-        return g.x < box.x0 - margin || g.x > box.x1 + margin || g.y < box.y0 - margin ||
-               g.y > box.y1 + margin;
+        return g.x < box.x0 - margin || g.x > box.x1 + margin || g.y < box.y0 - margin || g.y > box.y1 + margin;
       });
       if (clear) break;
     }
-    box.height_m = std::round(o.building_min_height_m +
-                              (o.building_max_height_m - o.building_min_height_m) * rng.uniform01());
+    box.height_m =
+        std::round(o.building_min_height_m + (o.building_max_height_m - o.building_min_height_m) * rng.uniform01());
     s.buildings.push_back(box);
   }
 

@@ -12,9 +12,7 @@ using exact::orient2d;
 using exact::sign_of;
 
 // (b - a) x (c - a) in doubles: only for the area of a ring, never a decision.
-double orient(Point2 a, Point2 b, Point2 c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
+double orient(Point2 a, Point2 b, Point2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
 
 bool same_point(Point2 a, Point2 b) { return a.x == b.x && a.y == b.y; }
 
@@ -50,9 +48,7 @@ struct Probe {
     return exact::weighted_sign(w.wp1, w.wp0, pc, c, w.wq1, w.wq0, qc, c);
   }
   // Sign of (b - a) x (X - a).
-  int orient(Point2 a, Point2 b) const {
-    return between ? exact::weighted_orient(a, b, p, q, w) : orient2d(a, b, p);
-  }
+  int orient(Point2 a, Point2 b) const { return between ? exact::weighted_orient(a, b, p, q, w) : orient2d(a, b, p); }
 };
 
 RingSide locate(const Probe& x, std::span<const Point2> ring) {
@@ -78,8 +74,7 @@ RingSide locate(const Probe& x, std::span<const Point2> ring) {
 
 bool in_footprint(const Probe& x, const Building& b) {
   if (locate(x, b.footprint) == RingSide::Outside) return false;
-  return std::none_of(b.holes.begin(), b.holes.end(),
-                      [&](const auto& h) { return locate(x, h) == RingSide::Inside; });
+  return std::none_of(b.holes.begin(), b.holes.end(), [&](const auto& h) { return locate(x, h) == RingSide::Inside; });
 }
 
 // The point of segment p-q at height h, given min(p.z, q.z) <= h <= max(p.z, q.z)
@@ -136,8 +131,7 @@ bool crosses_ring(const Probe& a, const Probe& e, Point2 p, Point2 q, int axis, 
 RingSide locate_in_ring(Point2 p, std::span<const Point2> ring) { return locate(Probe(p), ring); }
 
 bool point_in_footprint(Point2 p, const Building& b) {
-  if (!b.is_polygon())
-    return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1;
+  if (!b.is_polygon()) return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1;
   if (p.x < b.x0 || p.x > b.x1 || p.y < b.y0 || p.y > b.y1) return false;
   return in_footprint(Probe(p), b);
 }
@@ -146,8 +140,8 @@ bool segments_intersect(Point2 a, Point2 b, Point2 c, Point2 d) {
   const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
   const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) ||
-         (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
+  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) || (o3 == 0 && within(c, d, a)) ||
+         (o4 == 0 && within(c, d, b));
 }
 
 bool segment_hits_prism(const Point3& p, const Point3& q, const Building& b) {
@@ -155,8 +149,7 @@ bool segment_hits_prism(const Point3& p, const Point3& q, const Building& b) {
   // Cheap exact rejections: the segment's height and plane ranges against
   // the solid's height span and the footprint's bounding box.
   if (std::max(p.z, q.z) < b.min_height_m || std::min(p.z, q.z) > b.height_m) return false;
-  if (std::max(p.x, q.x) < b.x0 || std::min(p.x, q.x) > b.x1 || std::max(p.y, q.y) < b.y0 ||
-      std::min(p.y, q.y) > b.y1)
+  if (std::max(p.x, q.x) < b.x0 || std::min(p.x, q.x) > b.x1 || std::max(p.y, q.y) < b.y0 || std::min(p.y, q.y) > b.y1)
     return false;
   const Point2 p2{p.x, p.y}, q2{q.x, q.y};
   if (same_point(p2, q2)) return in_footprint(Probe(p2), b);  // vertical: one plane point

@@ -166,7 +166,7 @@ inline int orient2d(Point2 a, Point2 b, Point2 c) {
 }
 
 [[gnu::noinline]] inline int weighted_sign_exact(double a1, double a0, double b1, double b0, double c1, double c0,
-                                                double d1, double d0) {
+                                                 double d1, double d0) {
   return (diff(a1, a0) * diff(b1, b0) + diff(c1, c0) * diff(d1, d0)).sign();
 }
 

@@ -38,8 +38,7 @@ template <class F>
 double LoadState::u_max_over(int b, F&& load_of) const {
   // Eq. (5): U_max(b, t) = max over l in P_b of U_l(t).
   double u = 0.0;
-  for (int l : world_.backhaul(b))
-    u = std::max(u, offered_load_ratio(load_of(l) + own_rate_mbps_, capacity_mbps_[l]));
+  for (int l : world_.backhaul(b)) u = std::max(u, offered_load_ratio(load_of(l) + own_rate_mbps_, capacity_mbps_[l]));
   return u;
 }
 
@@ -49,8 +48,7 @@ void LoadState::set_own_rate(double rate_mbps) {
   for (int t = 0; t < time_steps_; ++t) refresh(t);
   const auto& cost = world_.scenario().cost;
   for (int b = 0; b < bs_count_; ++b)
-    background_copt_[b] =
-        optical_cost(u_max_over(b, [&](int l) { return background_mbps_[l]; }), cost.theta, cost.k);
+    background_copt_[b] = optical_cost(u_max_over(b, [&](int l) { return background_mbps_[l]; }), cost.theta, cost.k);
 }
 
 void LoadState::refresh(int t) {

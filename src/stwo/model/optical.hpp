@@ -47,9 +47,7 @@ class LoadState {
   void add_traffic(int departure, const std::vector<int>& serving_bs, double rate_mbps);
 
  private:
-  std::size_t idx(int link, int t) const {
-    return static_cast<std::size_t>(link) * time_steps_ + t;
-  }
+  std::size_t idx(int link, int t) const { return static_cast<std::size_t>(link) * time_steps_ + t; }
   void refresh(int t);
   // Eq. (5) for BS b over the link loads load_of(l), plus the own rate.
   template <class F>

@@ -34,8 +34,7 @@ bool segment_hits_building(const Point3& p, const Point3& q, const Building& bui
   return building.is_polygon() ? segment_hits_prism(p, q, building) : segment_hits_box(p, q, building);
 }
 
-bool line_of_sight_blocked(const Point3& uav, const Point3& bs,
-                           const std::vector<Building>& buildings) {
+bool line_of_sight_blocked(const Point3& uav, const Point3& bs, const std::vector<Building>& buildings) {
   return std::any_of(buildings.begin(), buildings.end(),
                      [&](const Building& b) { return segment_hits_building(uav, bs, b); });
 }
@@ -46,8 +45,6 @@ double rsrp_dbm(double p0_dbm, double distance_m, bool blocked, double block_los
 }
 
 // Eq. (4)
-double signal_cost(double rsrp_target_dbm, double rsrp) {
-  return std::max(0.0, rsrp_target_dbm - rsrp);
-}
+double signal_cost(double rsrp_target_dbm, double rsrp) { return std::max(0.0, rsrp_target_dbm - rsrp); }
 
 }  // namespace stwo

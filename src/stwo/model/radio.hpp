@@ -20,8 +20,7 @@ bool segment_hits_box(const Point3& p, const Point3& q, const Building& box);
 bool segment_hits_building(const Point3& p, const Point3& q, const Building& building);
 
 // True when any building blocks the straight UAV-BS segment (docs/MODEL.md).
-bool line_of_sight_blocked(const Point3& uav, const Point3& bs,
-                           const std::vector<Building>& buildings);
+bool line_of_sight_blocked(const Point3& uav, const Point3& bs, const std::vector<Building>& buildings);
 
 // Eq. (3): RSRP = P0 - 20 log10(max(d, 1 m)) - L_block * [blocked].
 double rsrp_dbm(double p0_dbm, double distance_m, bool blocked, double block_loss_db);

@@ -34,10 +34,10 @@ struct Building {
   std::string name;
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   double height_m = 0;
-  std::vector<Point2> footprint{};          // outer ring; empty: the box form
-  std::vector<std::vector<Point2>> holes{}; // inner rings (polygon form only)
-  double min_height_m = 0;                  // > 0: the solid starts above the ground
-  std::string source_id{};                  // where it came from, e.g. "way/123456"
+  std::vector<Point2> footprint{};           // outer ring; empty: the box form
+  std::vector<std::vector<Point2>> holes{};  // inner rings (polygon form only)
+  double min_height_m = 0;                   // > 0: the solid starts above the ground
+  std::string source_id{};                   // where it came from, e.g. "way/123456"
 
   bool is_polygon() const { return !footprint.empty(); }
 };

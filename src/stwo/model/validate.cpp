@@ -45,8 +45,8 @@ void check_range(double v, const std::string& field, const std::string& key) {
   if (!std::isfinite(v)) fail(field + " must be a finite number");
   const std::string positive = r.min > 0 && v <= 0 ? "a positive number " : "";
   if (v < r.min || v > r.max)
-    fail(field + " must be " + positive + "in [" + num(r.min) + ", " + num(r.max) + "]" + unit + " (" + r.why + "), got " +
-         num(v));
+    fail(field + " must be " + positive + "in [" + num(r.min) + ", " + num(r.max) + "]" + unit + " (" + r.why +
+         "), got " + num(v));
 }
 
 void check_point(Point2 p, const std::string& field) {
@@ -149,8 +149,8 @@ void check_kinds(const Scenario& s) {
 void check_path_shape(const Scenario& s, std::size_t b, const std::vector<int>& path) {
   const auto kind = [&](std::size_t k) -> const std::string& { return s.links[path[k]].kind; };
   const auto at = [&](std::size_t k) {
-    return bs_who(s, b) + ".backhaul[" + std::to_string(k) + "]: link \"" + s.links[path[k]].name + "\" (" +
-           kind(k) + ")";
+    return bs_who(s, b) + ".backhaul[" + std::to_string(k) + "]: link \"" + s.links[path[k]].name + "\" (" + kind(k) +
+           ")";
   };
   bool all_standard = true;
   for (std::size_t k = 0; k < path.size(); ++k) {
@@ -210,8 +210,8 @@ void check_topology(const Scenario& s) {
       }
       const auto seen = std::find(paths[b].begin(), paths[b].end(), it->second);
       if (seen != paths[b].end())
-        fail(field + ": link \"" + backhaul[k] + "\" is already backhaul[" +
-             std::to_string(seen - paths[b].begin()) + "]; a path uses a link once (its load would count twice)");
+        fail(field + ": link \"" + backhaul[k] + "\" is already backhaul[" + std::to_string(seen - paths[b].begin()) +
+             "]; a path uses a link once (its load would count twice)");
       paths[b].push_back(it->second);
     }
     check_path_shape(s, b, paths[b]);

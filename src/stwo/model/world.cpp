@@ -86,9 +86,9 @@ void validate_static(const Scenario& s) {
   require_finite(s.radio.rsrp_target_dbm, "radio.rsrp_target_dbm");
   if (s.radio.rsrp_min_dbm) require_finite(*s.radio.rsrp_min_dbm, "radio.rsrp_min_dbm");
   const auto& c = s.cost;
-  for (auto [v, f] : {std::pair{c.alpha, "cost.alpha"}, std::pair{c.beta, "cost.beta"},
-                      std::pair{c.gamma, "cost.gamma"}, std::pair{c.theta, "cost.theta"},
-                      std::pair{c.k, "cost.k"}, std::pair{c.handover_cost, "cost.handover_cost"}})
+  for (auto [v, f] :
+       {std::pair{c.alpha, "cost.alpha"}, std::pair{c.beta, "cost.beta"}, std::pair{c.gamma, "cost.gamma"},
+        std::pair{c.theta, "cost.theta"}, std::pair{c.k, "cost.k"}, std::pair{c.handover_cost, "cost.handover_cost"}})
     if (!(v >= 0.0) || !std::isfinite(v)) fail(std::string(f) + " must be >= 0, got " + num(v));
   require_finite(s.metrics.congestion_threshold, "metrics.congestion_threshold");
   require_finite(s.metrics.hotspot_threshold, "metrics.hotspot_threshold");
@@ -119,8 +119,8 @@ World::World(const Scenario& scenario, int threads)
     for (std::size_t k = 0; k < bs.backhaul.size(); ++k) {
       auto it = link_by_name.find(bs.backhaul[k]);
       if (it == link_by_name.end())
-        fail("base_stations[" + std::to_string(b) + "] (" + bs.name + ").backhaul[" +
-             std::to_string(k) + "]: unknown link \"" + bs.backhaul[k] + "\"");
+        fail("base_stations[" + std::to_string(b) + "] (" + bs.name + ").backhaul[" + std::to_string(k) +
+             "]: unknown link \"" + bs.backhaul[k] + "\"");
       backhaul_[b].push_back(it->second);
     }
   }
@@ -146,14 +146,10 @@ World::World(const Scenario& scenario, int threads)
   // Legal moves per node (no corner cutting).
   for (int m = 0; m <= kMoveCount; ++m) {
     move_offset_[m] = kMoveDi[m] + kMoveDj[m] * width_;
-    move_length_[m] = (kMoveDi[m] != 0 && kMoveDj[m] != 0) ? res_ * std::sqrt(2.0)
-                      : (m == kWait)                        ? 0.0
-                                                            : res_;
+    move_length_[m] = (kMoveDi[m] != 0 && kMoveDj[m] != 0) ? res_ * std::sqrt(2.0) : (m == kWait) ? 0.0 : res_;
   }
   move_mask_.assign(n_nodes, 0);
-  auto ok = [&](int i, int j) {
-    return i >= 0 && j >= 0 && i < width_ && j < height_ && passable(node(i, j));
-  };
+  auto ok = [&](int i, int j) { return i >= 0 && j >= 0 && i < width_ && j < height_ && passable(node(i, j)); };
   for (int n = 0; n < n_nodes; ++n) {
     const int i = node_i(n), j = node_j(n);
     std::uint8_t mask = 0;
@@ -201,8 +197,7 @@ void World::compute_radio(int threads) {
         const double d2 = (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z);
         if (d2 > range2) continue;
         const double d = std::sqrt(d2);
-        if (radio.rsrp_min_dbm && rsrp_dbm(radio.p0_dbm, d, false, radio.block_loss_db) < *radio.rsrp_min_dbm)
-          continue;
+        if (radio.rsrp_min_dbm && rsrp_dbm(radio.p0_dbm, d, false, radio.block_loss_db) < *radio.rsrp_min_dbm) continue;
         const double r = rsrp_dbm(radio.p0_dbm, d, los.blocked(p, q), radio.block_loss_db);
         if (radio.rsrp_min_dbm && r < *radio.rsrp_min_dbm) continue;
         row.push_back({r, static_cast<std::uint16_t>(b)});
@@ -252,9 +247,7 @@ std::size_t World::bytes() const {
          elig_rsrp_.size() * sizeof(double) + no_fly_.size() + move_mask_.size();
 }
 
-Point3 World::node_point(int n) const {
-  return {node_i(n) * res_, node_j(n) * res_, scenario_.altitude_m};
-}
+Point3 World::node_point(int n) const { return {node_i(n) * res_, node_j(n) * res_, scenario_.altitude_m}; }
 
 int World::snap(Point2 p) const {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) return -1;
@@ -289,8 +282,7 @@ std::vector<UavNodes> validate_uavs(const World& world) {
       const int n = world.snap(p);
       if (n < 0) fail(where + " is outside the grid");
       if (world.no_fly(n)) fail(where + " is inside a building taller than the flight altitude");
-      if (world.coverage_hole(n))
-        fail(where + " is in a coverage hole (no BS reaches radio.rsrp_min_dbm there)");
+      if (world.coverage_hole(n)) fail(where + " is in a coverage hole (no BS reaches radio.rsrp_min_dbm there)");
       return n;
     };
     nodes[k].start = check(u.start, "start");

@@ -63,9 +63,7 @@ class World {
   // RSRP of any BS at n: stored for eligible BSs, recomputed (brute-force line
   // of sight) for the others, which no plan ever serves from.
   double rsrp(int n, int bs) const;
-  double csig(int n, int bs) const {
-    return signal_cost(scenario_.radio.rsrp_target_dbm, rsrp(n, bs));
-  }
+  double csig(int n, int bs) const { return signal_cost(scenario_.radio.rsrp_target_dbm, rsrp(n, bs)); }
   // Eligible BSs at n, by RSRP descending then index ascending: scanning in this
   // order with a strict "<" applies docs/MODEL.md's tie rule by itself. Their C_sig
   // is then non-decreasing along the list, which lets a min over BSs stop

@@ -33,7 +33,8 @@ std::string agg_group(const Scenario& s, const BaseStation& b) {
 // "A-B" as {A, B}; {} unless the name is two non-empty parts joined by one '-'.
 std::pair<std::string, std::string> link_ends(const std::string& name) {
   const auto dash = name.find('-');
-  if (dash == std::string::npos || dash == 0 || dash + 1 == name.size() || name.find('-', dash + 1) != std::string::npos)
+  if (dash == std::string::npos || dash == 0 || dash + 1 == name.size() ||
+      name.find('-', dash + 1) != std::string::npos)
     return {};
   return {name.substr(0, dash), name.substr(dash + 1)};
 }
@@ -113,17 +114,23 @@ json scenario_part(const Scenario& s, const World& world) {
       for (const Point2& p : ring) pts.push_back({p.x, p.y});
       rings.push_back(std::move(pts));
     }
-    buildings.push_back({{"name", b.name}, {"height_m", b.height_m}, {"no_fly", b.height_m >= s.altitude_m},
+    buildings.push_back({{"name", b.name},
+                         {"height_m", b.height_m},
+                         {"no_fly", b.height_m >= s.altitude_m},
                          {"rings", std::move(rings)}});
   }
   json bss = json::array();
   std::map<std::string, std::string> agg_names;  // group -> the AGG's name, from its first BS
   for (const BaseStation& b : s.base_stations) {
     const std::string group = agg_group(s, b);
-    if (!agg_names.count(group))
-      agg_names[group] = agg_name(s, b, group, static_cast<int>(agg_names.size()) + 1);
-    bss.push_back({{"name", b.name}, {"x", b.x}, {"y", b.y}, {"height_m", b.height_m},
-                   {"backhaul", b.backhaul}, {"agg", group}, {"agg_name", agg_names[group]}});
+    if (!agg_names.count(group)) agg_names[group] = agg_name(s, b, group, static_cast<int>(agg_names.size()) + 1);
+    bss.push_back({{"name", b.name},
+                   {"x", b.x},
+                   {"y", b.y},
+                   {"height_m", b.height_m},
+                   {"backhaul", b.backhaul},
+                   {"agg", group},
+                   {"agg_name", agg_names[group]}});
   }
   json links = json::array();
   for (const Link& l : s.links)
@@ -147,8 +154,12 @@ json result_part(const LoadedResult& r, const std::string& name) {
     const UavPlan& u = r.uavs[k];
     json rsrp = json::array();
     for (double v : r.reported_rsrp[k]) rsrp.push_back(rounded(v, 0.01));
-    uavs.push_back({{"id", u.id}, {"departure", u.departure}, {"path", u.nodes}, {"serving", u.serving},
-                    {"rsrp", std::move(rsrp)}, {"length_m", u.length_m}});
+    uavs.push_back({{"id", u.id},
+                    {"departure", u.departure},
+                    {"path", u.nodes},
+                    {"serving", u.serving},
+                    {"rsrp", std::move(rsrp)},
+                    {"length_m", u.length_m}});
   }
   json loads = json::array();
   for (const auto& series : r.reported_link_loads) {
@@ -156,8 +167,11 @@ json result_part(const LoadedResult& r, const std::string& name) {
     for (double v : series) l.push_back(rounded(v, 1e-4));
     loads.push_back(std::move(l));
   }
-  return {{"name", name}, {"label", method_label(r.method)}, {"metrics", r.reported_metrics},
-          {"uavs", std::move(uavs)}, {"link_loads", std::move(loads)}};
+  return {{"name", name},
+          {"label", method_label(r.method)},
+          {"metrics", r.reported_metrics},
+          {"uavs", std::move(uavs)},
+          {"link_loads", std::move(loads)}};
 }
 
 }  // namespace
@@ -186,8 +200,10 @@ json report_data(const std::vector<ReportInput>& inputs) {
   } catch (const InputError& e) {
     throw InputError(inputs.front().path + ": scenario." + e.what());
   }
-  return {{"schema", "stwo.report-data/1"}, {"scenario", scenario_part(inputs.front().result.scenario, *world)},
-          {"results", std::move(results)}, {"metric_rows", metric_rows(inputs)}};
+  return {{"schema", "stwo.report-data/1"},
+          {"scenario", scenario_part(inputs.front().result.scenario, *world)},
+          {"results", std::move(results)},
+          {"metric_rows", metric_rows(inputs)}};
 }
 
 }  // namespace stwo

@@ -136,8 +136,7 @@ std::vector<int> steps_from(const World& world, int start, int depth) {
 
 // E_u(tau) for tau = 0..D: BSs eligible at some node p with
 // s(p) <= tau <= horizon - g(p), by a difference array per BS.
-std::vector<BsMask> eligible_sets(const World& world, int start, const std::vector<int>& to_goal,
-                                  int horizon) {
+std::vector<BsMask> eligible_sets(const World& world, int start, const std::vector<int>& to_goal, int horizon) {
   const int depth = to_goal[start];
   const int nb = world.bs_count();
   const std::size_t words = static_cast<std::size_t>(nb + 63) / 64;
@@ -206,8 +205,10 @@ double slice_bound(const World& world, const Backhaul& bh, const Slice& slice, d
     ++c;
   }
   for (int b = 0; b < nb; ++b) {
-    if (bh.paths[b].empty()) flow.add_edge(bs0 + b, sink, kInf);
-    else flow.add_edge(bs0 + b, in0 + bh.paths[b].front(), kInf);
+    if (bh.paths[b].empty())
+      flow.add_edge(bs0 + b, sink, kInf);
+    else
+      flow.add_edge(bs0 + b, in0 + bh.paths[b].front(), kInf);
   }
   const auto& links = world.scenario().links;
   std::vector<int> link_edge(nl);
@@ -218,8 +219,7 @@ double slice_bound(const World& world, const Backhaul& bh, const Slice& slice, d
   std::vector<double> caps = flow.capacities();
   auto feasible = [&](double z) {
     for (int l = 0; l < nl; ++l)
-      caps[link_edge[l]] =
-          std::max(0.0, z * links[l].capacity_gbps * 1000.0 - links[l].background_gbps * 1000.0);
+      caps[link_edge[l]] = std::max(0.0, z * links[l].capacity_gbps * 1000.0 - links[l].background_gbps * 1000.0);
     flow.reset_flow(caps);
     return flow.run(src, sink) >= slice.total_mbps * (1 - 1e-9);
   };

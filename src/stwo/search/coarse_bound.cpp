@@ -14,15 +14,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr float kInfF = std::numeric_limits<float>::infinity();
 }  // namespace
 
-CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, double gamma,
-                             const LoadState& load, const std::vector<double>* increment_over)
+CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load,
+                             const std::vector<double>* increment_over)
     : k_(block), gamma_(gamma), increments_(increment_over != nullptr) {
   if (k_ < 1) throw std::invalid_argument("coarse block size must be >= 1");
   bx_ = (world.width() + k_ - 1) / k_;
   by_ = (world.height() + k_ - 1) / k_;
   steps_ = load.time_steps() + k_;  // J^ reads up to K steps past the last one (background there)
-  per_move_ = increments_ || world.scenario().motion.allow_wait ? 0.0
-                                                                 : world.scenario().cost.alpha * world.move_length(0);
+  per_move_ =
+      increments_ || world.scenario().motion.allow_wait ? 0.0 : world.scenario().cost.alpha * world.move_length(0);
   block_of_.resize(static_cast<std::size_t>(world.node_count()));
   for (int n = 0; n < world.node_count(); ++n)
     block_of_[static_cast<std::size_t>(n)] = (world.node_j(n) / k_) * bx_ + world.node_i(n) / k_;
@@ -50,7 +50,8 @@ CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, d
           const int i = bi + di, j = bj + dj;
           if (i < 0 || j < 0 || i >= bx_ || j >= by_) continue;
           const double* row = &own[static_cast<std::size_t>(j * bx_ + i) * static_cast<std::size_t>(n_bs)];
-          for (int b = 0; b < n_bs; ++b) around[static_cast<std::size_t>(b)] = std::min(around[static_cast<std::size_t>(b)], row[b]);
+          for (int b = 0; b < n_bs; ++b)
+            around[static_cast<std::size_t>(b)] = std::min(around[static_cast<std::size_t>(b)], row[b]);
         }
       std::iota(order.begin(), order.end(), 0);
       std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
@@ -96,7 +97,8 @@ void CoarseCharges::update(const LoadState& load, int t0, int t1) {
   if (quiet < t1) {
     float* first = &charge_[static_cast<std::size_t>(quiet) * blocks];
     for (int b = 0; b < n_blocks; ++b) first[b] = charge(b, background.data(), background_floor);
-    for (int t = quiet + 1; t < t1; ++t) std::copy(first, first + blocks, &charge_[static_cast<std::size_t>(t) * blocks]);
+    for (int t = quiet + 1; t < t1; ++t)
+      std::copy(first, first + blocks, &charge_[static_cast<std::size_t>(t) * blocks]);
   }
 }
 
@@ -107,8 +109,13 @@ double CoarseCharges::bytes() const {
 
 CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges,
                                const std::vector<double>& background, const LoadState& load)
-    : world_(world), charges_(charges), goal_(goal), goal_i_(world.node_i(goal)), goal_j_(world.node_j(goal)),
-      k_(charges.block()), blocks_(charges.block_count()) {
+    : world_(world),
+      charges_(charges),
+      goal_(goal),
+      goal_i_(world.node_i(goal)),
+      goal_j_(world.node_j(goal)),
+      k_(charges.block()),
+      blocks_(charges.block_count()) {
   // Layer A-1 stands at or past the last step of the load: background there.
   layers_ = (load.time_steps() + k_ - 1) / k_ + 1;
   h_bg_ = static_cost_to_go(world, goal, background, world.scenario().cost.alpha);
@@ -219,11 +226,13 @@ double CoarseCostToGo::coarse_at(int node, int t, int a) const {
   const int r = a * k_ - t;
   double v;
   if (r == 0) {
-    v = static_cast<double>(j_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
+    v = static_cast<double>(
+        j_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
   } else {
     v = r * charges_.per_move();
     for (int j = 1; j <= r; ++j) v += static_cast<double>(charges_.at(b, t + j));
-    v += static_cast<double>(near_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
+    v += static_cast<double>(
+        near_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
     const int d = std::max(std::abs(world_.node_i(node) - goal_i_), std::abs(world_.node_j(node) - goal_j_));
     if (d < r) v = std::min(v, terminal(b, t, d));
   }

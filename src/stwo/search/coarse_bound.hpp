@@ -107,7 +107,9 @@ class CoarseCharges {
   // w^(B, t), rounded down to a float.
   float at(int b, int t) const { return step(t)[b]; }
   // Every block's charge at step t.
-  const float* step(int t) const { return &charge_[static_cast<std::size_t>(t) * static_cast<std::size_t>(block_count())]; }
+  const float* step(int t) const {
+    return &charge_[static_cast<std::size_t>(t) * static_cast<std::size_t>(block_count())];
+  }
 
   // Recomputes the charges of steps [t0, t1) from `load` (after a booking
   // whose steps lie there).
@@ -133,8 +135,8 @@ class CoarseCostToGo {
   // `background` holds w(q, t) under background load alone per node (the
   // node cost at any step from quiet_from on); the table is built in full.
   // With increment charges the table is D and at() gives H_bg + D.
-  CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges,
-                 const std::vector<double>& background, const LoadState& load);
+  CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges, const std::vector<double>& background,
+                 const LoadState& load);
 
   int goal() const { return goal_; }
 
@@ -161,13 +163,13 @@ class CoarseCostToGo {
   int k_, blocks_, layers_;
   int quiet_layer_ = 0;  // first aligned layer a with aK >= quiet_from
   StaticCostToGo h_bg_;
-  std::vector<float> base_;       // per block: min over its nodes of H_bg
-  std::vector<int> dmin_;         // per block: min Chebyshev distance of its nodes to the goal
-  std::vector<int> near_goal_;    // blocks with dmin < K
-  std::vector<double> sum_;       // scratch: one layer's macro sums
-  std::vector<float> row_min_;    // scratch: minima along rows
-  std::vector<float> j_;          // [a][block]
-  std::vector<float> near_;       // [a][block]: min over N(B) of J^_a
+  std::vector<float> base_;     // per block: min over its nodes of H_bg
+  std::vector<int> dmin_;       // per block: min Chebyshev distance of its nodes to the goal
+  std::vector<int> near_goal_;  // blocks with dmin < K
+  std::vector<double> sum_;     // scratch: one layer's macro sums
+  std::vector<float> row_min_;  // scratch: minima along rows
+  std::vector<float> j_;        // [a][block]
+  std::vector<float> near_;     // [a][block]: min over N(B) of J^_a
 };
 
 }  // namespace stwo

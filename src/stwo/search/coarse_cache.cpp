@@ -12,12 +12,12 @@ int CoarseCache::default_block(const World& world) {
 
 double CoarseCache::bytes_for(const World& world, int block, int goals, int time_steps) {
   if (block <= 0) block = default_block(world);
-  const double blocks = std::ceil(world.width() / static_cast<double>(block)) *
-                        std::ceil(world.height() / static_cast<double>(block));
+  const double blocks =
+      std::ceil(world.width() / static_cast<double>(block)) * std::ceil(world.height() / static_cast<double>(block));
   const double nodes = world.node_count();
   const double charges = blocks * (time_steps + block) * 4.0 + blocks * world.bs_count() * 10.0 + nodes * 4.0;
-  const double per_goal = 2.0 * blocks * (time_steps / static_cast<double>(block) + 2.0) * 4.0 + nodes * 12.0 +
-                          blocks * 40.0;
+  const double per_goal =
+      2.0 * blocks * (time_steps / static_cast<double>(block) + 2.0) * 4.0 + nodes * 12.0 + blocks * 40.0;
   const double dp = nodes * 24.0;  // per-node stamps, w and h; the states grow with the region
   return 2 * charges + 2 * std::min<double>(goals, kMaxGoals) * per_goal + dp;
 }

@@ -32,8 +32,8 @@ struct CoarseSolve {
   double bound = 0.0;  // the bound at the start, <= cost
   std::vector<int> nodes;
   std::vector<int> serving;
-  int rounds = 0;          // DP runs (U raised rounds - 1 times)
-  std::size_t states = 0;  // states of the DP runs, summed
+  int rounds = 0;                     // DP runs (U raised rounds - 1 times)
+  std::size_t states = 0;             // states of the DP runs, summed
   std::int64_t guide_expansions = 0;  // of the weighted A* that finds U
 };
 
@@ -121,8 +121,8 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   if (!charges_) {
     background_ = background_costs(world, policy, load);
     charges_ = std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load);
-    increments_ = std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load,
-                                                  &background_);
+    increments_ =
+        std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load, &background_);
   }
   if (!goals_.count(to_goal.goal) && goals_.size() >= kMaxGoals) {
     auto oldest = goals_.begin();  // least recently used goal table goes

@@ -45,8 +45,7 @@ concept SearchPolicy = requires(const P& p, int node, int t, policy_detail::Choi
 //   time_lower_bound(t)   <= min_b time(b, t)     (choice_time(b, t) gives each)
 // so that sums of the two bounds along any path are admissible (heuristic.hpp).
 template <class P>
-concept BoundedPolicy = SearchPolicy<P> && requires(const P& p, int node, int t, int bs,
-                                                    policy_detail::StaticSink g) {
+concept BoundedPolicy = SearchPolicy<P> && requires(const P& p, int node, int t, int bs, policy_detail::StaticSink g) {
   p.for_each_static_choice(node, g);
   { p.choice_time(bs, t) } -> std::convertible_to<double>;
   { p.static_lower_bound(node) } -> std::convertible_to<double>;

@@ -84,8 +84,7 @@ class CostToGoCache {
   const StayBound* stay_bound(int goal, const StaticCostToGo& h);
   void adopt_own_rate(double rate_mbps);
   double table_work(Slots::iterator slot, int goal) const;
-  bool solve_coarse(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, SearchResult& r,
-                    PlanResult& out);
+  bool solve_coarse(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, SearchResult& r, PlanResult& out);
   bool search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay, Slots::iterator slot,
                     double work, SearchResult& r, PlanResult& out);
   const RegionTable* build_region(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, double work,
@@ -160,9 +159,10 @@ const StayBound* CostToGoCache<Policy>::stay_bound(int goal, const StaticCostToG
   if (!handover_) return nullptr;
   auto st = stay_.find(goal);
   if (st == stay_.end())
-    st = stay_.emplace(goal, StayBound(world_, h, world_.scenario().cost.handover_cost, [&](int n, auto&& f) {
-                         policy_.for_each_static_choice(n, f);
-                       })).first;
+    st = stay_
+             .emplace(goal, StayBound(world_, h, world_.scenario().cost.handover_cost,
+                                      [&](int n, auto&& f) { policy_.for_each_static_choice(n, f); }))
+             .first;
   return &st->second;
 }
 
@@ -213,8 +213,8 @@ bool CostToGoCache<Policy>::solve_coarse(const UavNodes& n, const UavSpec& spec,
                                          SearchResult& r, PlanResult& out) {
   if (!uses_tables_ || handover_ || !coarse_serves(world_, options_)) return false;
   const Heuristic plain{&h, &prefix_};
-  CoarseSolve c = coarse_.solve(world_, policy_, load_, h, plain, n.start, spec.departure,
-                                world_.scenario().horizon(), arena_);
+  CoarseSolve c =
+      coarse_.solve(world_, policy_, load_, h, plain, n.start, spec.departure, world_.scenario().horizon(), arena_);
   ++out.coarse_solves;
   out.coarse_rounds += c.rounds;
   out.coarse_states += static_cast<double>(c.states);
@@ -244,8 +244,9 @@ bool CostToGoCache<Policy>::search_stale(const SearchQuery& query, const StaticC
   // step of the UAV's shortest route, since a stale table that needs more
   // rarely finishes within the first cap (measured on the district).
   capped.max_expansions = std::max<std::int64_t>(
-      1, static_cast<std::int64_t>(std::min(work / cost_to_go_detail::kStaleWorkFactor,
-                                            cost_to_go_detail::kStaleExpansionsPerStep * h.steps[query.start] + 1000.0)));
+      1,
+      static_cast<std::int64_t>(std::min(work / cost_to_go_detail::kStaleWorkFactor,
+                                         cost_to_go_detail::kStaleExpansionsPerStep * h.steps[query.start] + 1000.0)));
   r = plan_search(world_, policy_, heuristic(h, stay, slot->second.table.get(), nullptr), capped, arena_);
   if (!r.capped) {
     ++out.stale_searches;
@@ -260,11 +261,12 @@ bool CostToGoCache<Policy>::search_stale(const SearchQuery& query, const StaticC
 // without handovers, not an upper bound of the handover-aware optimum:
 // regions need handover_cost = 0.
 template <BoundedPolicy Policy>
-const RegionTable* CostToGoCache<Policy>::build_region(const UavNodes& n, const UavSpec& spec,
-                                                       const StaticCostToGo& h, double work, PlanResult& out) {
+const RegionTable* CostToGoCache<Policy>::build_region(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h,
+                                                       double work, PlanResult& out) {
   const bool forced = options_.cost_to_go == PlanOptions::CostToGo::Regions;
   if (!uses_tables_ || handover_ ||
-      !(forced || (options_.cost_to_go == PlanOptions::CostToGo::Auto && work > cost_to_go_detail::kRegionMinTableWork)))
+      !(forced ||
+        (options_.cost_to_go == PlanOptions::CostToGo::Auto && work > cost_to_go_detail::kRegionMinTableWork)))
     return nullptr;
   const int horizon = world_.scenario().horizon();
   const double upper = static_path_cost(world_, policy_, h, static_part_, n.start, spec.departure, horizon);
@@ -273,8 +275,7 @@ const RegionTable* CostToGoCache<Policy>::build_region(const UavNodes& n, const 
   const double against = work == cost_to_go_detail::kInf ? cost_to_go_detail::kRegionStatesWithoutTable
                                                          : work / cost_to_go_detail::kRegionWorkFactor;
   const double cap = std::min(budget_ / RegionTable::kBytesPerState, forced ? 1e18 : against);
-  if (!region_.prepare(world_, h, static_part_, n.start, spec.departure, horizon, upper,
-                       static_cast<std::size_t>(cap)))
+  if (!region_.prepare(world_, h, static_part_, n.start, spec.departure, horizon, upper, static_cast<std::size_t>(cap)))
     return nullptr;
   region_.fill(world_, policy_);
   ++out.region_tables;
@@ -286,7 +287,7 @@ const RegionTable* CostToGoCache<Policy>::build_region(const UavNodes& n, const 
 // back to the plain bound for good.
 template <BoundedPolicy Policy>
 typename CostToGoCache<Policy>::Slots::iterator CostToGoCache<Policy>::enforce_budget(Slots::iterator slot, int goal,
-                                                                                     PlanResult& out) {
+                                                                                      PlanResult& out) {
   if (!uses_tables_) return slot;
   const int layers = std::min(CostToGoTable::layers_for(load_), layer_cap_);
   if (CostToGoTable::layers_for(load_) > layer_cap_) out.tables_truncated = true;
@@ -326,8 +327,8 @@ SearchResult CostToGoCache<Policy>::search(const UavNodes& n, const UavSpec& spe
   const auto& s = world_.scenario();
   const StaticCostToGo& h = static_bound(n.goal);
   const StayBound* stay = stay_bound(n.goal, h);
-  const SearchQuery query{n.start, n.goal, spec.departure, s.horizon(), s.motion.allow_wait,
-                          1.0 + options_.suboptimality};
+  const SearchQuery query{
+      n.start, n.goal, spec.departure, s.horizon(), s.motion.allow_wait, 1.0 + options_.suboptimality};
   const CostToGoTable* table = nullptr;
   const RegionTable* region = nullptr;
   SearchResult r;

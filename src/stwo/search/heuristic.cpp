@@ -22,9 +22,7 @@ double CostToGoTable::fixed_bytes_for(const World& world) {
   return bytes_for(world, 1) + bytes_for(world, 1) / sizeof(double) + 4.0 * world.node_count();
 }
 
-int CostToGoTable::layers_for(const LoadState& load) {
-  return std::min(load.quiet_from(), load.time_steps() - 1);
-}
+int CostToGoTable::layers_for(const LoadState& load) { return std::min(load.quiet_from(), load.time_steps() - 1); }
 
 SlotTerms::SlotTerms(const World& world, double term_scale) {
   const std::size_t stride = static_cast<std::size_t>(world.width()) + 2;
@@ -49,15 +47,16 @@ SlotTerms::SlotTerms(const World& world, double term_scale) {
       term[slot * cells + cell] = term_scale * world.eligible_csig(p, k);
       if (!bs_major) bs[slot * cells + cell] = list[k];
     }
-    row_slots[row] = std::max<std::uint16_t>(row_slots[row], static_cast<std::uint16_t>(bs_major ? slots : static_cast<int>(list.size())));
+    row_slots[row] = std::max<std::uint16_t>(
+        row_slots[row], static_cast<std::uint16_t>(bs_major ? slots : static_cast<int>(list.size())));
     std::uint16_t& seg = seg_slots[row * segments_per_row + (cell - row * stride) / kSegment];
     seg = std::max<std::uint16_t>(seg, static_cast<std::uint16_t>(bs_major ? slots : static_cast<int>(list.size())));
   }
 }
 
-CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const SlotTerms> terms,
-                             double gamma, const LoadState& load, int threads, std::size_t parallel_min_cells,
-                             int max_layers, bool float_layers)
+CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const SlotTerms> terms, double gamma,
+                             const LoadState& load, int threads, std::size_t parallel_min_cells, int max_layers,
+                             bool float_layers)
     : goal_(goal),
       width_(world.width()),
       height_(world.height()),
@@ -224,8 +223,8 @@ void min_of_moves(const MoveRows& m, std::size_t i0, std::size_t i1) {
 // (alpha*len + w(q, t+1)) + J(q, t+1). The straight and diagonal candidates
 // of three rows live in a small rolling buffer (9 * stride doubles at
 // `buffers`) that stays in cache; the move loops are branch-free.
-void CostToGoTable::rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor,
-                         const double* j_next, double* j_out, double* buffers) const {
+void CostToGoTable::rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor, const double* j_next,
+                         double* j_out, double* buffers) const {
   const std::size_t s = stride_;
   double* w_ = buffers;
   double* a_ = buffers + 3 * s;
@@ -291,8 +290,8 @@ void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, do
   const long long interior = static_cast<long long>(n_rows) - 2;
   parallel_slices(interior, parts, [&](long long begin, long long end, int part) {
     if (begin < end)
-      rows(static_cast<std::size_t>(begin) + 1, static_cast<std::size_t>(end) + 1, oc.data(), oc_floor, j_next,
-           j_out, &buffers[static_cast<std::size_t>(part) * 9 * s]);
+      rows(static_cast<std::size_t>(begin) + 1, static_cast<std::size_t>(end) + 1, oc.data(), oc_floor, j_next, j_out,
+           &buffers[static_cast<std::size_t>(part) * 9 * s]);
   });
   j_out[padded(goal_)] = 0.0;
 }
@@ -305,12 +304,14 @@ void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
   const int old_flat = t_flat_;
   while (static_cast<int>(layers_.size()) < new_flat) {
     const std::size_t layer_bytes = cells_ * value_bytes_;
-    const std::size_t bytes = (static_cast<std::size_t>(chunk_layers_) * layer_bytes + kHugePage - 1) / kHugePage * kHugePage;
+    const std::size_t bytes =
+        (static_cast<std::size_t>(chunk_layers_) * layer_bytes + kHugePage - 1) / kHugePage * kHugePage;
     void* memory = std::aligned_alloc(kHugePage, bytes);
     if (!memory) throw std::bad_alloc();
     madvise(memory, bytes, MADV_HUGEPAGE);  // a hint; without it, plain pages
     chunks_.emplace_back(static_cast<std::byte*>(memory));
-    for (int k = 0; k < chunk_layers_; ++k) layers_.push_back(chunks_.back().get() + static_cast<std::size_t>(k) * layer_bytes);
+    for (int k = 0; k < chunk_layers_; ++k)
+      layers_.push_back(chunks_.back().get() + static_cast<std::size_t>(k) * layer_bytes);
   }
   t_flat_ = std::max(t_flat_, new_flat);
   stale_until_ = std::max(stale_until_, grew ? t_flat_ : std::min(changed_until, t_flat_));
@@ -323,7 +324,8 @@ void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
   auto floats = [&](int t) { return reinterpret_cast<float*>(layers_[static_cast<std::size_t>(t)]); };
   if (!float_layers_) {
     for (int t = old_flat; t < std::min(bottom, t_flat_); ++t) std::copy(flat_.begin(), flat_.end(), doubles(t));
-    for (int t = top - 1; t >= bottom; --t) layer(load, t, t + 1 >= t_flat_ ? flat_.data() : doubles(t + 1), doubles(t));
+    for (int t = top - 1; t >= bottom; --t)
+      layer(load, t, t + 1 >= t_flat_ ? flat_.data() : doubles(t + 1), doubles(t));
     return;
   }
   // Float layers: the pass runs in double on two rolling layers and stores

@@ -39,8 +39,7 @@ struct StaticCostToGo {
 
 // Backward Dijkstra from the goal over the legal moves, entering node q costs
 // alpha * C_dist + node_cost[q]; and BFS for the fewest steps.
-StaticCostToGo static_cost_to_go(const World& world, int goal, const std::vector<double>& node_cost,
-                                 double alpha);
+StaticCostToGo static_cost_to_go(const World& world, int goal, const std::vector<double>& node_cost, double alpha);
 
 // M(t) for t = 0..T-1 from the per-step lower bound m(t), m(0) unused.
 std::vector<double> prefix_sums(const std::vector<double>& per_step);
@@ -58,9 +57,9 @@ inline float round_down_to_float(double v) {
   const float f = static_cast<float>(v);
   if (!(static_cast<double>(f) > v)) return f;
   const std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
-  if (f > 0) return std::bit_cast<float>(bits - 1);      // +inf -> the largest float
+  if (f > 0) return std::bit_cast<float>(bits - 1);  // +inf -> the largest float
   if (f == 0) return -std::numeric_limits<float>::denorm_min();
-  return std::bit_cast<float>(bits + 1);                 // more negative
+  return std::bit_cast<float>(bits + 1);  // more negative
 }
 
 // The exact cost to go J(p, t) of the load-aware node cost
@@ -113,13 +112,15 @@ struct SlotTerms {
   std::size_t cells = 0;
   int slots = 0;
   bool bs_major = false;
-  std::vector<double> term;         // [slot][cell]
-  std::vector<std::uint16_t> bs;    // [slot][cell]
-  std::vector<std::uint16_t> row_slots;  // per padded row: the deepest cell's count
+  std::vector<double> term;                    // [slot][cell]
+  std::vector<std::uint16_t> bs;               // [slot][cell]
+  std::vector<std::uint16_t> row_slots;        // per padded row: the deepest cell's count
   static constexpr std::size_t kSegment = 64;  // cells of a row segment
   std::size_t segments_per_row = 0;
   std::vector<std::uint16_t> seg_slots;  // per row segment: its deepest cell's count
-  double bytes() const { return static_cast<double>(term.size()) * sizeof(double) + static_cast<double>(bs.size()) * sizeof(std::uint16_t); }
+  double bytes() const {
+    return static_cast<double>(term.size()) * sizeof(double) + static_cast<double>(bs.size()) * sizeof(std::uint16_t);
+  }
 };
 
 class CostToGoTable {
@@ -175,8 +176,8 @@ class CostToGoTable {
   // w(p) for every cell of padded row r (border and impassable cells +inf).
   void node_costs(std::size_t r, const double* oc, double oc_floor, double* w) const;
   void layer(const LoadState& load, int t, const double* j_next, double* j_out) const;
-  void rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor, const double* j_next,
-            double* j_out, double* buffers) const;
+  void rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor, const double* j_next, double* j_out,
+            double* buffers) const;
 
   int goal_;
   int width_, height_;
@@ -197,7 +198,7 @@ class CostToGoTable {
   static constexpr std::size_t kMaskSegment = 64;
   std::size_t segments_per_row_ = 0;
   std::vector<std::uint8_t> segment_masked_;  // per row segment: 1 where diag_blocked_ matters
-  std::vector<double> flat_;          // H_flat per cell
+  std::vector<double> flat_;                  // H_flat per cell
   // Layers live in chunks of several (huge pages where the kernel offers
   // them: first-touch page faults of gigabytes of layers cost more than
   // filling them); growing adds a chunk and never copies.
@@ -206,7 +207,7 @@ class CostToGoTable {
   };
   std::vector<std::unique_ptr<std::byte, FreeChunk>> chunks_;
   int chunk_layers_ = 1;
-  std::vector<std::byte*> layers_;  // [t][cell] of double (or float), t < t_flat_
+  std::vector<std::byte*> layers_;      // [t][cell] of double (or float), t < t_flat_
   std::vector<std::uint32_t> cell_of_;  // node -> padded cell
 };
 

@@ -35,10 +35,14 @@ std::string human_bytes(double bytes) {
   std::ostringstream s;
   const double kb = 1024, mb = kb * 1024, gb = mb * 1024, tb = gb * 1024;
   s << std::fixed << std::setprecision(1);
-  if (bytes >= tb) s << bytes / tb << " TB";
-  else if (bytes >= gb) s << bytes / gb << " GB";
-  else if (bytes >= mb) s << bytes / mb << " MB";
-  else s << std::setprecision(0) << std::ceil(bytes / kb) << " kB";
+  if (bytes >= tb)
+    s << bytes / tb << " TB";
+  else if (bytes >= gb)
+    s << bytes / gb << " GB";
+  else if (bytes >= mb)
+    s << bytes / mb << " MB";
+  else
+    s << std::setprecision(0) << std::ceil(bytes / kb) << " kB";
   return s.str();
 }
 
@@ -61,7 +65,8 @@ MemoryEstimate estimate_memory(const Scenario& s, const Workload& w) {
   const double links = static_cast<double>(s.links.size());
   // Not s.horizon(): this runs before the World checks the grid, and
   // 2 * (width + height) can overflow an int there.
-  const double horizon = s.motion.horizon ? *s.motion.horizon : 2.0 * (static_cast<double>(s.grid.width) + s.grid.height);
+  const double horizon =
+      s.motion.horizon ? *s.motion.horizon : 2.0 * (static_cast<double>(s.grid.width) + s.grid.height);
   const double res = s.grid.resolution_m > 0 ? s.grid.resolution_m : 1.0;
 
   // UAVs: the list, or what the generator will draw (resolve_uavs).
@@ -142,8 +147,7 @@ MemoryEstimate estimate_memory(const Scenario& s, const Workload& w) {
       // RegionTable (region_table.hpp), one at a time: compact index, S and
       // a heap per node, and at most 12-byte states for a 24th of a full
       // table's cell-layers, 4e7 (planners.cpp's caps) or the table budget.
-      const double region_states =
-          std::min({4e7, cells * time_steps / 24, w.table_memory_mb * 1024 * 1024 / 12}) * 12;
+      const double region_states = std::min({4e7, cells * time_steps / 24, w.table_memory_mb * 1024 * 1024 / 12}) * 12;
       add("region table", jobs * (nodes * (kInt + kDouble + 16) + region_states));
     }
   }

@@ -44,10 +44,8 @@ constexpr const MethodInfo& method_info(Method m) { return kMethods[static_cast<
 
 // The paper's four methods, in table order.
 inline constexpr auto kPaperMethods = [] {
-  constexpr std::size_t n =
-      static_cast<std::size_t>(std::count_if(std::begin(kMethods), std::end(kMethods), [](const MethodInfo& i) {
-        return i.paper;
-      }));
+  constexpr std::size_t n = static_cast<std::size_t>(
+      std::count_if(std::begin(kMethods), std::end(kMethods), [](const MethodInfo& i) { return i.paper; }));
   std::array<Method, n> out{};
   std::size_t k = 0;
   for (const MethodInfo& i : kMethods)

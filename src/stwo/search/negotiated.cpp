@@ -15,9 +15,7 @@ constexpr double kInitialPresent = 0.5;  // pres_1
 constexpr double kPresentGrowth = 1.6;   // pres_{r+1} = 1.6 * pres_r
 constexpr double kHistoryGain = 0.5;     // history added per round per unit of overuse
 
-double capacity_mbps(const World& world, int link) {
-  return world.scenario().links[link].capacity_gbps * 1000.0;
-}
+double capacity_mbps(const World& world, int link) { return world.scenario().links[link].capacity_gbps * 1000.0; }
 
 // U_max^own(b, t): Eq. (5) with `rate_mbps` added on every link of P_b.
 double own_u_max(const World& world, const LoadState& load, double rate_mbps, int bs, int t) {
@@ -76,14 +74,12 @@ Candidate assess(const World& world, std::vector<UavPlan> uavs) {
   return c;
 }
 
-auto rank(const Candidate& c) {
-  return std::make_tuple(c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost);
-}
+auto rank(const Candidate& c) { return std::make_tuple(c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost); }
 
 }  // namespace
 
 double negotiated_choice_cost(const World& world, const LoadState& others, double rate_mbps, double present_factor,
-                       const std::vector<std::vector<double>>& history, int node, int b, int t) {
+                              const std::vector<std::vector<double>>& history, int node, int b, int t) {
   const auto& cost = world.scenario().cost;
   const double u = own_u_max(world, others, rate_mbps, b, t);
   double hist = 0.0;
@@ -93,9 +89,8 @@ double negotiated_choice_cost(const World& world, const LoadState& others, doubl
          cost.gamma * (optical_cost(u, cost.theta, cost.k) + present_factor * std::max(0.0, u - 1.0) + hist);
 }
 
-Serving negotiated_serve(const World& world, const LoadState& others, double rate_mbps,
-                         double present_factor, const std::vector<std::vector<double>>& history,
-                         int node, int t) {
+Serving negotiated_serve(const World& world, const LoadState& others, double rate_mbps, double present_factor,
+                         const std::vector<std::vector<double>>& history, int node, int t) {
   int best = -1;
   double best_c = 0.0;
   for (int b : world.eligible(node)) {
@@ -130,8 +125,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
   std::vector<std::vector<double>> history(world.link_count(), std::vector<double>(steps, 0.0));
   auto add_history = [&] {
     for (int l = 0; l < world.link_count(); ++l)
-      for (int t = 0; t < steps; ++t)
-        history[l][t] += kHistoryGain * std::max(0.0, load.utilization(l, t) - 1.0);
+      for (int t = 0; t < steps; ++t) history[l][t] += kHistoryGain * std::max(0.0, load.utilization(l, t) - 1.0);
   };
   add_history();
 
@@ -174,8 +168,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       for (auto& [g, slot] : tables) slot.changed_until = std::max(slot.changed_until, old.arrival + 1);
       const int goal = nodes[k].goal;
       auto it = to_go.find(goal);
-      if (it == to_go.end())
-        it = to_go.emplace(goal, static_cost_to_go(world, goal, static_part, s.cost.alpha)).first;
+      if (it == to_go.end()) it = to_go.emplace(goal, static_cost_to_go(world, goal, static_part, s.cost.alpha)).first;
       const CostToGoTable* table = nullptr;
       if (options.use_tables) {
         auto slot = tables.find(goal);
@@ -214,8 +207,8 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       current[k] = std::move(p);
     }
     Candidate c = assess(world, current);
-    out.rounds.push_back({round, c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost,
-                          c.metrics.avg_length_m, c.metrics.makespan, changed});
+    out.rounds.push_back({round, c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost, c.metrics.avg_length_m,
+                          c.metrics.makespan, changed});
     if (rank(c) < rank(best)) best = std::move(c);
     if (changed == 0) break;
     add_history();

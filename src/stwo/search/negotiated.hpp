@@ -38,9 +38,8 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options);
 // The negotiated step cost's node part at (node, t) for a UAV of `rate_mbps`
 // under `others` (the load of every other UAV) with the given factors and
 // history [link][t] (empty: none). Exposed for the tests' brute force.
-Serving negotiated_serve(const World& world, const LoadState& others, double rate_mbps,
-                         double present_factor, const std::vector<std::vector<double>>& history,
-                         int node, int t);
+Serving negotiated_serve(const World& world, const LoadState& others, double rate_mbps, double present_factor,
+                         const std::vector<std::vector<double>>& history, int node, int t);
 
 // The same for one eligible BS b (what negotiated_serve minimises over b).
 double negotiated_choice_cost(const World& world, const LoadState& others, double rate_mbps, double present_factor,

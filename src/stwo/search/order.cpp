@@ -17,17 +17,20 @@ std::optional<PlanOrder> parse_order(const std::string& text) {
   if (text.rfind(prefix, 0) != 0 || text.size() == prefix.size() || text.size() > prefix.size() + 19)
     return std::nullopt;
   const std::string digits = text.substr(prefix.size());
-  if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
-    return std::nullopt;
+  if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
   return PlanOrder{PlanOrder::Kind::Random, std::stoull(digits)};
 }
 
 std::string order_name(const PlanOrder& order) {
   switch (order.kind) {
-    case PlanOrder::Kind::Given: return "given";
-    case PlanOrder::Kind::LongestFirst: return "longest-first";
-    case PlanOrder::Kind::ShortestFirst: return "shortest-first";
-    case PlanOrder::Kind::Random: return "random:" + std::to_string(order.seed);
+    case PlanOrder::Kind::Given:
+      return "given";
+    case PlanOrder::Kind::LongestFirst:
+      return "longest-first";
+    case PlanOrder::Kind::ShortestFirst:
+      return "shortest-first";
+    case PlanOrder::Kind::Random:
+      return "random:" + std::to_string(order.seed);
   }
   return "?";
 }
@@ -54,9 +57,8 @@ std::vector<int> planning_order(const World& world, const PlanOrder& order) {
     length[k] = it->second[nodes[k].start];
   }
   const bool longest = order.kind == PlanOrder::Kind::LongestFirst;
-  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
-    return longest ? length[a] > length[b] : length[a] < length[b];
-  });
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](int a, int b) { return longest ? length[a] > length[b] : length[a] < length[b]; });
   return idx;
 }
 

@@ -29,8 +29,8 @@ std::string where(const UavSpec& u, std::size_t k) {
   return s.str();
 }
 
-void require_reachable(const StaticCostToGo& to_goal, const UavNodes& nodes, int horizon,
-                       const UavSpec& spec, std::size_t k) {
+void require_reachable(const StaticCostToGo& to_goal, const UavNodes& nodes, int horizon, const UavSpec& spec,
+                       std::size_t k) {
   const int need = to_goal.steps[nodes.start];
   if (need == kUnreachable)
     throw InputError(where(spec, k) +
@@ -42,16 +42,14 @@ void require_reachable(const StaticCostToGo& to_goal, const UavNodes& nodes, int
 }
 
 template <class Policy>
-HeuristicParts parts_for(const World& world, const Policy& policy, int steps, int goal,
-                         bool with_table) {
+HeuristicParts parts_for(const World& world, const Policy& policy, int steps, int goal, bool with_table) {
   HeuristicParts parts;
-  parts.to_go = static_cost_to_go(world, goal, static_lower_bounds(world, policy),
-                                  world.scenario().cost.alpha);
+  parts.to_go = static_cost_to_go(world, goal, static_lower_bounds(world, policy), world.scenario().cost.alpha);
   parts.time_prefix = time_prefix(policy, steps);
   if constexpr (LoadAwarePolicy<Policy>)
     if (with_table)
-      parts.table.emplace(world, goal, std::make_shared<const SlotTerms>(world, policy.term_scale()),
-                          policy.gamma(), policy.load());
+      parts.table.emplace(world, goal, std::make_shared<const SlotTerms>(world, policy.term_scale()), policy.gamma(),
+                          policy.load());
   return parts;
 }
 
@@ -83,8 +81,8 @@ UavPlan uav_plan(const World& world, const UavSpec& spec, SearchResult r) {
 // those before it (sequential) or alone, with the cheapest exact bound the
 // cost-to-go cache has for it.
 template <class Policy>
-void plan_all(const World& world, const Policy& policy, LoadState& load, bool sequential,
-              PlanResult& out, const PlanOptions& options) {
+void plan_all(const World& world, const Policy& policy, LoadState& load, bool sequential, PlanResult& out,
+              const PlanOptions& options) {
   const auto& scenario = world.scenario();
   const auto nodes = validate_uavs(world);
   CostToGoCache<Policy> cache(world, policy, load, nodes, sequential, options);
@@ -97,8 +95,8 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     require_reachable(cache.static_bound(nodes[k].goal), nodes[k], scenario.horizon(), spec, k);
     SearchResult r = cache.search(nodes[k], spec, out);
     if (!r.found)
-      throw InputError(where(spec, k) + ": no path reaches the goal within motion.horizon = " +
-                       std::to_string(scenario.horizon()));
+      throw InputError(where(spec, k) +
+                       ": no path reaches the goal within motion.horizon = " + std::to_string(scenario.horizon()));
     UavPlan p = uav_plan(world, spec, std::move(r));
     out.expansions += p.expansions;
     if (sequential) {
@@ -129,11 +127,9 @@ PlanResult plan(const World& world, Method method, const PlanOptions& options) {
   out.method = method;
   out.suboptimality = options.suboptimality;
   LoadState load(world, time_steps_needed(world));
-  with_policy(method, world, load, [&](const auto& policy) {
-    plan_all(world, policy, load, uses_load_feedback(method), out, options);
-  });
-  out.wall_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  with_policy(method, world, load,
+              [&](const auto& policy) { plan_all(world, policy, load, uses_load_feedback(method), out, options); });
+  out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 
@@ -149,32 +145,29 @@ void check_plannable(const World& world) {
   }
 }
 
-HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,
-                               bool with_table) {
+HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal, bool with_table) {
   const int steps = load.time_steps();
-  return with_policy(method, world, load, [&](const auto& policy) {
-    return parts_for(world, policy, steps, goal, with_table);
-  });
+  return with_policy(method, world, load,
+                     [&](const auto& policy) { return parts_for(world, policy, steps, goal, with_table); });
 }
 
 namespace {
 template <class Policy>
-SearchResult plan_one_with(const World& world, const Policy& policy, const LoadState& load,
-                           int index, bool use_table, double suboptimality) {
+SearchResult plan_one_with(const World& world, const Policy& policy, const LoadState& load, int index, bool use_table,
+                           double suboptimality) {
   const auto nodes = validate_uavs(world);
   const auto& spec = world.scenario().uavs.at(index);
   const HeuristicParts parts = parts_for(world, policy, load.time_steps(), nodes[index].goal, use_table);
   SearchArena arena;
   return plan_search(world, policy, parts.view(),
-                          SearchQuery{nodes[index].start, nodes[index].goal, spec.departure,
-                                      world.scenario().horizon(), world.scenario().motion.allow_wait,
-                                      1.0 + suboptimality},
-                          arena);
+                     SearchQuery{nodes[index].start, nodes[index].goal, spec.departure, world.scenario().horizon(),
+                                 world.scenario().motion.allow_wait, 1.0 + suboptimality},
+                     arena);
 }
 }  // namespace
 
-SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
-                      bool use_table, double suboptimality) {
+SearchResult plan_one(const World& world, Method method, const LoadState& load, int index, bool use_table,
+                      double suboptimality) {
   return with_policy(method, world, load, [&](const auto& policy) {
     return plan_one_with(world, policy, load, index, use_table, suboptimality);
   });
@@ -184,8 +177,7 @@ Serving serve_for(Method method, const World& world, const LoadState& load, int 
   return with_policy(method, world, load, [&](const auto& policy) { return policy.serve(node, t); });
 }
 
-std::optional<double> choice_cost(Method method, const World& world, const LoadState& load, int node, int t,
-                                  int bs) {
+std::optional<double> choice_cost(Method method, const World& world, const LoadState& load, int node, int t, int bs) {
   std::optional<double> cost;
   with_policy(method, world, load, [&](const auto& policy) {
     policy.for_each_choice(node, t, [&](int, int b, double c) {

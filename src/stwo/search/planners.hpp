@@ -38,21 +38,21 @@ struct PlanResult {
   Method method = Method::Stwo;
   std::vector<UavPlan> uavs;
   std::int64_t expansions = 0;
-  int table_builds = 0;   // exact cost-to-go tables built
-  int table_updates = 0;  // incremental table updates
-  bool table_fallback = false;  // some goal outgrew the table memory budget
-  bool tables_truncated = false;  // some table kept fewer layers than its load spans (budget)
-  int region_tables = 0;        // UAVs searched with a region table
-  int stale_searches = 0;       // UAVs planned on a stale table, its update skipped
+  int table_builds = 0;               // exact cost-to-go tables built
+  int table_updates = 0;              // incremental table updates
+  bool table_fallback = false;        // some goal outgrew the table memory budget
+  bool tables_truncated = false;      // some table kept fewer layers than its load spans (budget)
+  int region_tables = 0;              // UAVs searched with a region table
+  int stale_searches = 0;             // UAVs planned on a stale table, its update skipped
   std::int64_t stale_expansions = 0;  // expansions of stale-table tries that ran out
-  double region_states = 0;     // their states, summed
-  int table_searches = 0;       // UAVs searched on an up-to-date goal table
-  int plain_searches = 0;       // UAVs searched with the plain bound alone
-  int coarse_solves = 0;        // UAVs solved by the coarse-bounded DP
-  int coarse_rounds = 0;        // its DP runs (U raised coarse_rounds - coarse_solves times)
-  double coarse_states = 0;     // states of those runs, summed
-  int coarse_block = 0;         // its block size K (0: unused)
-  double suboptimality = 0;     // the EPS the plan ran with (0: exact)
+  double region_states = 0;           // their states, summed
+  int table_searches = 0;             // UAVs searched on an up-to-date goal table
+  int plain_searches = 0;             // UAVs searched with the plain bound alone
+  int coarse_solves = 0;              // UAVs solved by the coarse-bounded DP
+  int coarse_rounds = 0;              // its DP runs (U raised coarse_rounds - coarse_solves times)
+  double coarse_states = 0;           // states of those runs, summed
+  int coarse_block = 0;               // its block size K (0: unused)
+  double suboptimality = 0;           // the EPS the plan ran with (0: exact)
   double wall_ms = 0;
   // Scenario indices in the order they were planned (uavs stay in scenario order).
   std::vector<int> planning_order;
@@ -93,9 +93,7 @@ struct PlanOptions {
   // STWO-NC, for tests: called after each re-plan with the UAV's index, the
   // other UAVs' load, the present factor, the history [link][t] and the new
   // plan (whose cost is the search's cost under the negotiated step cost).
-  std::function<void(int, const LoadState&, double, const std::vector<std::vector<double>>&,
-                     const UavPlan&)>
-      on_replan;
+  std::function<void(int, const LoadState&, double, const std::vector<std::vector<double>>&, const UavPlan&)> on_replan;
   // 0: exact (the default). EPS > 0: every UAV's cost is at most (1 + EPS)
   // times its optimum under the load it saw (weighted A*, search.hpp). The
   // tables are kept as in the exact mode (updated, or tried stale first
@@ -118,7 +116,6 @@ struct PlanOptions {
   // whose engine_memory_bytes() exceed this many MiB.
   double memory_budget_mb = 0;
 };
-
 
 // What the engine's large arrays need for planning the world's UAVs with
 // `method` and `options` (bytes): the compiled World (sparse radio lists,
@@ -165,15 +162,14 @@ struct HeuristicParts {
   std::optional<CostToGoTable> table;
   Heuristic view() const { return {&to_go, &time_prefix, table ? &*table : nullptr}; }
 };
-HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal,
-                               bool with_table);
+HeuristicParts heuristic_parts(Method method, const World& world, const LoadState& load, int goal, bool with_table);
 
 // The search a plan runs for UAV `index` alone under `load` (tests and tools):
 // with use_table false, the plain bound only. It takes `load` as it is (the
 // caller sets its own rate for cost.count_own_traffic) and, with a handover
 // cost, searches without plan()'s stay bound (exact, with more effort).
-SearchResult plan_one(const World& world, Method method, const LoadState& load, int index,
-                      bool use_table, double suboptimality = 0);
+SearchResult plan_one(const World& world, Method method, const LoadState& load, int index, bool use_table,
+                      double suboptimality = 0);
 
 // The node part of the step cost for `method` at (node, t) under `load`,
 // through the same policy objects the search uses.
@@ -182,7 +178,6 @@ Serving serve_for(Method method, const World& world, const LoadState& load, int 
 // With a handover cost: the node cost of serving (node, t) from `bs`, one of
 // the choices the method's search may make there (for_each_choice), or
 // nullopt when it may not serve from `bs` there.
-std::optional<double> choice_cost(Method method, const World& world, const LoadState& load, int node, int t,
-                                  int bs);
+std::optional<double> choice_cost(Method method, const World& world, const LoadState& load, int node, int t, int bs);
 
 }  // namespace stwo

@@ -71,8 +71,7 @@ class SignalPolicy {
 // the exact cost-to-go tables (heuristic.hpp). The values are bit-identical to serve().
 class OpticalPolicy {
  public:
-  OpticalPolicy(const World& w, const LoadState& load)
-      : world_(w), load_(load), gamma_(w.scenario().cost.gamma) {}
+  OpticalPolicy(const World& w, const LoadState& load) : world_(w), load_(load), gamma_(w.scenario().cost.gamma) {}
   Serving serve(int node, int t) const {
     const double* copt = load_.c_opt_row(t);
     const double least = load_.min_c_opt(t);
@@ -89,7 +88,8 @@ class OpticalPolicy {
   void for_each_choice(int node, int t, F&& f) const {
     const double* copt = load_.c_opt_row(t);
     const auto list = world_.eligible(node);
-    for (std::size_t k = 0; k < list.size(); ++k) f(static_cast<int>(k), static_cast<int>(list[k]), gamma_ * copt[list[k]]);
+    for (std::size_t k = 0; k < list.size(); ++k)
+      f(static_cast<int>(k), static_cast<int>(list[k]), gamma_ * copt[list[k]]);
   }
   template <class F>
   void for_each_static_choice(int node, F&& f) const {
@@ -190,12 +190,17 @@ std::vector<double> time_prefix(const Policy& policy, int steps) {
 template <class F>
 decltype(auto) with_policy(Method method, const World& world, const LoadState& load, F&& f) {
   switch (method) {
-    case Method::Vanilla: return f(VanillaPolicy(world));
-    case Method::Signal: return f(SignalPolicy(world));
-    case Method::Optical: return f(OpticalPolicy(world, load));
-    case Method::Stwo: return f(StwoPolicy(world, load));
+    case Method::Vanilla:
+      return f(VanillaPolicy(world));
+    case Method::Signal:
+      return f(SignalPolicy(world));
+    case Method::Optical:
+      return f(OpticalPolicy(world, load));
+    case Method::Stwo:
+      return f(StwoPolicy(world, load));
     // NC's searches run in negotiated.cpp; elsewhere (tools, tests) its base cost is STWO's.
-    case Method::Nc: return f(StwoPolicy(world, load));
+    case Method::Nc:
+      return f(StwoPolicy(world, load));
   }
   throw std::logic_error("unknown method");
 }

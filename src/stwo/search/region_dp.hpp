@@ -50,11 +50,11 @@ struct RegionDpQuery {
 
 struct RegionDpResult {
   bool found = false;
-  bool capped = false;          // stopped at max_states (nothing proven)
+  bool capped = false;  // stopped at max_states (nothing proven)
   double cost = 0.0;
   double next_upper = std::numeric_limits<double>::infinity();  // not found: C* >= this
-  std::vector<int> nodes;       // departure .. arrival
-  std::size_t states = 0;       // states entered in all layers
+  std::vector<int> nodes;                                       // departure .. arrival
+  std::size_t states = 0;                                       // states entered in all layers
 };
 
 class RegionDp {
@@ -83,8 +83,8 @@ class RegionDp {
 };
 
 template <class Policy, class Bound>
-RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bound& h,
-                             const StaticCostToGo& to_goal, const RegionDpQuery& q) {
+RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
+                             const RegionDpQuery& q) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::size_t n_nodes = static_cast<std::size_t>(world.node_count());
   if (touch_.size() != n_nodes) {

@@ -21,9 +21,8 @@ void RegionTable::clear() {
   volume_ = 0;
 }
 
-bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,
-                          const std::vector<double>& static_cost, int start, int departure, int horizon,
-                          double upper, std::size_t max_states) {
+bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal, const std::vector<double>& static_cost,
+                          int start, int departure, int horizon, double upper, std::size_t max_states) {
   const std::size_t n_nodes = static_cast<std::size_t>(world.node_count());
   if (compact_.size() != n_nodes) {
     compact_.assign(n_nodes, -1);
@@ -85,8 +84,7 @@ bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,
       if (!(mask & (1u << m))) continue;
       const int q = world.move_target(p, m);
       const double c = s + (alpha * world.move_length(m) + static_cost[static_cast<std::size_t>(q)]);
-      if (!(c + to_goal.cost[static_cast<std::size_t>(q)] <= limit) || c >= s_[static_cast<std::size_t>(q)])
-        continue;
+      if (!(c + to_goal.cost[static_cast<std::size_t>(q)] <= limit) || c >= s_[static_cast<std::size_t>(q)]) continue;
       if (s_[static_cast<std::size_t>(q)] == kInf) seen.push_back(q);
       s_[static_cast<std::size_t>(q)] = c;
       open.push({c, q});
@@ -159,7 +157,8 @@ bool RegionTable::prepare(const World& world, const StaticCostToGo& to_goal,
     const int p = nodes_[c];
     const std::uint8_t mask = world.move_mask(p);
     for (int m = 0; m < kMoveCount; ++m)
-      if (mask & (1u << m)) next_[c * 9 + static_cast<std::size_t>(m)] = compact_[static_cast<std::size_t>(world.move_target(p, m))];
+      if (mask & (1u << m))
+        next_[c * 9 + static_cast<std::size_t>(m)] = compact_[static_cast<std::size_t>(world.move_target(p, m))];
     if (allow_wait) next_[c * 9 + kWait] = static_cast<std::int32_t>(c);
   }
   return true;

@@ -40,8 +40,8 @@ class RegionTable {
   // to to_goal.goal for paths costing at most `upper` (see above): the
   // bounded Dijkstra and the windows, not yet the values. Returns false
   // (and leaves the table empty) when the region would exceed `max_states`.
-  bool prepare(const World& world, const StaticCostToGo& to_goal, const std::vector<double>& static_cost,
-               int start, int departure, int horizon, double upper, std::size_t max_states);
+  bool prepare(const World& world, const StaticCostToGo& to_goal, const std::vector<double>& static_cost, int start,
+               int departure, int horizon, double upper, std::size_t max_states);
 
   // Fills J_R from the node costs w(q, t) = policy.serve(q, t).cost, the
   // values the search itself adds, summed as the search sums them.
@@ -68,15 +68,15 @@ class RegionTable {
   int departure_ = 0;
   int goal_ = -1;
   std::size_t volume_ = 0;
-  std::vector<std::int32_t> compact_;        // node -> region cell, -1 outside (node_count)
-  std::vector<double> s_;                    // S per node during prepare (node_count)
-  std::vector<int> nodes_;                   // region cell -> node
-  std::vector<int> lo_, hi_;                 // window of tau per cell
-  std::vector<std::size_t> offset_;          // start of the cell's values in j_
-  std::vector<std::int32_t> next_;           // [cell][move 0..8]: neighbour cell or -1
-  std::vector<std::uint32_t> layer_start_;   // cells active at tau: by_layer_[layer_start_[tau] ..]
+  std::vector<std::int32_t> compact_;       // node -> region cell, -1 outside (node_count)
+  std::vector<double> s_;                   // S per node during prepare (node_count)
+  std::vector<int> nodes_;                  // region cell -> node
+  std::vector<int> lo_, hi_;                // window of tau per cell
+  std::vector<std::size_t> offset_;         // start of the cell's values in j_
+  std::vector<std::int32_t> next_;          // [cell][move 0..8]: neighbour cell or -1
+  std::vector<std::uint32_t> layer_start_;  // cells active at tau: by_layer_[layer_start_[tau] ..]
   std::vector<std::uint32_t> by_layer_;
-  std::vector<double> j_;                    // J_R per (cell, tau in window)
+  std::vector<double> j_;                                 // J_R per (cell, tau in window)
   std::vector<double> a_straight_, a_diagonal_, a_wait_;  // step sums into the next layer
 };
 
@@ -149,8 +149,7 @@ double static_path_cost(const World& world, const Policy& policy, const StaticCo
       const double c = (alpha * world.move_length(m) + static_part[q]) + h.cost[q];
       if (h.steps[q] < h.steps[p] ? c <= best_c : c < best_c) best = q, best_c = c;
     }
-    if (best < 0 || best_c == std::numeric_limits<double>::infinity())
-      return std::numeric_limits<double>::infinity();
+    if (best < 0 || best_c == std::numeric_limits<double>::infinity()) return std::numeric_limits<double>::infinity();
     cost += alpha * world.move_length(world.move_between(p, best)) + policy.serve(best, departure + tau).cost;
     p = best;
   }

@@ -46,7 +46,8 @@ class StateTable {
       width_ = world.width();
       height_ = world.height();
       const int tiles_x = (width_ + kTile - 1) / kTile;
-      tiles_per_layer_ = static_cast<std::uint64_t>(tiles_x) * static_cast<std::uint64_t>((height_ + kTile - 1) / kTile);
+      tiles_per_layer_ =
+          static_cast<std::uint64_t>(tiles_x) * static_cast<std::uint64_t>((height_ + kTile - 1) / kTile);
       tile_of_.resize(static_cast<std::size_t>(world.node_count()));
       in_tile_.resize(tile_of_.size());
       for (int n = 0; n < world.node_count(); ++n) {
@@ -56,7 +57,8 @@ class StateTable {
       }
       pages_.clear();
     }
-    const std::size_t pages = static_cast<std::size_t>((static_cast<std::uint64_t>(layers) / kSteps + 1) * tiles_per_layer_);
+    const std::size_t pages =
+        static_cast<std::size_t>((static_cast<std::uint64_t>(layers) / kSteps + 1) * tiles_per_layer_);
     if (pages_.size() < pages) pages_.resize(pages);
     ++stamp_;
   }
@@ -71,8 +73,8 @@ class StateTable {
   }
 
  private:
-  static constexpr int kTile = 8;             // nodes along x and y
-  static constexpr std::uint64_t kSteps = 4;  // time steps
+  static constexpr int kTile = 8;                                     // nodes along x and y
+  static constexpr std::uint64_t kSteps = 4;                          // time steps
   static constexpr std::uint64_t kPageSize = kTile * kTile * kSteps;  // 256 entries, 4 KiB
   int width_ = -1, height_ = -1;
   int slots_ = 1;
@@ -168,7 +170,7 @@ struct SearchQuery {
 
 struct SearchResult {
   bool found = false;
-  bool capped = false;  // stopped at SearchQuery::max_expansions
+  bool capped = false;       // stopped at SearchQuery::max_expansions
   std::vector<int> nodes;    // one per step, departure .. arrival
   std::vector<int> serving;  // serving BS per step
   double cost = 0.0;
@@ -203,8 +205,7 @@ struct Heuristic {
     return stay ? stay->raise(h0, node, t, bs, *stay_time) : h0;
   }
   double operator()(int node, int t) const {
-    const double simple =
-        to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
+    const double simple = to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
     if (region) return std::max(simple, region->at(node, t));
     if (coarse) return std::max({simple, coarse->at(node, t), increment->at(node, t)});
     return table ? std::max(simple, table->at(node, t)) : simple;
@@ -223,8 +224,8 @@ struct Heuristic {
 // (serve()). h stays consistent: it is a lower bound of the cost without H
 // under the cheapest choice at every step, and H >= 0 only adds.
 template <SearchPolicy Policy, bool kHandover = false>
-SearchResult space_time_astar(const World& world, const Policy& policy, const Heuristic& h,
-                              const SearchQuery& q, SearchArena& arena) {
+SearchResult space_time_astar(const World& world, const Policy& policy, const Heuristic& h, const SearchQuery& q,
+                              SearchArena& arena) {
   SearchResult result;
   const std::uint64_t n_nodes = static_cast<std::uint64_t>(world.node_count());
   const double alpha = world.scenario().cost.alpha;
@@ -259,8 +260,8 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
   {
     auto& e = arena.table.at(q.start, 0, start_slot);
     e = {0.0, stamp, static_cast<std::uint8_t>(kWait), 0};
-    arena.open.push({key(f_start), 0.0,
-                     static_cast<std::uint64_t>(q.start) * n_slots + static_cast<std::uint64_t>(start_slot)});
+    arena.open.push(
+        {key(f_start), 0.0, static_cast<std::uint64_t>(q.start) * n_slots + static_cast<std::uint64_t>(start_slot)});
   }
   const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
   std::uint64_t goal_state = 0;
@@ -381,8 +382,8 @@ SearchResult space_time_astar(const World& world, const Policy& policy, const He
 // is part of the state (at most 256 eligible BSs per node, the width of a
 // parent slot), else the plain (node, t) search.
 template <SearchPolicy Policy>
-SearchResult plan_search(const World& world, const Policy& policy, const Heuristic& h,
-                         const SearchQuery& q, SearchArena& arena) {
+SearchResult plan_search(const World& world, const Policy& policy, const Heuristic& h, const SearchQuery& q,
+                         SearchArena& arena) {
   if (world.scenario().cost.handover_cost > 0) {
     if (world.max_eligible() > 256)
       throw InputError("cost.handover_cost: a node has " + std::to_string(world.max_eligible()) +

@@ -12,9 +12,9 @@ namespace stwo {
 struct SpecPlanner::Goal {
   StaticCostToGo to_go;
   std::unique_ptr<CostToGoTable> table;
-  int changed_until = 0;     // load changed below this step since the table's last update
-  bool released = false;     // ... and some of it was released
-  int time_steps = 0;        // of the load the table was built for
+  int changed_until = 0;  // load changed below this step since the table's last update
+  bool released = false;  // ... and some of it was released
+  int time_steps = 0;     // of the load the table was built for
   double own_rate = 0;
 };
 
@@ -58,8 +58,8 @@ SearchResult SpecPlanner::plan(const LoadState& load, const UavSpec& spec) {
       // rebuilt where the load arrays or the own rate changed under it.
       if (!g.table || g.time_steps != load.time_steps() || g.own_rate != load.own_rate()) {
         const double per_layer = CostToGoTable::bytes_for(world_, 1, false);
-        const int layer_cap = static_cast<int>(
-            std::clamp(std::floor(table_memory_mb_ * 1024.0 * 1024.0 / per_layer), 1.0, 1e9));
+        const int layer_cap =
+            static_cast<int>(std::clamp(std::floor(table_memory_mb_ * 1024.0 * 1024.0 / per_layer), 1.0, 1e9));
         g.table = std::make_unique<CostToGoTable>(
             world_, goal, std::make_shared<const SlotTerms>(world_, policy.term_scale()), policy.gamma(), load,
             resolve_threads(0), CostToGoTable::kParallelMinCells, layer_cap, false);

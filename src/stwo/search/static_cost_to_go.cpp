@@ -10,8 +10,7 @@
 
 namespace stwo {
 
-StaticCostToGo static_cost_to_go(const World& world, int goal, const std::vector<double>& node_cost,
-                                 double alpha) {
+StaticCostToGo static_cost_to_go(const World& world, int goal, const std::vector<double>& node_cost, double alpha) {
   const int n_nodes = world.node_count();
   StaticCostToGo out;
   out.goal = goal;

@@ -49,7 +49,8 @@ void send_error(httplib::Response& res, int status, const std::string& what) { s
 // Equal-time comparison, so that the token cannot be guessed byte by byte.
 bool same_secret(const std::string& a, const std::string& b) {
   unsigned char diff = a.size() == b.size() ? 0 : 1;
-  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i % (b.empty() ? 1 : b.size())]);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    diff |= static_cast<unsigned char>(a[i] ^ b[i % (b.empty() ? 1 : b.size())]);
   return diff == 0 && !b.empty();
 }
 
@@ -94,7 +95,8 @@ int serve_http(Service& service, const ServerOptions& options) {
   svr.set_keep_alive_max_count(1000);  // httplib's 5 makes busy clients reconnect often
   const std::string token = options.token;
   svr.set_pre_routing_handler([token](const httplib::Request& req, httplib::Response& res) {
-    if (token.empty() || (req.method == "GET" && req.path == "/v1/health")) return httplib::Server::HandlerResponse::Unhandled;
+    if (token.empty() || (req.method == "GET" && req.path == "/v1/health"))
+      return httplib::Server::HandlerResponse::Unhandled;
     const std::string auth = req.get_header_value("Authorization");
     const std::string prefix = "Bearer ";
     if (auth.compare(0, prefix.size(), prefix) == 0 && same_secret(auth.substr(prefix.size()), token))
@@ -106,7 +108,7 @@ int serve_http(Service& service, const ServerOptions& options) {
   // Statuses httplib sets itself (404 of an unknown path, 413, 400 of a bad request line).
   svr.set_error_handler([](const httplib::Request&, httplib::Response& res) {
     if (!res.body.empty()) return;
-    const std::string what = res.status == 413 ? "(body): larger than --max-body-kb"
+    const std::string what = res.status == 413   ? "(body): larger than --max-body-kb"
                              : res.status == 404 ? "no such endpoint"
                                                  : std::string("HTTP ") + std::to_string(res.status);
     send_error(res, res.status, what);
@@ -114,26 +116,27 @@ int serve_http(Service& service, const ServerOptions& options) {
 
   svr.Get("/v1/health", guarded([&](const httplib::Request&, httplib::Response& res) { send(res, service.health()); }));
   svr.Post("/v1/flights", guarded([&](const httplib::Request& req, httplib::Response& res) {
-    if (req.has_header("Idempotency-Key") && req.get_header_value("Idempotency-Key").empty())
-      return send_error(res, 400, "Idempotency-Key: expected 1-128 printable ASCII characters");
-    send(res, service.book(req.body, req.get_header_value("Idempotency-Key")));
-  }));
+             if (req.has_header("Idempotency-Key") && req.get_header_value("Idempotency-Key").empty())
+               return send_error(res, 400, "Idempotency-Key: expected 1-128 printable ASCII characters");
+             send(res, service.book(req.body, req.get_header_value("Idempotency-Key")));
+           }));
   svr.Get("/v1/flights", guarded([&](const httplib::Request&, httplib::Response& res) { send(res, service.list()); }));
   svr.Get(R"(/v1/flights/([^/]+))", guarded([&](const httplib::Request& req, httplib::Response& res) {
-    send(res, service.get(req.matches[1]));
-  }));
+            send(res, service.get(req.matches[1]));
+          }));
   svr.Delete(R"(/v1/flights/([^/]+))", guarded([&](const httplib::Request& req, httplib::Response& res) {
-    send(res, service.cancel(req.matches[1]));
-  }));
+               send(res, service.cancel(req.matches[1]));
+             }));
   svr.Get("/v1/result", guarded([&](const httplib::Request&, httplib::Response& res) { send(res, service.result()); }));
-  svr.Get("/v1/metrics", guarded([&](const httplib::Request&, httplib::Response& res) { send(res, service.metrics()); }));
+  svr.Get("/v1/metrics",
+          guarded([&](const httplib::Request&, httplib::Response& res) { send(res, service.metrics()); }));
   svr.Get(R"(/v1/links/([^/]+))", guarded([&](const httplib::Request& req, httplib::Response& res) {
-    send(res, service.link(req.matches[1], step_param(req, "from"), step_param(req, "to")));
-  }));
+            send(res, service.link(req.matches[1], step_param(req, "from"), step_param(req, "to")));
+          }));
   svr.Get("/", guarded([&](const httplib::Request&, httplib::Response& res) {
-    res.set_header("Cache-Control", "no-store");
-    res.set_content(service.report_page(), "text/html; charset=utf-8");
-  }));
+            res.set_header("Cache-Control", "no-store");
+            res.set_content(service.report_page(), "text/html; charset=utf-8");
+          }));
 
   // cpp-httplib listens with a backlog of 5: with more clients connecting at
   // once, the kernel drops their SYNs and they retry a second later. The

@@ -137,7 +137,8 @@ Evaluation evaluate_events(const World& world, Method method, const std::vector<
     const json& event = events[i];
     const std::string where = "events[" + std::to_string(i) + "]";
     const bool booking = event.is_object() && event.size() == 1 && event.contains("book") && event["book"].is_string();
-    const bool cancel = event.is_object() && event.size() == 1 && event.contains("cancel") && event["cancel"].is_string();
+    const bool cancel =
+        event.is_object() && event.size() == 1 && event.contains("cancel") && event["cancel"].is_string();
     if (!booking && !cancel) {
       ev.problems.push_back(where + ": expected {\"book\": id} or {\"cancel\": id}");
       continue;
@@ -160,8 +161,8 @@ Evaluation evaluate_events(const World& world, Method method, const std::vector<
       const double cost = path_cost(world, method, load, e, who, ev.problems, length);
       if (ev.problems.size() > before) continue;  // not added: its shape is wrong
       if (!close(cost, e.reported_cost))
-        ev.problems.push_back(who + ": reported cost " + json(e.reported_cost).dump() +
-                              " but the path costs " + json(cost).dump() + " under the load at its booking");
+        ev.problems.push_back(who + ": reported cost " + json(e.reported_cost).dump() + " but the path costs " +
+                              json(cost).dump() + " under the load at its booking");
       if (!e.cancelled) {
         ev.costs[it->second] = cost;
         ev.lengths_m[it->second] = length;

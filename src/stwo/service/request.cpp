@@ -35,7 +35,8 @@ int node_of(const World& world, Point2 p, const std::string& field) {
   const int n = world.snap(p);
   if (n < 0) fail(field, point_text(p) + " is outside the grid");
   if (world.no_fly(n)) fail(field, point_text(p) + " is inside a building taller than the flight altitude");
-  if (world.coverage_hole(n)) fail(field, point_text(p) + " is in a coverage hole (no BS reaches radio.rsrp_min_dbm there)");
+  if (world.coverage_hole(n))
+    fail(field, point_text(p) + " is in a coverage hole (no BS reaches radio.rsrp_min_dbm there)");
   return n;
 }
 
@@ -44,7 +45,8 @@ int node_of(const World& world, Point2 p, const std::string& field) {
 bool valid_flight_id(const std::string& id) {
   if (id.empty() || id.size() > 64) return false;
   for (const char c : id)
-    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-'))
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' || c == '_' ||
+          c == '-'))
       return false;
   return true;
 }

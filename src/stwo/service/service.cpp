@@ -142,9 +142,15 @@ json Service::flight_json(const std::string& id, const UavPlan& p) const {
     path.push_back({world_->node_i(p.nodes[s]), world_->node_j(p.nodes[s])});
     rsrp.push_back(world_->rsrp(p.nodes[s], p.serving[s]));
   }
-  return {{"id", id},         {"rate_mbps", p.rate_mbps}, {"departure", p.departure},
-          {"arrival", p.arrival}, {"path", std::move(path)}, {"serving_bs", p.serving},
-          {"rsrp_dbm", std::move(rsrp)}, {"length_m", p.length_m}, {"cost", p.cost},
+  return {{"id", id},
+          {"rate_mbps", p.rate_mbps},
+          {"departure", p.departure},
+          {"arrival", p.arrival},
+          {"path", std::move(path)},
+          {"serving_bs", p.serving},
+          {"rsrp_dbm", std::move(rsrp)},
+          {"length_m", p.length_m},
+          {"cost", p.cost},
           {"expansions", p.expansions}};
 }
 
@@ -157,12 +163,15 @@ std::string Service::fresh_id() {
 }
 
 std::size_t Service::booked_count() const {
-  return static_cast<std::size_t>(std::count_if(flights_.begin(), flights_.end(), [](const Flight& f) { return !f.cancelled; }));
+  return static_cast<std::size_t>(
+      std::count_if(flights_.begin(), flights_.end(), [](const Flight& f) { return !f.cancelled; }));
 }
 
 Reply Service::health() {
   std::lock_guard lock(mutex_);
-  return {200, {{"schema", kServiceSchema}, {"status", "ok"}, {"flights", booked_count()}, {"method", method_name(method_)}}};
+  return {
+      200,
+      {{"schema", kServiceSchema}, {"status", "ok"}, {"flights", booked_count()}, {"method", method_name(method_)}}};
 }
 
 Reply Service::book(const std::string& body_text, const std::string& key) {
@@ -211,7 +220,8 @@ Reply Service::book_one(Request& q, std::vector<Store::Booking>& staged) {
   const std::string canonical = body.dump();
   if (!key.empty()) {
     // A key of this batch (not committed yet), else of the DB.
-    const auto in_batch = std::find_if(staged.begin(), staged.end(), [&](const Store::Booking& b) { return b.key == key; });
+    const auto in_batch =
+        std::find_if(staged.begin(), staged.end(), [&](const Store::Booking& b) { return b.key == key; });
     const auto seen = in_batch != staged.end() ? std::optional(in_batch->reply) : store_->idempotent(key);
     if (seen) {
       if (seen->body != canonical) return error(409, "Idempotency-Key: already used with another body");
@@ -228,7 +238,8 @@ Reply Service::book_one(Request& q, std::vector<Store::Booking>& staged) {
   if (req.id && by_id_.count(*req.id)) return error(409, "id: \"" + *req.id + "\" is in use (booked or cancelled)");
   const std::string id = req.id ? *req.id : fresh_id();
   ensure_steps(req.spec.departure);
-  if (world_->scenario().cost.count_own_traffic && uses_load_feedback(method_) && load_->own_rate() != req.spec.rate_mbps)
+  if (world_->scenario().cost.count_own_traffic && uses_load_feedback(method_) &&
+      load_->own_rate() != req.spec.rate_mbps)
     load_->set_own_rate(req.spec.rate_mbps);
   SearchResult r = planner_->plan(*load_, req.spec);
   if (!r.found)
@@ -338,7 +349,8 @@ Reply Service::link(const std::string& name, long long from, long long to) {
   if (to < from) return error(400, "to: must be >= from");
   if (to - from > 1'000'000) return error(400, "to: at most 1000000 steps per request");
   json out = json::array();
-  for (long long t = from; t < to; ++t) out.push_back(t < steps ? loads[l][static_cast<std::size_t>(t)] : it->background_gbps);
+  for (long long t = from; t < to; ++t)
+    out.push_back(t < steps ? loads[l][static_cast<std::size_t>(t)] : it->background_gbps);
   return {200, {{"link", name}, {"capacity_gbps", it->capacity_gbps}, {"load_gbps", std::move(out)}}};
 }
 

@@ -51,7 +51,7 @@ class Service {
   Reply list();
   Reply get(const std::string& id);
   Reply cancel(const std::string& id);
-  Reply result();   // stwo.result/1 with flight_id, cancelled and events
+  Reply result();  // stwo.result/1 with flight_id, cancelled and events
   Reply metrics();
   // Steps from <= t < to; -1: unbounded.
   Reply link(const std::string& name, long long from, long long to);
@@ -98,8 +98,8 @@ class Service {
   Method method_ = Method::Stwo;
   std::unique_ptr<LoadState> load_;
   std::unique_ptr<SpecPlanner> planner_;  // each goal's bound and table, kept up to date
-  int latest_departure_ = 0;  // of every booking so far, cancelled ones too
-  std::vector<Flight> flights_;  // booking order
+  int latest_departure_ = 0;              // of every booking so far, cancelled ones too
+  std::vector<Flight> flights_;           // booking order
   std::unordered_map<std::string, std::size_t> by_id_;
   std::vector<std::pair<bool, std::string>> events_;  // (booking?, flight id)
   long long next_id_ = 1;

@@ -77,12 +77,14 @@ Store::Store(const std::string& path) : path_(path) {
       throw std::runtime_error(sqlite3_errmsg(db_));
     }
     exec("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
-    exec("CREATE TABLE IF NOT EXISTS events (seq INTEGER PRIMARY KEY AUTOINCREMENT, "
-         "kind TEXT NOT NULL CHECK (kind IN ('book', 'cancel')), flight_id TEXT NOT NULL, flight TEXT)");
+    exec(
+        "CREATE TABLE IF NOT EXISTS events (seq INTEGER PRIMARY KEY AUTOINCREMENT, "
+        "kind TEXT NOT NULL CHECK (kind IN ('book', 'cancel')), flight_id TEXT NOT NULL, flight TEXT)");
     exec("CREATE UNIQUE INDEX IF NOT EXISTS one_booking ON events (flight_id) WHERE kind = 'book'");
     exec("CREATE UNIQUE INDEX IF NOT EXISTS one_cancel ON events (flight_id) WHERE kind = 'cancel'");
-    exec("CREATE TABLE IF NOT EXISTS idempotency (key TEXT PRIMARY KEY, body TEXT NOT NULL, "
-         "status INTEGER NOT NULL, reply TEXT NOT NULL)");
+    exec(
+        "CREATE TABLE IF NOT EXISTS idempotency (key TEXT PRIMARY KEY, body TEXT NOT NULL, "
+        "status INTEGER NOT NULL, reply TEXT NOT NULL)");
     exec("COMMIT");
   } catch (const InputError&) {
     sqlite3_close(db_);

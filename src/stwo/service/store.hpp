@@ -32,14 +32,14 @@ class Store {
 
   struct Event {
     std::int64_t seq = 0;
-    bool booking = true;       // false: a cancellation
+    bool booking = true;  // false: a cancellation
     std::string flight_id;
-    std::string flight_json;   // bookings: the flight as replied (rate included)
+    std::string flight_json;  // bookings: the flight as replied (rate included)
   };
   std::vector<Event> events() const;
 
   struct Idempotent {
-    std::string body;   // the request body, canonical JSON
+    std::string body;  // the request body, canonical JSON
     int status = 0;
     std::string reply;
   };

@@ -35,8 +35,9 @@ Shard shard_from_environment(const EnvLookup& lookup) {
   if (count < 1 || count > 1'000'000) throw InputError(where + ": the task count must be 1 to 1000000");
   if (step < 1) throw InputError(where + ": SLURM_ARRAY_TASK_STEP must be positive");
   if (id < min || (id - min) % step != 0 || (id - min) / step >= count)
-    throw InputError(where + ": the task is not one of MIN, MIN+STEP, ..., so it maps to no shard "
-                             "(use an array without gaps, e.g. --array=0-7)");
+    throw InputError(where +
+                     ": the task is not one of MIN, MIN+STEP, ..., so it maps to no shard "
+                     "(use an array without gaps, e.g. --array=0-7)");
   return {static_cast<int>((id - min) / step + 1), static_cast<int>(count)};
 }
 

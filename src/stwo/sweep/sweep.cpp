@@ -23,8 +23,7 @@ namespace {
 
 std::string describe_job(const SweepSpec& spec, const SweepJob& job) {
   std::string s = "job " + std::to_string(job.index) + " (";
-  for (std::size_t i = 0; i < spec.vary.size(); ++i)
-    s += spec.vary[i].name + "=" + format_number(job.point[i]) + ", ";
+  for (std::size_t i = 0; i < spec.vary.size(); ++i) s += spec.vary[i].name + "=" + format_number(job.point[i]) + ", ";
   return s + "seed " + std::to_string(job.seed) + ")";
 }
 
@@ -60,8 +59,8 @@ void check_spec(const Scenario& base, const SweepSpec& spec) {
     for (std::size_t j = 0; j < i; ++j)
       if (spec.vary[i].name == spec.vary[j].name)
         fail("--vary " + spec.vary[i].name + " is given twice; list all its values in one --vary");
-  const bool varies_uavs = std::any_of(spec.vary.begin(), spec.vary.end(),
-                                       [](const SweepParam& p) { return p.name == "uavs"; });
+  const bool varies_uavs =
+      std::any_of(spec.vary.begin(), spec.vary.end(), [](const SweepParam& p) { return p.name == "uavs"; });
   if (!spec.regenerate && (spec.seeds > 1 || varies_uavs))
     fail("--seeds > 1 and --vary uavs draw the UAVs from the generator");
   if (spec.regenerate && !base.uav_generator) {
@@ -77,7 +76,8 @@ void remove_stale_temporaries(const std::string& dir, const std::function<void(c
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(fs::path(dir) / "jobs", ec)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("job-", 0) == 0 && name.find(".csv.tmp-") != std::string::npos && fs::remove(e.path(), ec)) ++removed;
+    if (name.rfind("job-", 0) == 0 && name.find(".csv.tmp-") != std::string::npos && fs::remove(e.path(), ec))
+      ++removed;
   }
   if (removed > 0 && warn)
     warn(dir + "/jobs: removed " + std::to_string(removed) + " temporary file" + (removed > 1 ? "s" : "") +
@@ -126,8 +126,10 @@ SweepOutcome run_sweep(const Scenario& base, const SweepSpec& spec, const std::s
     if (rows) finished.emplace(job.index, std::move(*rows));
     if (!mine) continue;
     ++outcome.jobs_total;
-    if (finished.count(job.index)) ++outcome.jobs_skipped;
-    else pending.push_back(&job);
+    if (finished.count(job.index))
+      ++outcome.jobs_skipped;
+    else
+      pending.push_back(&job);
   }
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
@@ -181,8 +183,7 @@ std::vector<int> missing_jobs(const std::string& dir) {
   return missing;
 }
 
-MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out,
-                          const MergeOptions& options) {
+MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out, const MergeOptions& options) {
   if (dirs.empty()) fail("merge: give at least one sweep directory");
   // Read and check everything first: nothing is written if an input is bad.
   json def;
@@ -192,8 +193,10 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
     if (!fs::exists(path)) fail(d + ": not a sweep directory (no sweep.json)");
     const json j = read_json(path);
     sweep_spec_from_json(j, path);  // refuse anything but a sweep definition
-    if (def.is_null()) def = j;
-    else if (j != def) fail(d + ": holds a different sweep than " + dirs.front());
+    if (def.is_null())
+      def = j;
+    else if (j != def)
+      fail(d + ": holds a different sweep than " + dirs.front());
   }
   const SweepSpec spec = sweep_spec_from_json(def, definition_path(dirs.front()));
   refuse_foreign_directory(out, "--out");

@@ -21,16 +21,15 @@ namespace sweep_detail {
 void fail(const std::string& what) { throw InputError(what); }
 
 std::string format_number(double v) {
-  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15)
-    return std::to_string(static_cast<long long>(v));
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
   return json(v).dump();  // shortest text that reads back to the same double
 }
 
 const std::vector<std::string>& metric_columns() {
-  static const std::vector<std::string> cols = {
-      "peak_load",      "congestion_ratio", "hotspot_ratio", "peak_load_bs_agg",
-      "peak_load_agg_core", "avg_rsrp_dbm", "avg_length_m",  "makespan",
-      "handovers",      "min_rsrp_dbm",     "below_target_ratio", "mean_flight_steps"};
+  static const std::vector<std::string> cols = {"peak_load",        "congestion_ratio",   "hotspot_ratio",
+                                                "peak_load_bs_agg", "peak_load_agg_core", "avg_rsrp_dbm",
+                                                "avg_length_m",     "makespan",           "handovers",
+                                                "min_rsrp_dbm",     "below_target_ratio", "mean_flight_steps"};
   return cols;
 }
 
@@ -39,10 +38,18 @@ std::vector<double> metric_values(const Metrics& m) {
     auto it = m.peak_load_by_kind.find(k);
     return it == m.peak_load_by_kind.end() ? 0.0 : it->second;
   };
-  return {m.peak_load,       m.congestion_ratio,        m.hotspot_ratio,
-          kind("bs_agg"),    kind("agg_core"),          m.avg_rsrp_dbm,
-          m.avg_length_m,    static_cast<double>(m.makespan), static_cast<double>(m.handovers),
-          m.min_rsrp_dbm,    m.below_target_ratio,      m.mean_flight_steps};
+  return {m.peak_load,
+          m.congestion_ratio,
+          m.hotspot_ratio,
+          kind("bs_agg"),
+          kind("agg_core"),
+          m.avg_rsrp_dbm,
+          m.avg_length_m,
+          static_cast<double>(m.makespan),
+          static_cast<double>(m.handovers),
+          m.min_rsrp_dbm,
+          m.below_target_ratio,
+          m.mean_flight_steps};
 }
 
 json spec_json(const Scenario& base, const SweepSpec& spec) {
@@ -50,12 +57,8 @@ json spec_json(const Scenario& base, const SweepSpec& spec) {
   for (const auto& p : spec.vary) vary.push_back({{"name", p.name}, {"values", p.values}});
   json methods = json::array();
   for (Method m : spec.methods) methods.push_back(method_name(m));
-  return {{"schema", "stwo.sweep/1"},
-          {"scenario", scenario_to_json(base)},
-          {"vary", vary},
-          {"seeds", spec.seeds},
-          {"first_seed", spec.first_seed},
-          {"regenerate_uavs", spec.regenerate},
+  return {{"schema", "stwo.sweep/1"}, {"scenario", scenario_to_json(base)}, {"vary", vary},
+          {"seeds", spec.seeds},      {"first_seed", spec.first_seed},      {"regenerate_uavs", spec.regenerate},
           {"methods", methods}};
 }
 
@@ -81,8 +84,9 @@ void refuse_foreign_directory(const std::string& dir, const std::string& option)
   if (!fs::is_directory(dir, ec)) fail(option + " " + dir + ": exists and is not a directory");
   if (fs::exists(definition_path(dir), ec)) return;
   if (!fs::is_empty(dir, ec))
-    fail(option + " " + dir + ": a non-empty directory that is not a sweep (it has no sweep.json); "
-                              "use a new or empty directory");
+    fail(option + " " + dir +
+         ": a non-empty directory that is not a sweep (it has no sweep.json); "
+         "use a new or empty directory");
 }
 
 std::optional<JobRows> read_job(const std::string& dir, const SweepSpec& spec, const SweepJob& job,
@@ -222,7 +226,8 @@ std::optional<JobRows> parse_job_file(const std::string& text, const SweepSpec& 
 
 SweepSpec sweep_spec_from_json(const json& def, const std::string& what) {
   try {
-    if (!def.is_object() || def.at("schema") != "stwo.sweep/1") throw InputError(what + ": not a stwo sweep definition");
+    if (!def.is_object() || def.at("schema") != "stwo.sweep/1")
+      throw InputError(what + ": not a stwo sweep definition");
     SweepSpec spec;
     for (const auto& p : def.at("vary")) {
       SweepParam param{p.at("name").get<std::string>(), p.at("values").get<std::vector<double>>()};
@@ -240,8 +245,7 @@ SweepSpec sweep_spec_from_json(const json& def, const std::string& what) {
     // Bounds that keep the job enumeration small and its indices in range.
     double jobs = spec.seeds;
     for (const auto& p : spec.vary) jobs *= static_cast<double>(p.values.size());
-    if (spec.seeds < 1 || spec.methods.empty() || jobs > 1e6 || spec.first_seed < 0 ||
-        spec.first_seed > 1'000'000'000)
+    if (spec.seeds < 1 || spec.methods.empty() || jobs > 1e6 || spec.first_seed < 0 || spec.first_seed > 1'000'000'000)
       throw InputError(what + ": not a stwo sweep definition (bad seeds, methods or size)");
     return spec;
   } catch (const json::exception& e) {

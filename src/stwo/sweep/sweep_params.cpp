@@ -21,16 +21,14 @@ bool is_integer_param(const std::string& name) { return name == "uavs" || name =
 
 const std::vector<std::string>& sweep_parameter_names() {
   static const std::vector<std::string> names = {
-      "uavs", "rate_mbps", "agg_core_gbps", "bs_agg_gbps", "alpha", "beta",
-      "gamma", "theta",     "k",             "rsrp_min_dbm", "horizon",
-      "handover_cost", "count_own_traffic"};
+      "uavs",         "rate_mbps", "agg_core_gbps", "bs_agg_gbps",      "alpha", "beta", "gamma", "theta", "k",
+      "rsrp_min_dbm", "horizon",   "handover_cost", "count_own_traffic"};
   return names;
 }
 
 SweepParam parse_vary(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos)
-    fail("--vary " + text + ": expected PARAM=v1,v2,... (e.g. uavs=40,80,120)");
+  if (eq == std::string::npos) fail("--vary " + text + ": expected PARAM=v1,v2,... (e.g. uavs=40,80,120)");
   SweepParam p;
   p.name = text.substr(0, eq);
   const auto& names = sweep_parameter_names();
