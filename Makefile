@@ -99,8 +99,10 @@ package:
 	cmake -S . -B $(BUILD) -DSTWO_NATIVE=OFF
 	cmake --build $(BUILD) -j $(JOBS) --target package
 
+# The house style is .clang-format; the suite's Format.TreeFollowsClangFormat
+# fails when a tracked C++ file differs from it.
 format:
-	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+	clang-format-14 -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
 	rm -rf $(BUILD)

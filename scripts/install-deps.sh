@@ -23,7 +23,7 @@ group() {
              libcpp-httplib-dev libsqlite3-dev ;;  # stwo serve: HTTP (header-only) and SQLite
     test) group run; group python
           echo googletest libgtest-dev python3-matplotlib python3-pytest python3-pandas python3-pil \
-               gdal-bin proj-bin chromium ns3 libns3-dev ;;
+               gdal-bin proj-bin chromium ns3 libns3-dev clang-format-14 ;;
     bench) group run; echo libbenchmark-dev ;;
     python) group run; echo python3 pybind11-dev python3-dev python3-numpy ;;
     reproduce) group run; echo python3 python3-matplotlib ;;

@@ -47,6 +47,9 @@ add_dependencies(stwo_cli_input_tests stwo)
 gtest_discover_tests(stwo_cli_input_tests DISCOVERY_TIMEOUT 60)
 # Exports and the report, checked with outside tools: GDAL's ogrinfo, PROJ's
 # cs2cs, XML and CSV parsers, and Debian's headless Chromium (tests/browser).
+# The house style (.clang-format) holds for every tracked C++ file.
+add_test(NAME Format.TreeFollowsClangFormat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Format.TreeFollowsClangFormat PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME Exports.OutsideTools
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exports/test_exports.py $<TARGET_FILE:stwo>
                  ${CMAKE_CURRENT_BINARY_DIR}/exports-work)
