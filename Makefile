@@ -3,12 +3,24 @@ BUILD   ?= build
 # ccache (when installed) shares objects between checkouts: paths below the
 # checkout are hashed relative to it.
 export CCACHE_BASEDIR ?= $(CURDIR)
-# Left out of `make sanitize`: the Python module (an ASan library cannot load
-# into a plain python3) and the full `reproduce` run (400 s under ASan; its
-# C++ paths are the sweep tests' paths).
-# The service's crash loop runs in the plain build only: it SIGKILLs the server
-# (nothing for a sanitizer to report) and restarts it 50 times.
-SANITIZE_SKIP ?= ^(Hardening.ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed|ServiceCrash.*)$$
+# Left out of `make sanitize` (each still runs in `make test`):
+# - the Python module (an ASan library cannot load into a plain python3);
+# - the service's crash loop: it SIGKILLs the server (nothing for a sanitizer
+#   to report) and restarts it 50 times;
+# - the end-to-end CLI runs that take over 20 s sanitized (together 1 070 of
+#   the 1 480 s of test time the sanitized suite took): the full reproduce run and its quick
+#   form, NC's progress line, the Ctrl-C and kill-and-resume sweeps, the paper's
+#   claims at N = 200, the handover/own-traffic plan, the figure
+#   and report scripts, the browser and ns-3 checks. Their C++ paths (sweeps,
+#   resume, NC, handover, own traffic, reports) are the unit tests' paths,
+#   which do run sanitized.
+SANITIZE_SLOW := Hardening.ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed \
+  FirstHour.ReproduceQuickRunsOneSeedWithoutTheBeyondSweeps FirstHour.NcShowsProgressOnATerminal \
+  Hardening.CtrlCDuringASweepSaysHowToResumeAndKeepsFinishedJobs Cli.KilledSweepResumesToTheSameFiles \
+  Report.Browser Cli.DefaultScenarioShowsThePapersClaimsAtN200 Beyond.HandoverCostAndOwnTrafficPlanAndPassCheck \
+  Ns3.TraceMatchesPaths Cli.FigureScriptDrawsEveryPanelFromASmallSweep \
+  Beyond.ReportAddsTheBeyondTable
+SANITIZE_SKIP ?= ^($(subst $(eval) ,|,$(strip $(SANITIZE_SLOW)))|ServiceCrash.*)$$
 # NATIVE=ON: `make run` tunes the build for this CPU (-march=native; same results).
 # Off by default, so that `make run` and `make test` share one build.
 NATIVE  ?= OFF
@@ -74,7 +86,7 @@ reproduce:
 # own build dir; -O1 keeps it fast enough for CI.
 SANITIZE_BUILD ?= build-sanitize
 sanitize: deps-test
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
 	  -DSTWO_SANITIZE=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_BENCH=OFF -DSTWO_BUILD_PYTHON=OFF
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
