@@ -57,60 +57,42 @@ if(STWO_NATIVE)
   endif()
 endif()
 
-add_library(stwo_core
-  src/stwo/model/radio.cpp
-  src/stwo/model/geometry.cpp
-  src/stwo/model/los_grid.cpp
-  src/stwo/model/optical.cpp
-  src/stwo/model/world.cpp
-  src/stwo/model/default_scenario.cpp
-  src/stwo/model/generator.cpp
-  src/stwo/model/validate.cpp
-  src/stwo/search/heuristic.cpp
-  src/stwo/search/static_cost_to_go.cpp
-  src/stwo/search/region_table.cpp
-  src/stwo/search/coarse_bound.cpp
-  src/stwo/search/coarse_cache.cpp
-  src/stwo/search/planners.cpp
-  src/stwo/search/spec_planner.cpp
-  src/stwo/search/memory_estimate.cpp
-  src/stwo/search/bound.cpp
-  src/stwo/search/order.cpp
-  src/stwo/search/negotiated.cpp
-  src/stwo/eval/metrics.cpp
-  src/stwo/eval/evaluate.cpp
-  src/stwo/io/files.cpp
-  src/stwo/io/scenario_io.cpp
-  src/stwo/io/result_io.cpp
-  src/stwo/io/known_fields.cpp
-  src/stwo/io/json_file.cpp
-  src/stwo/sweep/sweep.cpp
-  src/stwo/sweep/sweep_files.cpp
-  src/stwo/sweep/sweep_params.cpp
-  src/stwo/sweep/sweep_stats.cpp)
-# The installed headers live in include/stwo (cmake/install.cmake).
+# The library layers, bottom up (cmake/layers.cmake; docs/ARCHITECTURE.md).
 include(GNUInstallDirs)
-target_include_directories(stwo_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(stwo_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+include(cmake/layers.cmake)
+stwo_layer(stwo_model DIR src/stwo/model
+  FILES scenario.hpp rng.hpp parallel.hpp plan.hpp radio.cpp radio.hpp geometry.cpp geometry.hpp geometry_exact.hpp
+        los_grid.cpp los_grid.hpp optical.cpp optical.hpp world.cpp world.hpp default_scenario.cpp
+        default_scenario.hpp generator.cpp generator.hpp validate.cpp validate.hpp metrics.cpp metrics.hpp
+  PACKAGES nlohmann_json::nlohmann_json Threads::Threads)
+# The installed headers live in include/stwo (cmake/install.cmake).
+target_include_directories(stwo_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The headers need C++20 (std::span, std::bit_cast): a consumer of the installed library gets it too.
-target_compile_features(stwo_core PUBLIC cxx_std_20)
-target_compile_definitions(stwo_core PUBLIC STWO_VERSION="${PROJECT_VERSION}")
-# --shard auto (Slurm job arrays).
-target_sources(stwo_core PRIVATE src/stwo/sweep/shard_env.cpp)
-
+target_compile_features(stwo_model PUBLIC cxx_std_20)
+target_compile_definitions(stwo_model PUBLIC STWO_VERSION="${PROJECT_VERSION}")
+stwo_layer(stwo_search DIR src/stwo/search
+  FILES method_registry.hpp cost_policy.hpp policies.hpp state_table.hpp state_space.hpp search.hpp stay_bound.hpp heuristic.cpp heuristic.hpp
+        static_cost_to_go.cpp region_table.cpp region_table.hpp region_dp.hpp coarse_bound.cpp coarse_bound.hpp
+        coarse_cache.cpp coarse_cache.hpp cost_to_go_cache.hpp planners.cpp planners.hpp spec_planner.cpp
+        spec_planner.hpp memory_estimate.cpp memory_estimate.hpp bound.cpp bound.hpp order.cpp order.hpp
+        negotiated.cpp negotiated.hpp
+  USES stwo_model)
+stwo_layer(stwo_eval DIR src/stwo/eval FILES evaluate.cpp evaluate.hpp metric_labels.hpp USES stwo_search)
+stwo_layer(stwo_io DIR src/stwo/io
+  FILES files.cpp files.hpp json_file.cpp json_file.hpp known_fields.cpp known_fields.hpp scenario_io.cpp
+        scenario_io.hpp result_io.cpp result_io.hpp result_file.cpp result_file.hpp
+  USES stwo_search)
+stwo_layer(stwo_sweep DIR src/stwo/sweep
+  FILES sweep.cpp sweep.hpp sweep_files.cpp sweep_files.hpp sweep_params.cpp sweep_stats.cpp shard_env.cpp
+        shard_env.hpp
+  USES stwo_io)
 # `stwo import` (docs/FORMATS.md): the only part that needs GDAL.
-add_library(stwo_import
-  src/stwo/io/import_csv.cpp
-  src/stwo/io/import_frame.cpp
-  src/stwo/io/import_heights.cpp
-  src/stwo/io/import_buildings.cpp
-  src/stwo/io/import_sites.cpp
-  src/stwo/io/import_backhaul.cpp
-  src/stwo/io/import_uavs.cpp
-  src/stwo/io/import_scenario.cpp)
-target_link_libraries(stwo_import PUBLIC stwo_core GDAL::GDAL)
-
+stwo_layer(stwo_import DIR src/stwo/io
+  FILES import_csv.cpp import_csv.hpp import_frame.cpp import_frame.hpp import_heights.cpp import_heights.hpp
+        import_buildings.cpp import_buildings.hpp import_sites.cpp import_sites.hpp import_backhaul.cpp
+        import_backhaul.hpp import_uavs.cpp import_uavs.hpp import_scenario.cpp import_scenario.hpp
+  USES stwo_io PACKAGES GDAL::GDAL)
 add_library(stwo_cli_lib
   src/cli/app.cpp
   src/cli/common.cpp
@@ -125,7 +107,7 @@ add_library(stwo_cli_lib
   src/cli/cmd_reproduce.cpp
   src/cli/cmd_bound.cpp
   src/cli/cmd_methods.cpp)
-target_link_libraries(stwo_cli_lib PUBLIC stwo_core CLI11::CLI11)
+target_link_libraries(stwo_cli_lib PUBLIC stwo_run stwo_eval CLI11::CLI11)
 # `stwo reproduce` runs the figure and report script from the source tree
 # (override with the STWO_TOOLS_DIR environment variable).
 target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
@@ -135,19 +117,13 @@ target_compile_definitions(stwo_cli_lib PRIVATE STWO_TOOLS_DIR="${CMAKE_CURRENT_
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STWO_PROJ REQUIRED IMPORTED_TARGET proj)
 include(cmake/report_assets.cmake)
-# The report page needs neither GDAL nor PROJ: its own library, which the
+# The report page needs neither GDAL nor PROJ: its own layer, which the
 # planning service (stwo serve, in the GDAL-free stwo binary) serves too.
-add_library(stwo_report
-  src/stwo/io/result_file.cpp
-  src/stwo/report/report.cpp
-  src/stwo/report/report_data.cpp)
-target_link_libraries(stwo_report PUBLIC stwo_core)
+stwo_layer(stwo_report DIR src/stwo/report FILES report.cpp report.hpp report_data.cpp USES stwo_eval stwo_io)
 stwo_embed_report_assets(stwo_report)
-add_library(stwo_export
-  src/stwo/io/export_common.cpp
-  src/stwo/io/export_text.cpp
-  src/stwo/io/export_geo.cpp)
-target_link_libraries(stwo_export PUBLIC stwo_core stwo_report PRIVATE PkgConfig::STWO_PROJ GDAL::GDAL)
+stwo_layer(stwo_export DIR src/stwo/io
+  FILES export.hpp export_common.cpp export_common.hpp export_text.cpp export_geo.cpp
+  USES stwo_report PRIVATE_PACKAGES PkgConfig::STWO_PROJ GDAL::GDAL)
 
 # Two binaries (src/cli/commands.hpp): stwo runs every command without loading
 # GDAL; for import, export and report it execs stwo-geo, which lands beside it.
@@ -160,13 +136,14 @@ target_link_libraries(stwo-geo PRIVATE stwo_cli_geo)
 # found with pkg-config) and SQLite.
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(STWO_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-add_library(stwo_service
-  src/stwo/service/request.cpp
-  src/stwo/service/store.cpp
-  src/stwo/service/service.cpp
-  src/stwo/service/replay.cpp
-  src/stwo/service/http_server.cpp)
-target_link_libraries(stwo_service PUBLIC stwo_core stwo_report PkgConfig::STWO_HTTPLIB SQLite::SQLite3 Threads::Threads)
+stwo_layer(stwo_service DIR src/stwo/service
+  FILES request.cpp request.hpp store.cpp store.hpp service.cpp service.hpp replay.cpp replay.hpp http_server.cpp
+        http_server.hpp
+  USES stwo_report PACKAGES PkgConfig::STWO_HTTPLIB SQLite::SQLite3 Threads::Threads)
+# What every front end (the CLI, the Python module) sits on: scenario
+# overrides, method lists, search settings and their checks.
+stwo_layer(stwo_run DIR src/stwo/run
+  FILES options.cpp options.hpp world_setup.cpp world_setup.hpp plan_run.cpp plan_run.hpp USES stwo_sweep)
 target_sources(stwo_cli_lib PRIVATE src/cli/cmd_serve.cpp)
 target_link_libraries(stwo_cli_lib PUBLIC stwo_service)
 if(STWO_BUILD_BENCH)

@@ -16,9 +16,9 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 #   which do run sanitized.
 SANITIZE_SLOW := Hardening.ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed \
   FirstHour.ReproduceQuickRunsOneSeedWithoutTheBeyondSweeps FirstHour.NcShowsProgressOnATerminal \
-  Hardening.CtrlCDuringASweepSaysHowToResumeAndKeepsFinishedJobs Cli.KilledSweepResumesToTheSameFiles \
+  Hardening.CtrlCDuringASweepSaysHowToResumeAndKeepsFinishedJobs CliSweep.KilledSweepResumesToTheSameFiles \
   Report.Browser Cli.DefaultScenarioShowsThePapersClaimsAtN200 Beyond.HandoverCostAndOwnTrafficPlanAndPassCheck \
-  Ns3.TraceMatchesPaths Cli.FigureScriptDrawsEveryPanelFromASmallSweep \
+  Ns3.TraceMatchesPaths CliSweep.FigureScriptDrawsEveryPanelFromASmallSweep \
   Beyond.ReportAddsTheBeyondTable
 SANITIZE_SKIP ?= ^($(subst $(eval) ,|,$(strip $(SANITIZE_SLOW)))|ServiceCrash.*)$$
 # NATIVE=ON: `make run` tunes the build for this CPU (-march=native; same results).
@@ -31,7 +31,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 STWO_TESTS ?= $(if $(wildcard /usr/lib/*/cmake/GTest/GTestConfig.cmake /usr/lib/cmake/GTest/GTestConfig.cmake \
                    /usr/local/lib/cmake/GTest/GTestConfig.cmake),ON,OFF)
 
-.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize fuzz package
+.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize fuzz package tidy
 
 all: build
 
@@ -115,6 +115,13 @@ package:
 # fails when a tracked C++ file differs from it.
 format:
 	clang-format-14 -i $$(git ls-files '*.cpp' '*.hpp')
+
+# clang-tidy-14 (.clang-tidy: bugprone, performance) over the sources of src/, from the
+# build's compile_commands.json; TIDY_FILES narrows it (a regex of paths).
+TIDY_FILES ?= src/
+tidy: configure
+	@bash scripts/install-deps.sh tidy
+	run-clang-tidy-14 -quiet -p $(BUILD) '$(TIDY_FILES)'
 
 clean:
 	rm -rf $(BUILD)

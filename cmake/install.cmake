@@ -14,10 +14,11 @@ install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stwo/tools FILES_M
 
 # Every library whose headers are under src/stwo. Listed here once: the umbrella links them, the
 # export set holds them, stwo.pc names them (in link order: users before what they use).
-set(STWO_PUBLIC_LIBRARIES stwo_service stwo_export stwo_import stwo_report stwo_core)
+set(STWO_PUBLIC_LIBRARIES stwo_run stwo_service stwo_export stwo_import stwo_report stwo_sweep stwo_eval stwo_io
+                          stwo_search stwo_model)
 
-# stwo::stwo, the one target a consumer links: an interface library over the parts, so that a later
-# split of stwo_core into layered libraries changes nothing for consumers. (The name `stwo` is
+# stwo::stwo, the one target a consumer links: an interface library over the layers (a consumer may
+# also link one layer, stwo::stwo_search say, and what it uses). (The name `stwo` is
 # taken by the binary, hence stwo_lib with EXPORT_NAME stwo.)
 add_library(stwo_lib INTERFACE)
 target_link_libraries(stwo_lib INTERFACE ${STWO_PUBLIC_LIBRARIES})
@@ -26,7 +27,7 @@ add_library(stwo::stwo ALIAS stwo_lib)
 
 install(TARGETS ${STWO_PUBLIC_LIBRARIES} stwo_lib EXPORT stwoTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})  # include/ comes with stwo_core's INSTALL_INTERFACE
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})  # include/ comes with stwo_model's INSTALL_INTERFACE
 # Only headers: the report's assets and the sources stay behind. The generated
 # stwo/report/report_assets.hpp is included by report.cpp alone, so it is not installed.
 install(DIRECTORY src/stwo DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "stwo/eval/evaluate.hpp"
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/io/result_io.hpp"
 #include "stwo/model/world.hpp"
 #include "stwo/search/planners.hpp"

@@ -1,5 +1,5 @@
-# The `stwo` Python module (docs/PYTHON.md): stwo/_core (pybind11, over stwo_core
-# and the CLI's code paths) and stwo/__init__.py, assembled in build/python/
+# The `stwo` Python module (docs/PYTHON.md): stwo/_core (pybind11, over stwo_run,
+# the library layer the CLI sits on too) and stwo/__init__.py, assembled in build/python/
 # so that PYTHONPATH=build/python makes `import stwo` work. Built only when
 # pybind11 and the Python headers are found. Debian's /usr/bin/python3 is
 # preferred: a pyenv or venv python3 first on PATH would give a module for
@@ -20,7 +20,7 @@ message(STATUS "Python module for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VER
 # The libraries it links are PIC (CMAKE_POSITION_INDEPENDENT_CODE, top level).
 set(STWO_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 pybind11_add_module(stwo_python MODULE NO_EXTRAS bindings/module.cpp)
-target_link_libraries(stwo_python PRIVATE stwo_cli_lib)
+target_link_libraries(stwo_python PRIVATE stwo_run)
 set_target_properties(stwo_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${STWO_PYTHON_DIR}/stwo)
 configure_file(stwo/__init__.py ${STWO_PYTHON_DIR}/stwo/__init__.py COPYONLY)
 

@@ -12,6 +12,7 @@
 #   cluster    run + Slurm and munge (`make test-cluster`)
 #   fuzz       run + clang-14 and libFuzzer (`make fuzz`)
 #   package    run + dpkg-dev and file (`make package`: dpkg-shlibdeps writes the Depends field)
+#   tidy       run + clang-tidy-14 (`make tidy`)
 # Any other word is taken as a Debian package name. Nothing is done, and nothing goes over the
 # network, when every package is installed; otherwise apt-get installs the missing ones, as
 # root or through sudo.
@@ -30,6 +31,7 @@ group() {
     cluster) group run; echo python3 slurm-wlm munge ;;
     fuzz) group run; echo clang-14 libfuzzer-14-dev libclang-rt-14-dev ;;
     package) group run; echo dpkg-dev file ;;
+    tidy) group run; echo clang-tidy-14 ;;
     *) echo "$1" ;;
   esac
 }

@@ -27,7 +27,9 @@ run() {
     echo "same $name"
   fi
 }
-for m in $("$new" methods --format json | /usr/bin/python3 -c 'import json,sys; print(" ".join(r["name"] for r in json.load(sys.stdin)))'); do
+# Every method both binaries know (a method added since OLD has nothing to compare with).
+names() { "$1" methods --format json | /usr/bin/python3 -c 'import json,sys; print("\n".join(r["name"] for r in json.load(sys.stdin)))'; }
+for m in $(comm -12 <(names "$old" | sort) <(names "$new" | sort)); do
   run "default-$m" plan --method "$m"
 done
 for m in optical stwo; do

@@ -1,50 +1,45 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(stwo_tests
-  test_radio.cpp
-  test_optical.cpp
-  test_world.cpp
-  test_optimality.cpp
-  test_heuristic.cpp
-  test_evaluate.cpp
-  test_io.cpp
-  test_validation.cpp
-  test_sweep.cpp
-  test_files.cpp
-  test_geometry.cpp
-  test_import.cpp
-  test_scale.cpp
-  test_suboptimality.cpp)
-target_link_libraries(stwo_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
-target_link_libraries(stwo_tests PRIVATE stwo_import)
-gtest_discover_tests(stwo_tests DISCOVERY_TIMEOUT 60)
+# stwo_add_test(NAME SOURCES f.cpp ... LIBS lib ... [BINARY] [PROPERTIES ...]): one GoogleTest
+# executable, its tests discovered into ctest. Its sources include the toolkit (testing.hpp,
+# support.hpp, cli_fixture.hpp) by name; BINARY gives them the real `stwo` as STWO_BINARY (and
+# builds it first) and the report scripts as STWO_TOOLS_DIR. Tests mirror src/stwo: one folder and
+# one executable per layer (linking the layers below it too: fixtures are written and read with io).
+function(stwo_add_test name)
+  cmake_parse_arguments(T "BINARY" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  if(T_BINARY)
+    target_compile_definitions(${name} PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>"
+                                               STWO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+    add_dependencies(${name} stwo)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${T_PROPERTIES})
+endfunction()
 
-# Command-line tests run the real binary.
-add_executable(stwo_cli_tests test_cli.cpp)
-target_link_libraries(stwo_cli_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(stwo_cli_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>"
-                                                   STWO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
-add_dependencies(stwo_cli_tests stwo)
-gtest_discover_tests(stwo_cli_tests DISCOVERY_TIMEOUT 60)
+stwo_add_test(stwo_model_tests LIBS stwo_run stwo_eval
+  SOURCES model/test_radio.cpp model/test_optical.cpp model/test_world.cpp model/test_geometry.cpp
+          model/test_geometry_graze.cpp model/test_validation.cpp)
+# Grazing contacts with polygon buildings: their reproducers in tests/data/graze.
+target_compile_definitions(stwo_model_tests PRIVATE STWO_GRAZE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/graze")
+# The planners against the brute-force oracle (support.hpp), the bounds, orders, NC, costs beyond the paper.
+stwo_add_test(stwo_search_tests LIBS stwo_run stwo_eval
+  SOURCES search/test_optimality.cpp search/test_heuristic.cpp search/test_scale.cpp search/test_suboptimality.cpp
+          search/test_bound.cpp search/test_order.cpp search/test_negotiated.cpp search/test_beyond_costs.cpp
+          search/test_coarse.cpp)
+stwo_add_test(stwo_eval_tests LIBS stwo_run stwo_eval SOURCES eval/test_evaluate.cpp)
+stwo_add_test(stwo_io_tests LIBS stwo_run stwo_eval stwo_import SOURCES io/test_io.cpp io/test_files.cpp io/test_import.cpp)
+stwo_add_test(stwo_export_tests LIBS stwo_export SOURCES io/test_exports.cpp)
+stwo_add_test(stwo_sweep_tests LIBS stwo_run stwo_eval SOURCES sweep/test_sweep.cpp sweep/test_shard_env.cpp)
+# The real binary: commands, hardening, input checks, the first hour, `stwo import` on the fixtures
+# in tests/data/import (cs2cs, from proj-bin, as the reference).
+stwo_add_test(stwo_cli_tests BINARY LIBS stwo_run
+  SOURCES cli/test_cli.cpp cli/test_cli_sweep.cpp cli/test_cli_beyond.cpp cli/test_cli_shard.cpp cli/test_cli_hardening.cpp
+          cli/test_cli_usability.cpp cli/test_cli_input.cpp cli/test_import_cli.cpp)
+target_compile_definitions(stwo_cli_tests PRIVATE STWO_IMPORT_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/import")
 
-# Hardening regressions through the real binary (no shell between test and stwo).
-add_executable(stwo_cli_hardening_tests test_cli_hardening.cpp)
-target_link_libraries(stwo_cli_hardening_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(stwo_cli_hardening_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
-add_dependencies(stwo_cli_hardening_tests stwo)
-gtest_discover_tests(stwo_cli_hardening_tests DISCOVERY_TIMEOUT 60)
-
-# --shard auto (Slurm job arrays): the environment mapping, and through the binary.
-target_sources(stwo_tests PRIVATE test_shard_env.cpp)
-target_sources(stwo_cli_tests PRIVATE test_cli_shard.cpp)
-
-# Validated input through the real binary.
-add_executable(stwo_cli_input_tests test_cli_input.cpp)
-target_link_libraries(stwo_cli_input_tests PRIVATE stwo_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(stwo_cli_input_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>")
-add_dependencies(stwo_cli_input_tests stwo)
-gtest_discover_tests(stwo_cli_input_tests DISCOVERY_TIMEOUT 60)
 # Exports and the report, checked with outside tools: GDAL's ogrinfo, PROJ's
 # cs2cs, XML and CSV parsers, and Debian's headless Chromium (tests/browser).
 # The house style (.clang-format) holds for every tracked C++ file.
@@ -75,35 +70,13 @@ else()
   message(STATUS "ns-3 (libns3-dev) not found: the ns-3 trace check is not built")
 endif()
 
-add_executable(stwo_export_tests test_exports.cpp)
-target_link_libraries(stwo_export_tests PRIVATE stwo_export GTest::gtest GTest::gtest_main)
-gtest_discover_tests(stwo_export_tests DISCOVERY_TIMEOUT 60)
-
-# `stwo import` on the fixtures in tests/data/import, with cs2cs (proj-bin) as the reference.
-add_executable(stwo_import_tests test_import_cli.cpp)
-target_link_libraries(stwo_import_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(stwo_import_tests PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>"
-                                                      STWO_IMPORT_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/import"
-                                                      STWO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
-add_dependencies(stwo_import_tests stwo)
-gtest_discover_tests(stwo_import_tests DISCOVERY_TIMEOUT 60)
-
-# Beyond the paper: the PeakLoad bound, order strategies, costs, NC.
-target_sources(stwo_tests PRIVATE test_bound.cpp test_order.cpp test_negotiated.cpp test_beyond_costs.cpp)
-target_sources(stwo_cli_tests PRIVATE test_cli_beyond.cpp)
-# Coarse cost-to-go bounds and the region DP.
-target_sources(stwo_tests PRIVATE test_coarse.cpp)
-
-# Grazing contacts with polygon buildings, and their reproducers in tests/data/graze.
-target_sources(stwo_tests PRIVATE test_geometry_graze.cpp)
-set_source_files_properties(test_geometry_graze.cpp PROPERTIES
-                            COMPILE_DEFINITIONS "STWO_GRAZE_DATA=\"${CMAKE_CURRENT_SOURCE_DIR}/data/graze\"")
-
-# A new user's first hour: typo help, --out checks, reproduce --quick, check on the wrong file.
-target_sources(stwo_cli_hardening_tests PRIVATE test_cli_usability.cpp)
-
 # stwo serve (the planning service): tests/service.
 add_subdirectory(service)
 
 # The installed library: public headers alone, cmake --install and a consumer (tests/install).
 add_subdirectory(install)
+
+# The library layers: includes point down (the link half is cmake/layers.cmake's NAME_alone targets).
+add_test(NAME Layers.IncludesPointDown
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_BINARY_DIR}/layers.txt
+                 ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 // A CLI test fixture: a temporary directory per test, the real `stwo` binary run
-// through the shell with captured stdout/stderr and exit status.
+// through the shell (for the tests that pipe or redirect) with captured
+// stdout/stderr and exit status. Without a shell: run_process (testing.hpp).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "temp_dir.hpp"
+#include "testing.hpp"
 
 namespace stwo_testing {
 
@@ -27,12 +29,7 @@ struct CliRun {
   double seconds = 0;
 };
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using stwo::test::slurp;
 
 class CliFixture : public TempDirTest {
  protected:

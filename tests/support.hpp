@@ -3,6 +3,8 @@
 // from the equations), used to prove every planner optimal.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -17,6 +19,7 @@
 #include "stwo/model/radio.hpp"
 #include "stwo/model/rng.hpp"
 #include "stwo/model/world.hpp"
+#include "testing.hpp"
 
 namespace stwo::test {
 
@@ -246,6 +249,7 @@ class Reference {
           cost = key;
           break;
         case Method::Nc:
+        case Method::StwoStatic:  // STWO's cost; brute_force_cost gives it the background load alone
           key = s_.cost.beta * csig + s_.cost.gamma * copt(L, b, t);
           cost = key;
           break;
@@ -264,7 +268,7 @@ class Reference {
   // With a handover cost the serving BS is a choice (docs/BEYOND.md): every
   // eligible BS for the load-aware methods, the rule's for the others.
   std::vector<std::pair<double, int>> choices(Method m, const Loads& L, int i, int j, int t) const {
-    if (!uses_load_feedback(m)) return {node_cost(m, L, i, j, t)};
+    if (!method_info(m).reads_load) return {node_cost(m, L, i, j, t)};
     std::vector<std::pair<double, int>> out;
     for (int b = 0; b < static_cast<int>(s_.base_stations.size()); ++b) {
       if (!eligible(i, j, b)) continue;
@@ -355,5 +359,33 @@ class Reference {
  private:
   const Scenario& s_;
 };
+
+// A method's name as a GoogleTest parameter name ("stwo-static" -> "stwo_static").
+inline std::string test_name(Method m) {
+  std::string n = method_name(m);
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+}
+
+// The oracle's verdict on a whole plan: each UAV's reported cost equals the
+// brute-force optimum for `m` under the plans of the UAVs planned before it
+// (r.planning_order; scenario order when it is empty).
+inline ::testing::AssertionResult every_uav_optimal(const Reference& ref, Method m, const Scenario& s,
+                                                    const PlanResult& r) {
+  if (r.uavs.size() != s.uavs.size())
+    return ::testing::AssertionFailure() << r.uavs.size() << " plans for " << s.uavs.size() << " UAVs";
+  std::vector<int> order = r.planning_order;
+  if (order.empty())
+    for (std::size_t k = 0; k < r.uavs.size(); ++k) order.push_back(static_cast<int>(k));
+  std::vector<UavPlan> earlier;
+  for (int k : order) {
+    const double best = ref.brute_force_cost(m, earlier, s.uavs[k]);
+    if (!near(r.uavs[k].cost, best))
+      return ::testing::AssertionFailure()
+             << method_name(m) << " uav " << k << ": planner " << r.uavs[k].cost << " vs brute force " << best;
+    earlier.push_back(r.uavs[k]);
+  }
+  return ::testing::AssertionSuccess();
+}
 
 }  // namespace stwo::test

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <exception>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/model/default_scenario.hpp"
 #include "stwo/model/world.hpp"
 #include "stwo/search/planners.hpp"

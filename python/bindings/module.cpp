@@ -1,6 +1,6 @@
 // stwo._core: the native half of the `stwo` Python module (docs/PYTHON.md). It runs
-// the C++ library through the CLI's own code paths (compile_world,
-// plan_with_progress, result_to_json), so a Result's to_json() is the text
+// the C++ library through the code paths the CLI sits on too (stwo/run:
+// compile_world, run_plan; result_to_json), so a Result's to_json() is the text
 // `stwo plan --no-timing --out` writes, byte for byte. python/stwo/__init__.py
 // holds the Python-side API on top.
 #include <pybind11/numpy.h>
@@ -12,8 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "cli/common.hpp"
-#include "stwo/eval/metrics.hpp"
+#include <iomanip>
+#include <sstream>
+
+#include "stwo/run/options.hpp"
+#include "stwo/run/plan_run.hpp"
+#include "stwo/run/world_setup.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/io/result_io.hpp"
 #include "stwo/io/scenario_io.hpp"
 #include "stwo/model/default_scenario.hpp"
@@ -40,8 +45,8 @@ struct PyResult {
 
 // The overrides of plan/compare, as the CLI's options.
 struct PlanArgs {
-  cli::ScenarioOptions scenario;
-  cli::SearchArgs search;
+  run::ScenarioOptions scenario;
+  run::SearchArgs search;
 };
 
 PlanArgs plan_args(std::optional<int> uavs, std::optional<long long> seed, std::optional<double> rate_mbps,
@@ -58,7 +63,7 @@ PlanArgs plan_args(std::optional<int> uavs, std::optional<long long> seed, std::
   a.scenario.allow_wait = allow_wait;
   a.scenario.handover_cost = handover_cost;
   a.scenario.own_traffic = own_traffic;
-  if (!(table_memory_mb > 0)) throw cli::UsageError("--table-memory-mb must be a positive number");
+  if (!(table_memory_mb > 0)) throw run::UsageError("--table-memory-mb must be a positive number");
   a.search.table_memory_mb = table_memory_mb;
   a.search.no_tables = !tables;
   return a;
@@ -68,11 +73,11 @@ PlanArgs plan_args(std::optional<int> uavs, std::optional<long long> seed, std::
 // `option` names the methods in messages, as the CLI: --method (plan) or --methods (compare).
 std::vector<PyResult> plan_methods(const PyScenario& s, const std::vector<std::string>& method_names,
                                    const std::string& option, const PlanArgs& args) {
-  const std::vector<Method> methods = cli::parse_methods(method_names, option);
-  std::shared_ptr<const World> world = cli::compile_world(s.scenario, args.scenario, s.source);
+  const std::vector<Method> methods = run::parse_methods(method_names, option);
+  std::shared_ptr<const World> world = run::compile_world(s.scenario, args.scenario, s.source);
   std::vector<PyResult> results;
   for (Method m : methods) {
-    PlanResult r = cli::plan_with_progress(*world, m, s.source, args.search);
+    PlanResult r = run::run_plan(*world, m, s.source, args.search);
     Metrics metrics = compute_metrics(*world, r.uavs);
     results.push_back({world, std::move(r), std::move(metrics), s.source});
   }
@@ -81,7 +86,7 @@ std::vector<PyResult> plan_methods(const PyScenario& s, const std::vector<std::s
 
 PyScenario load_file(const std::string& path) {
   PyScenario s{load_scenario_file(path), path};
-  cli::compile_world(s.scenario, {}, s.source);  // refuse now what `stwo plan` would refuse
+  run::compile_world(s.scenario, {}, s.source);  // refuse now what `stwo plan` would refuse
   return s;
 }
 
@@ -99,22 +104,28 @@ PyScenario from_text(const std::string& text, const std::string& source) {
   } catch (const InputError& e) {
     throw InputError(source + ": " + e.what());
   }
-  cli::compile_world(s.scenario, {}, s.source);
+  run::compile_world(s.scenario, {}, s.source);
   return s;
 }
 
 PyScenario embedded_default(std::optional<int> uavs, std::optional<long long> seed) {
-  cli::ScenarioOptions o;
+  run::ScenarioOptions o;
   o.uavs = uavs;
   o.seed = seed;
-  const auto world = cli::compile_world(default_scenario(), o, "default scenario");
+  const auto world = run::compile_world(default_scenario(), o, "default scenario");
   return {world->scenario(), "default scenario"};
 }
 
 // The resolved scenario, as `stwo scenario --out` writes it.
 std::string resolved_text(const PyScenario& s) {
-  const auto world = cli::compile_world(s.scenario, {}, s.source);
+  const auto world = run::compile_world(s.scenario, {}, s.source);
   return scenario_to_json(world->scenario()).dump(2) + "\n";
+}
+
+std::string percent(double ratio) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(2) << 100 * ratio;
+  return s.str();
 }
 
 py::object json_to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
@@ -179,7 +190,7 @@ void translate_errors() {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const cli::UsageError& e) {
+    } catch (const run::UsageError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const InputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
@@ -199,7 +210,9 @@ PYBIND11_MODULE(_core, m) {
   py::list registry;
   for (const stwo::MethodInfo& i : stwo::kMethods)
     registry.append(py::dict(py::arg("name") = std::string(i.name), py::arg("label") = std::string(i.label),
-                             py::arg("load_feedback") = i.load_feedback, py::arg("paper") = i.paper));
+                             py::arg("load_feedback") = i.load_feedback, py::arg("reads_load") = i.reads_load,
+                             py::arg("one_pass") = i.one_pass, py::arg("paper") = i.paper,
+                             py::arg("bookable") = i.bookable));
   m.attr("METHOD_REGISTRY") = registry;
   m.attr("DEFAULT_TABLE_MEMORY_MB") = stwo::PlanOptions{}.table_memory_mb;
 
@@ -257,7 +270,7 @@ PYBIND11_MODULE(_core, m) {
           "The result file's text; timing=False is `stwo plan --no-timing`.")
       .def("__repr__", [](const PyResult& r) {
         return "<stwo.Result " + stwo::method_name(r.plan.method) + ", " + std::to_string(r.plan.uavs.size()) +
-               " UAVs, peak load " + stwo::cli::fixed(100 * r.metrics.peak_load, 2) + " %>";
+               " UAVs, peak load " + percent(r.metrics.peak_load) + " %>";
       });
 
   m.def("load_scenario_file", &load_file, py::arg("path"), py::call_guard<py::gil_scoped_release>());

@@ -126,7 +126,7 @@ def _plan(where, scenario, methods, options, option="methods"):
 
 def plan(scenario, method="stwo", **options):
     """Plans every UAV of `scenario` (a Scenario, path or dict) with one method:
-    vanilla, signal, optical or stwo; returns a Result. The GIL is released
+    a name of `stwo methods` (METHODS: the paper's four); returns a Result. The GIL is released
     while planning. Options, as `stwo plan`'s:
 
       uavs=N, seed=S        regenerate N UAVs / with seed S from uav_generator

@@ -272,6 +272,5 @@ def test_the_method_registry_is_the_cli_one(cli):
     run = cli("methods", "--format", "json")
     assert run.returncode == 0, run.stderr
     rows = json.loads(run.stdout)
-    assert [{k: r[k] for k in ("name", "label", "load_feedback", "paper")} for r in rows] == \
-        stwo._core.METHOD_REGISTRY
+    assert rows == stwo._core.METHOD_REGISTRY
     assert stwo.METHODS == tuple(r["name"] for r in rows if r["paper"])

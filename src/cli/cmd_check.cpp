@@ -3,7 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include "stwo/eval/evaluate.hpp"
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/io/files.hpp"
 #include "stwo/io/json_file.hpp"
 #include "stwo/io/known_fields.hpp"

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/io/result_io.hpp"
 #include "stwo/search/bound.hpp"
 
@@ -18,7 +18,8 @@ int cmd_compare(const ScenarioOptions& so, const SearchArgs& given, const std::v
   const auto methods = parse_methods(method_names, "--methods");
   const SearchArgs search = resolve_table_memory(given, so);
   ScenarioOptions with_workload = so;
-  with_workload.workload.load_aware = std::any_of(methods.begin(), methods.end(), uses_load_feedback);
+  with_workload.workload.load_aware =
+      std::any_of(methods.begin(), methods.end(), [](Method m) { return method_info(m).reads_load; });
   with_workload.workload.use_tables = !search.no_tables;
   with_workload.workload.table_memory_mb = *search.table_memory_mb;
   with_workload.workload.results_kept = static_cast<int>(methods.size());

@@ -17,6 +17,8 @@ nlohmann::json method_table_json() {
     rows.push_back({{"name", i.name},
                     {"label", i.label},
                     {"load_feedback", i.load_feedback},
+                    {"reads_load", i.reads_load},
+                    {"one_pass", i.one_pass},
                     {"paper", i.paper},
                     {"bookable", i.bookable}});
   return rows;
@@ -26,13 +28,14 @@ namespace {
 
 std::string method_table_text() {
   std::ostringstream out;
-  out << std::left << std::setw(9) << "name" << std::setw(28) << "label"
+  out << std::left << std::setw(13) << "name" << std::setw(28) << "label"
       << "properties\n";
   for (const MethodInfo& i : kMethods) {
-    std::string props = i.load_feedback ? "load feedback" : "no load feedback";
+    std::string props = i.load_feedback ? "load feedback" : i.reads_load ? "background load only" : "no load feedback";
+    if (!i.one_pass) props += ", re-plans in rounds";
     if (i.paper) props += ", paper";
     if (!i.bookable) props += ", not bookable by stwo serve";
-    out << std::setw(9) << i.name << std::setw(28) << i.label << props << "\n";
+    out << std::setw(13) << i.name << std::setw(28) << i.label << props << "\n";
   }
   return out.str();
 }

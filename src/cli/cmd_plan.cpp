@@ -1,6 +1,6 @@
 // `stwo plan`: plan every UAV with one method, write a result file (docs/FORMATS.md, §7).
 #include <iostream>
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/io/files.hpp"
 #include "stwo/io/result_io.hpp"
 
@@ -18,7 +18,7 @@ int cmd_plan(const ScenarioOptions& so, const SearchArgs& given, const std::stri
   refuse_same_file(out, so.file, "--scenario file");
   const SearchArgs search = resolve_table_memory(given, so);
   ScenarioOptions with_workload = so;
-  with_workload.workload.load_aware = uses_load_feedback(method);
+  with_workload.workload.load_aware = method_info(method).reads_load;
   with_workload.workload.use_tables = !search.no_tables;
   with_workload.workload.table_memory_mb = *search.table_memory_mb;
   const auto loaded = load_world(with_workload);
@@ -43,7 +43,7 @@ void add_plan_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("plan", "Plan every UAV with one method and write a result file");
   add_scenario_options(*cmd, a->scenario);
-  cmd->add_option("--method", a->method, method_names(" | ") + " (nc: STWO-NC, negotiated re-planning)")->required();
+  cmd->add_option("--method", a->method, method_names(" | ") + " (`stwo methods` lists what each is)")->required();
   cmd->add_option("--out", a->out, "Output result JSON")->required();
   cmd->add_flag("--no-timing", a->no_timing, "Leave stats.wall_ms out (byte-identical reruns)");
   add_search_options(*cmd, a->search);

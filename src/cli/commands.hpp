@@ -1,7 +1,7 @@
 // The `stwo` command line (docs/CLI.md). Two binaries share it: `stwo` holds every
 // command but the three that need GDAL and PROJ (import, export, report),
 // which it hands to `stwo-geo` beside it, so that the others do not load
-// GDAL's hundred shared libraries (about 0.1 s and 35 MB per run).
+// GDAL's hundred shared libraries (docs/ARCHITECTURE.md, "Two binaries").
 #pragma once
 
 #include <CLI/CLI.hpp>

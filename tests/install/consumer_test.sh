@@ -11,7 +11,7 @@ prefix=$tmp/prefix
 fail() { echo "consumer_test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" || { cat "$tmp/install.log" >&2; fail "cmake --install failed"; }
-for f in bin/stwo bin/stwo-geo lib/libstwo_core.a lib/cmake/stwo/stwoConfig.cmake \
+for f in bin/stwo bin/stwo-geo lib/libstwo_model.a lib/libstwo_search.a lib/libstwo_run.a lib/cmake/stwo/stwoConfig.cmake \
          lib/cmake/stwo/stwoConfigVersion.cmake lib/cmake/stwo/stwoTargets.cmake lib/pkgconfig/stwo.pc \
          share/stwo/tools/report.py include/stwo/search/planners.hpp; do
   [ -e "$prefix/$f" ] || fail "cmake --install did not write $f"

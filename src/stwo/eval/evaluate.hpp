@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/search/planners.hpp"
 
 namespace stwo {

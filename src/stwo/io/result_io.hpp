@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/search/planners.hpp"
 
 namespace stwo {

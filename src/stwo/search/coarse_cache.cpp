@@ -24,8 +24,8 @@ double CoarseCache::bytes_for(const World& world, int block, int goals, int time
 
 double CoarseCache::bytes() const {
   double b = charges_ ? charges_->bytes() + increments_->bytes() : 0.0;
-  for (const auto& [goal, slot] : goals_)
-    if (slot.table) b += slot.table->bytes() + slot.increment->bytes();
+  for (const auto& [goal, entry] : goals_)
+    if (entry.table) b += entry.table->bytes() + entry.increment->bytes();
   return b;
 }
 

@@ -68,7 +68,7 @@ class CoarseCache {
     if (!charges_) return;
     charges_->update(load, departure, arrival + 1);
     increments_->update(load, departure, arrival + 1);
-    for (auto& [goal, slot] : goals_) slot.changed_until = std::max(slot.changed_until, arrival + 1);
+    for (auto& [goal, entry] : goals_) entry.changed_until = std::max(entry.changed_until, arrival + 1);
   }
 
   double bytes() const;
@@ -79,7 +79,7 @@ class CoarseCache {
   static double bytes_for(const World& world, int block, int goals, int time_steps);
 
  private:
-  struct GoalSlot {
+  struct GoalEntry {
     std::unique_ptr<CoarseCostToGo> table;      // the block bound
     std::unique_ptr<CoarseCostToGo> increment;  // H_bg + the load-increment bound
     int changed_until = 0;
@@ -93,7 +93,7 @@ class CoarseCache {
   double guide_per_step_;
   std::unique_ptr<CoarseCharges> charges_, increments_;
   std::vector<double> background_;  // w_bg per node
-  std::map<int, GoalSlot> goals_;
+  std::map<int, GoalEntry> goals_;
   RegionDp dp_;
 };
 
@@ -130,19 +130,19 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
       if (it->second.used < oldest->second.used) oldest = it;
     goals_.erase(oldest);
   }
-  GoalSlot& slot = goals_[to_goal.goal];
-  slot.used = ++uses_;
-  if (!slot.table) {
-    slot.table = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *charges_, background_, load);
-    slot.increment = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *increments_, background_, load);
-  } else if (slot.changed_until > 0) {
-    slot.table->update(*charges_, load, departure, slot.changed_until);
-    slot.increment->update(*increments_, load, departure, slot.changed_until);
+  GoalEntry& entry = goals_[to_goal.goal];
+  entry.used = ++uses_;
+  if (!entry.table) {
+    entry.table = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *charges_, background_, load);
+    entry.increment = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *increments_, background_, load);
+  } else if (entry.changed_until > 0) {
+    entry.table->update(*charges_, load, departure, entry.changed_until);
+    entry.increment->update(*increments_, load, departure, entry.changed_until);
   }
-  slot.changed_until = 0;
+  entry.changed_until = 0;
   Heuristic guide = plain;
-  guide.coarse = slot.table.get();
-  guide.increment = slot.increment.get();
+  guide.coarse = entry.table.get();
+  guide.increment = entry.increment.get();
   auto bound = [&](int n, int t) { return guide(n, t); };
 
   CoarseSolve out;
@@ -157,7 +157,8 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   if (guide_per_step_ > 0) {
     SearchQuery guess{start, to_goal.goal, departure, horizon, world.scenario().motion.allow_wait, kGuideWeight};
     guess.max_expansions = static_cast<std::int64_t>(guide_per_step_ * std::max(1, to_goal.steps[start]));
-    const SearchResult w = space_time_astar(world, policy, guide, guess, arena);
+    const SearchResult w =
+        space_time_astar(world, policy, NodeTimeSpace(world.scenario().cost.alpha), guide, guess, arena);
     out.guide_expansions = w.expansions;
     if (w.found) q.upper = w.cost;
   }

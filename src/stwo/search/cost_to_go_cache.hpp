@@ -30,15 +30,16 @@
 namespace stwo {
 
 namespace cost_to_go_detail {
-// Work, in cell-layers, of a region table against a goal table (per state a
-// region state costs about 24 branch-free table cells, measured on the default).
+// Work, in cell-layers, of a region table against a goal table: a region
+// state costs kRegionWorkFactor table cells. These constants are tuned by
+// measurement (docs/PERFORMANCE.md, "Tuning constants").
 inline constexpr double kRegionWorkFactor = 24.0;
 inline constexpr double kRegionMinTableWork = 5e7;
 inline constexpr double kRegionStatesWithoutTable = 4e7;
-// A stale-table search may expand at most one state per this many cell-layers
-// of the update it would save (an expansion of a large search, with its cache
-// misses, costs about as much as 200 table cells on the district), and at most
-// this many states per step of the UAV's shortest route.
+// A stale-table search may expand at most one state per kStaleWorkFactor
+// cell-layers of the update it would save (what an expansion costs in table
+// cells), and at most kStaleExpansionsPerStep states per step of the UAV's
+// shortest route.
 inline constexpr double kStaleWorkFactor = 200.0;
 inline constexpr double kStaleExpansionsPerStep = 40.0;
 inline constexpr std::size_t kMaxTables = 8;
@@ -74,23 +75,23 @@ class CostToGoCache {
   void after_booking(const UavPlan& p);
 
  private:
-  struct TableSlot {
+  struct GoalTable {
     std::unique_ptr<CostToGoTable> table;
     int changed_until = 0;  // traffic added since the last update lies before this step
   };
-  using Slots = std::map<int, TableSlot>;
+  using GoalTables = std::map<int, GoalTable>;
 
   Heuristic heuristic(const StaticCostToGo& h, const StayBound* stay, const CostToGoTable* t, const RegionTable* rt);
   const StayBound* stay_bound(int goal, const StaticCostToGo& h);
   void adopt_own_rate(double rate_mbps);
-  double table_work(Slots::iterator slot, int goal) const;
+  double table_work(GoalTables::iterator entry, int goal) const;
   bool solve_coarse(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, SearchResult& r, PlanResult& out);
-  bool search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay, Slots::iterator slot,
-                    double work, SearchResult& r, PlanResult& out);
+  bool search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay,
+                    GoalTables::iterator entry, double work, SearchResult& r, PlanResult& out);
   const RegionTable* build_region(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, double work,
                                   PlanResult& out);
-  typename Slots::iterator enforce_budget(typename Slots::iterator slot, int goal, PlanResult& out);
-  const CostToGoTable* refresh_table(typename Slots::iterator slot, int goal, int departure, PlanResult& out);
+  typename GoalTables::iterator enforce_budget(typename GoalTables::iterator entry, int goal, PlanResult& out);
+  const CostToGoTable* refresh_table(typename GoalTables::iterator entry, int goal, int departure, PlanResult& out);
 
   const World& world_;
   const Policy& policy_;
@@ -104,7 +105,7 @@ class CostToGoCache {
   std::map<int, StaticCostToGo> to_goal_;
   std::shared_ptr<const SlotTerms> terms_;
   int layer_cap_ = std::numeric_limits<int>::max();
-  Slots tables_;
+  GoalTables tables_;
   std::set<int> over_budget_;  // goals that fell back to the plain bound
   RegionTable region_;         // reused by every UAV
   CoarseCache coarse_;
@@ -198,14 +199,14 @@ void CostToGoCache<Policy>::adopt_own_rate(double rate_mbps) {
 // The work the goal's table needs before this search (cell-layers); +inf
 // when it is cut short of the load (it would be weak there) or cannot be kept.
 template <BoundedPolicy Policy>
-double CostToGoCache<Policy>::table_work(Slots::iterator slot, int goal) const {
+double CostToGoCache<Policy>::table_work(GoalTables::iterator entry, int goal) const {
   if (CostToGoTable::layers_for(load_) > layer_cap_ || over_budget_.count(goal) ||
-      (slot == tables_.end() && tables_.size() >= cost_to_go_detail::kMaxTables))
+      (entry == tables_.end() && tables_.size() >= cost_to_go_detail::kMaxTables))
     return cost_to_go_detail::kInf;
   const int layers = std::min(CostToGoTable::layers_for(load_), layer_cap_);
   const double cells = (world_.width() + 2.0) * (world_.height() + 2.0);
-  if (slot == tables_.end()) return cells * layers;
-  return slot->second.changed_until > 0 ? cells * std::min(slot->second.changed_until, layers) : 0.0;
+  if (entry == tables_.end()) return cells * layers;
+  return entry->second.changed_until > 0 ? cells * std::min(entry->second.changed_until, layers) : 0.0;
 }
 
 template <BoundedPolicy Policy>
@@ -234,20 +235,20 @@ bool CostToGoCache<Policy>::solve_coarse(const UavNodes& n, const UavSpec& spec,
 // redone. At worst about twice the work, and exact either way.
 template <BoundedPolicy Policy>
 bool CostToGoCache<Policy>::search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay,
-                                         Slots::iterator slot, double work, SearchResult& r, PlanResult& out) {
-  if (!uses_tables_ || slot == tables_.end() || slot->second.changed_until == 0 ||
+                                         GoalTables::iterator entry, double work, SearchResult& r, PlanResult& out) {
+  if (!uses_tables_ || entry == tables_.end() || entry->second.changed_until == 0 ||
       work < options_.stale_first_min_work || work == cost_to_go_detail::kInf ||
       options_.cost_to_go == PlanOptions::CostToGo::Regions)
     return false;
   SearchQuery capped = query;
   // Capped twice: by the update's work, and by a few dozen expansions per
   // step of the UAV's shortest route, since a stale table that needs more
-  // rarely finishes within the first cap (measured on the district).
+  // rarely finishes within the first cap.
   capped.max_expansions = std::max<std::int64_t>(
       1,
       static_cast<std::int64_t>(std::min(work / cost_to_go_detail::kStaleWorkFactor,
                                          cost_to_go_detail::kStaleExpansionsPerStep * h.steps[query.start] + 1000.0)));
-  r = plan_search(world_, policy_, heuristic(h, stay, slot->second.table.get(), nullptr), capped, arena_);
+  r = plan_search(world_, policy_, heuristic(h, stay, entry->second.table.get(), nullptr), capped, arena_);
   if (!r.capped) {
     ++out.stale_searches;
     return true;
@@ -286,40 +287,40 @@ const RegionTable* CostToGoCache<Policy>::build_region(const UavNodes& n, const 
 // Past the memory budget the goal's table is dropped, and the goal falls
 // back to the plain bound for good.
 template <BoundedPolicy Policy>
-typename CostToGoCache<Policy>::Slots::iterator CostToGoCache<Policy>::enforce_budget(Slots::iterator slot, int goal,
-                                                                                      PlanResult& out) {
-  if (!uses_tables_) return slot;
+typename CostToGoCache<Policy>::GoalTables::iterator CostToGoCache<Policy>::enforce_budget(GoalTables::iterator entry,
+                                                                                           int goal, PlanResult& out) {
+  if (!uses_tables_) return entry;
   const int layers = std::min(CostToGoTable::layers_for(load_), layer_cap_);
   if (CostToGoTable::layers_for(load_) > layer_cap_) out.tables_truncated = true;
   const double table_bytes = CostToGoTable::bytes_for(world_, layers, float_layers_) *
-                             static_cast<double>(tables_.size() + (slot == tables_.end()));
+                             static_cast<double>(tables_.size() + (entry == tables_.end()));
   if (table_bytes > budget_ && !over_budget_.count(goal)) {
     over_budget_.insert(goal);
-    if (slot != tables_.end()) tables_.erase(slot);
-    slot = tables_.end();
+    if (entry != tables_.end()) tables_.erase(entry);
+    entry = tables_.end();
     out.table_fallback = true;
   }
-  return slot;
+  return entry;
 }
 
 // The goal's table before a full search: built, or brought up to date with
 // the traffic added since its last update (layers below the departure may
 // stay stale: lower bounds).
 template <BoundedPolicy Policy>
-const CostToGoTable* CostToGoCache<Policy>::refresh_table(Slots::iterator slot, int goal, int departure,
+const CostToGoTable* CostToGoCache<Policy>::refresh_table(GoalTables::iterator entry, int goal, int departure,
                                                           PlanResult& out) {
-  if (uses_tables_ && slot == tables_.end() && !over_budget_.count(goal) &&
+  if (uses_tables_ && entry == tables_.end() && !over_budget_.count(goal) &&
       tables_.size() < cost_to_go_detail::kMaxTables) {
-    slot = tables_.emplace(goal, TableSlot{}).first;
-    slot->second.table = std::make_unique<CostToGoTable>(world_, goal, terms_, policy_.gamma(), load_, threads_,
-                                                         options_.parallel_min_cells, layer_cap_, float_layers_);
+    entry = tables_.emplace(goal, GoalTable{}).first;
+    entry->second.table = std::make_unique<CostToGoTable>(world_, goal, terms_, policy_.gamma(), load_, threads_,
+                                                          options_.parallel_min_cells, layer_cap_, float_layers_);
     ++out.table_builds;
-  } else if (slot != tables_.end() && slot->second.changed_until > 0) {
-    slot->second.table->update(load_, slot->second.changed_until, departure);
-    slot->second.changed_until = 0;
+  } else if (entry != tables_.end() && entry->second.changed_until > 0) {
+    entry->second.table->update(load_, entry->second.changed_until, departure);
+    entry->second.changed_until = 0;
     ++out.table_updates;
   }
-  return slot != tables_.end() ? slot->second.table.get() : nullptr;
+  return entry != tables_.end() ? entry->second.table.get() : nullptr;
 }
 
 template <BoundedPolicy Policy>
@@ -335,15 +336,15 @@ SearchResult CostToGoCache<Policy>::search(const UavNodes& n, const UavSpec& spe
   if constexpr (LoadAwarePolicy<Policy>) {
     adopt_own_rate(spec.rate_mbps);
     if (solve_coarse(n, spec, h, r, out)) return r;
-    auto slot = tables_.find(n.goal);
-    const double work = table_work(slot, n.goal);
-    const bool stale_found = search_stale(query, h, stay, slot, work, r, out);
+    auto entry = tables_.find(n.goal);
+    const double work = table_work(entry, n.goal);
+    const bool stale_found = search_stale(query, h, stay, entry, work, r, out);
     if (!stale_found) region = build_region(n, spec, h, work, out);
-    slot = enforce_budget(slot, n.goal, out);
+    entry = enforce_budget(entry, n.goal, out);
     // A stale search or a region served: the goal's table stays as it is
     // (stale tables remain valid bounds).
     if (stale_found) return r;
-    if (!region) table = refresh_table(slot, n.goal, spec.departure, out);
+    if (!region) table = refresh_table(entry, n.goal, spec.departure, out);
   }
   r = plan_search(world_, policy_, heuristic(h, stay, table, region), query, arena_);
   if (!region) ++(table ? out.table_searches : out.plain_searches);
@@ -352,7 +353,7 @@ SearchResult CostToGoCache<Policy>::search(const UavNodes& n, const UavSpec& spe
 
 template <BoundedPolicy Policy>
 void CostToGoCache<Policy>::after_booking(const UavPlan& p) {
-  for (auto& [goal, slot] : tables_) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
+  for (auto& [goal, entry] : tables_) entry.changed_until = std::max(entry.changed_until, p.arrival + 1);
   coarse_.after_booking(load_, p.departure, p.arrival);
   prefix_ = time_prefix(policy_, load_.time_steps());
   stay_time_stale_ = true;

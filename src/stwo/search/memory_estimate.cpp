@@ -185,7 +185,7 @@ EngineMemory engine_memory_bytes(const World& world, Method method, const PlanOp
     const int g = world.snap(u.goal);
     if (g >= 0) goals.insert(g);
   }
-  if (uses_load_feedback(method) && options.use_tables) {
+  if (method_info(method).reads_load && options.use_tables) {
     m.table_goals = static_cast<int>(std::min<std::size_t>(goals.size(), 8));
     const int slots = world.max_eligible();  // SlotTerms, shared by the tables
     const double tables = m.table_goals * (CostToGoTable::bytes_for(world, steps - 1, options.suboptimality > 0) +

@@ -16,7 +16,7 @@ namespace stwo {
 // What the command will do with the world.
 struct Workload {
   bool searches = true;           // plans (plan, compare, sweep); false: check only re-evaluates
-  bool load_aware = true;         // some method has load feedback (optical, stwo)
+  bool load_aware = true;         // some method reads the link load (keeps cost-to-go tables)
   bool use_tables = true;         // the exact cost-to-go tables (not --no-tables)
   double table_memory_mb = 3072;  // their budget (--table-memory-mb)
   int results_kept = 1;           // plans held at once (compare keeps one per method)

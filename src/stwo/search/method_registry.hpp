@@ -1,7 +1,7 @@
 // The one list of planning methods. Every name, label and property that the
 // command line (help, errors, defaults), sweeps, the Python module, the report
 // and the tests show or iterate over is read from kMethods; with_policy()
-// (planners.cpp) maps each Method to its cost policy.
+// (policies.hpp) maps each Method to its cost policy.
 #pragma once
 
 #include <algorithm>
@@ -13,23 +13,70 @@
 
 namespace stwo {
 
-enum class Method { Vanilla, Signal, Optical, Stwo, Nc };
+enum class Method { Vanilla, Signal, Optical, Stwo, Nc, StwoStatic };
 
 struct MethodInfo {
   Method id;
   std::string_view name;   // command-line and file name
   std::string_view label;  // the paper's name, used in tables and figures
   bool load_feedback;      // plans each UAV against the load of those before it
+  bool reads_load;         // its node cost reads the link load: it keeps cost-to-go tables (checked in with_policy)
+  bool one_pass;           // planned in one pass, UAV after UAV, by its policy alone (NC re-plans in rounds)
   bool paper;              // one of the paper's four: the default of compare, sweep and reproduce
-  bool bookable;           // plans one UAV at a time, so `stwo serve` can book it (NC re-plans the fleet)
+  bool bookable;           // `stwo serve` can book it: one pass, and any load it reads is the live one
 };
 
 inline constexpr MethodInfo kMethods[] = {
-    {Method::Vanilla, "vanilla", "Vanilla A*", false, true, true},
-    {Method::Signal, "signal", "Signal-Aware A*", false, true, true},
-    {Method::Optical, "optical", "Sequential Optical-only A*", true, true, true},
-    {Method::Stwo, "stwo", "STWO", true, true, true},
-    {Method::Nc, "nc", "STWO-NC", true, false, false},  // negotiated.hpp
+    {.id = Method::Vanilla,
+     .name = "vanilla",
+     .label = "Vanilla A*",
+     .load_feedback = false,
+     .reads_load = false,
+     .one_pass = true,
+     .paper = true,
+     .bookable = true},
+    {.id = Method::Signal,
+     .name = "signal",
+     .label = "Signal-Aware A*",
+     .load_feedback = false,
+     .reads_load = false,
+     .one_pass = true,
+     .paper = true,
+     .bookable = true},
+    {.id = Method::Optical,
+     .name = "optical",
+     .label = "Sequential Optical-only A*",
+     .load_feedback = true,
+     .reads_load = true,
+     .one_pass = true,
+     .paper = true,
+     .bookable = true},
+    {.id = Method::Stwo,
+     .name = "stwo",
+     .label = "STWO",
+     .load_feedback = true,
+     .reads_load = true,
+     .one_pass = true,
+     .paper = true,
+     .bookable = true},
+    {.id = Method::Nc,
+     .name = "nc",
+     .label = "STWO-NC",
+     .load_feedback = true,
+     .reads_load = true,
+     .one_pass = false,
+     .paper = false,
+     .bookable = false},  // negotiated.hpp
+    // STWO's cost against the background load alone: every UAV plans as if it
+    // flew by itself, which isolates what the sequential load feedback buys.
+    {.id = Method::StwoStatic,
+     .name = "stwo-static",
+     .label = "STWO, static load",
+     .load_feedback = false,
+     .reads_load = true,
+     .one_pass = true,
+     .paper = false,
+     .bookable = false},
 };
 
 // Row i describes the method with enum value i, so a look-up is an index.
@@ -42,16 +89,21 @@ static_assert(kMethodsIndexed, "kMethods: row i must describe Method value i");
 
 constexpr const MethodInfo& method_info(Method m) { return kMethods[static_cast<std::size_t>(m)]; }
 
-// The paper's four methods, in table order.
-inline constexpr auto kPaperMethods = [] {
-  constexpr std::size_t n = static_cast<std::size_t>(
-      std::count_if(std::begin(kMethods), std::end(kMethods), [](const MethodInfo& i) { return i.paper; }));
+// The methods whose row passes `keep`, in registry order, as a constexpr array.
+template <auto keep>
+constexpr auto methods_where() {
+  constexpr std::size_t n = static_cast<std::size_t>(std::count_if(std::begin(kMethods), std::end(kMethods), keep));
   std::array<Method, n> out{};
   std::size_t k = 0;
   for (const MethodInfo& i : kMethods)
-    if (i.paper) out[k++] = i.id;
+    if (keep(i)) out[k++] = i.id;
   return out;
-}();
+}
+
+// The paper's four methods, in table order.
+inline constexpr auto kPaperMethods = methods_where<[](const MethodInfo& i) { return i.paper; }>();
+// Every method planned in one pass by its policy: what the brute-force tests prove optimal UAV by UAV.
+inline constexpr auto kOnePassMethods = methods_where<[](const MethodInfo& i) { return i.one_pass; }>();
 
 inline std::string method_name(Method m) { return std::string(method_info(m).name); }
 inline std::string method_label(Method m) { return std::string(method_info(m).label); }

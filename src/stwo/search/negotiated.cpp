@@ -6,7 +6,7 @@
 #include <memory>
 #include <tuple>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 
 namespace stwo {
 namespace {
@@ -149,11 +149,11 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
   // The same per-cell terms as STWO's tables: beta * C_sig per eligible BS.
   const auto terms = std::make_shared<const SlotTerms>(world, stwo.term_scale());
   std::map<int, StaticCostToGo> to_go;
-  struct Slot {
+  struct GoalTable {
     std::unique_ptr<CostToGoTable> table;
     int changed_until = 0;
   };
-  std::map<int, Slot> tables;
+  std::map<int, GoalTable> tables;
   const double budget = options.table_memory_mb * 1024.0 * 1024.0;
   SearchArena arena;
   std::vector<double> per_step(steps);
@@ -165,23 +165,23 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       const UavPlan old = current[k];
       load.add_traffic(old.departure, old.serving, -old.rate_mbps);  // rip up
       table_load.add_traffic(old.departure, old.serving, -old.rate_mbps);
-      for (auto& [g, slot] : tables) slot.changed_until = std::max(slot.changed_until, old.arrival + 1);
+      for (auto& [g, entry] : tables) entry.changed_until = std::max(entry.changed_until, old.arrival + 1);
       const int goal = nodes[k].goal;
       auto it = to_go.find(goal);
       if (it == to_go.end()) it = to_go.emplace(goal, static_cost_to_go(world, goal, static_part, s.cost.alpha)).first;
       const CostToGoTable* table = nullptr;
       if (options.use_tables) {
-        auto slot = tables.find(goal);
+        auto entry = tables.find(goal);
         const double bytes = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(table_load)) *
-                             static_cast<double>(tables.size() + (slot == tables.end()));
-        if (slot == tables.end() && bytes <= budget) {
-          slot = tables.emplace(goal, Slot{}).first;
-          slot->second.table = std::make_unique<CostToGoTable>(world, goal, terms, s.cost.gamma, table_load);
-        } else if (slot != tables.end() && slot->second.changed_until > 0) {
-          slot->second.table->update(table_load, slot->second.changed_until);
-          slot->second.changed_until = 0;
+                             static_cast<double>(tables.size() + (entry == tables.end()));
+        if (entry == tables.end() && bytes <= budget) {
+          entry = tables.emplace(goal, GoalTable{}).first;
+          entry->second.table = std::make_unique<CostToGoTable>(world, goal, terms, s.cost.gamma, table_load);
+        } else if (entry != tables.end() && entry->second.changed_until > 0) {
+          entry->second.table->update(table_load, entry->second.changed_until);
+          entry->second.changed_until = 0;
         }
-        if (slot != tables.end()) table = slot->second.table.get();
+        if (entry != tables.end()) table = entry->second.table.get();
       }
       for (int t = 0; t < steps; ++t) per_step[t] = stwo.time_lower_bound(t);
       const std::vector<double> prefix = prefix_sums(per_step);
@@ -203,7 +203,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       changed += p.nodes != old.nodes || p.serving != old.serving;
       load.add_traffic(p.departure, p.serving, p.rate_mbps);
       table_load.add_traffic(p.departure, p.serving, p.rate_mbps);
-      for (auto& [g, slot] : tables) slot.changed_until = std::max(slot.changed_until, p.arrival + 1);
+      for (auto& [g, entry] : tables) entry.changed_until = std::max(entry.changed_until, p.arrival + 1);
       current[k] = std::move(p);
     }
     Candidate c = assess(world, current);

@@ -1,5 +1,7 @@
 #include "stwo/search/planners.hpp"
 
+#include <cassert>
+
 #include "stwo/search/cost_to_go_cache.hpp"
 #include "stwo/search/negotiated.hpp"
 #include "stwo/model/parallel.hpp"
@@ -54,10 +56,8 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
 }
 
 // Auto takes the coarse option for every UAV of a plan whose goal table
-// would span at least this many cell-layers (padded cells x time steps):
-// measured on the district preset (402^2 x 1400 = 2.3e8), the tables take
-// 8.4 GB and the coarse option under 1 GB; on the default scenario (102^2 x
-// 800 = 8e6) the tables are the faster (docs/PERFORMANCE.md).
+// would span at least this many cell-layers (padded cells x time steps);
+// where the threshold comes from: docs/PERFORMANCE.md, "Tuning constants".
 constexpr double kCoarseMinTableWork = 5e7;
 
 // The plan of one UAV from its search.
@@ -100,6 +100,8 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
     UavPlan p = uav_plan(world, spec, std::move(r));
     out.expansions += p.expansions;
     if (sequential) {
+      // Load only grows: what keeps every cached table a consistent lower bound.
+      assert(p.rate_mbps > 0);
       load.add_traffic(p.departure, p.serving, p.rate_mbps);  // Alg. 1, line 15
       cache.after_booking(p);
     }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "stwo/model/optical.hpp"
+#include "stwo/model/plan.hpp"
 #include "stwo/search/method_registry.hpp"
 #include "stwo/search/order.hpp"
 #include "stwo/search/policies.hpp"
@@ -18,21 +19,6 @@
 #include "stwo/model/world.hpp"
 
 namespace stwo {
-
-struct UavPlan {
-  int id = 0;
-  double rate_mbps = 0;
-  int departure = 0;
-  int arrival = 0;
-  std::vector<int> nodes;
-  std::vector<int> serving;
-  double length_m = 0;
-  double cost = 0;
-  // A lower bound on this UAV's optimum under the load it saw, proven by its
-  // search (SearchResult::bound); cost <= (1 + suboptimality) * bound.
-  double bound = 0;
-  std::int64_t expansions = 0;
-};
 
 struct PlanResult {
   Method method = Method::Stwo;

@@ -3,7 +3,9 @@
 // the one place that maps a Method to its policy.
 #pragma once
 
+#include <cassert>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "stwo/model/optical.hpp"
@@ -131,6 +133,8 @@ class StwoPolicy {
     double best_c = 0.0;
     for (std::size_t k = 0; k < list.size(); ++k) {
       const double sig = beta_ * world_.eligible_csig(node, k);
+      // The early exit's premise: C_sig never falls along the list.
+      assert(k == 0 || world_.eligible_csig(node, k) >= world_.eligible_csig(node, k - 1));
       if (best >= 0 && sig + floor >= best_c) break;
       const double c = sig + gamma_ * copt[list[k]];
       if (best < 0 || c < best_c) best = list[k], best_c = c;
@@ -186,21 +190,32 @@ std::vector<double> time_prefix(const Policy& policy, int steps) {
   return prefix_sums(per_step);
 }
 
+// f(policy), where the registry's reads_load for M must say whether the policy is load-aware.
+template <Method M, class Policy, class F>
+decltype(auto) call_with(Policy&& policy, F&& f) {
+  static_assert(method_info(M).reads_load == LoadAwarePolicy<std::remove_cvref_t<Policy>>,
+                "kMethods: reads_load must be true exactly for the methods whose policy is a LoadAwarePolicy");
+  return f(policy);
+}
+
 // Calls f with the cost policy of `method`.
 template <class F>
 decltype(auto) with_policy(Method method, const World& world, const LoadState& load, F&& f) {
   switch (method) {
     case Method::Vanilla:
-      return f(VanillaPolicy(world));
+      return call_with<Method::Vanilla>(VanillaPolicy(world), f);
     case Method::Signal:
-      return f(SignalPolicy(world));
+      return call_with<Method::Signal>(SignalPolicy(world), f);
     case Method::Optical:
-      return f(OpticalPolicy(world, load));
+      return call_with<Method::Optical>(OpticalPolicy(world, load), f);
     case Method::Stwo:
-      return f(StwoPolicy(world, load));
+      return call_with<Method::Stwo>(StwoPolicy(world, load), f);
     // NC's searches run in negotiated.cpp; elsewhere (tools, tests) its base cost is STWO's.
     case Method::Nc:
-      return f(StwoPolicy(world, load));
+      return call_with<Method::Nc>(StwoPolicy(world, load), f);
+    // STWO's policy; without load feedback the load it reads stays the background.
+    case Method::StwoStatic:
+      return call_with<Method::StwoStatic>(StwoPolicy(world, load), f);
   }
   throw std::logic_error("unknown method");
 }

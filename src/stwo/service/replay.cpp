@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 
 namespace stwo::service {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/io/result_io.hpp"
 #include "stwo/io/scenario_io.hpp"
 #include "stwo/model/default_scenario.hpp"

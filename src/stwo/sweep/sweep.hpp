@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/model/scenario.hpp"
 #include "stwo/search/planners.hpp"
 

@@ -158,8 +158,7 @@ TEST(Heuristic, FloatLayersAreTheDoubleLayersRoundedDown) {
   EXPECT_GT(checks, 1000);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, HeuristicTest,
-                         ::testing::Values(Method::Vanilla, Method::Signal, Method::Optical, Method::Stwo),
-                         [](const auto& param_info) { return method_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(AllMethods, HeuristicTest, ::testing::ValuesIn(kOnePassMethods),
+                         [](const auto& param_info) { return test_name(param_info.param); });
 
 }  // namespace

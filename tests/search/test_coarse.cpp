@@ -20,8 +20,6 @@ using namespace stwo::test;
 
 namespace {
 
-bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
-
 constexpr int kScenarios = 48;
 // The measured share is printed by the test; the pin sits just below it.
 constexpr double kTightShare = 0.95;  // measured: mean 0.976, least 0.911
@@ -112,12 +110,8 @@ TEST(Coarse, EveryUavCostEqualsBruteForce) {
         const PlanResult r = plan(world, method, options);
         solves += r.coarse_solves;
         raised += r.coarse_rounds > r.coarse_solves;
-        for (std::size_t k = 0; k < s.uavs.size(); ++k, ++checked) {
-          const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
-          const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
-          ASSERT_TRUE(near(r.uavs[k].cost, best)) << method_name(method) << " seed " << seed << " block " << block
-                                                  << " uav " << k << ": " << r.uavs[k].cost << " vs " << best;
-        }
+        ASSERT_TRUE(every_uav_optimal(ref, method, s, r)) << "seed " << seed << " block " << block;
+        checked += static_cast<int>(s.uavs.size());
         const Evaluation ev = evaluate_plans(world, method, r.uavs);
         ASSERT_TRUE(ev.problems.empty()) << ev.problems.front();
         for (std::size_t k = 0; k < r.uavs.size(); ++k) ASSERT_EQ(ev.costs[k], r.uavs[k].cost) << "seed " << seed;

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <set>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/io/result_io.hpp"
 #include "stwo/model/generator.hpp"
 #include "support.hpp"
@@ -52,8 +52,8 @@ TEST_P(Bounded, CostWithinOnePlusEpsOfBruteForceAndBoundBelowIt) {
   RecordProperty("above_optimum", above_optimum);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, Bounded, ::testing::ValuesIn(kPaperMethods),
-                         [](const auto& param_info) { return method_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(AllMethods, Bounded, ::testing::ValuesIn(kOnePassMethods),
+                         [](const auto& param_info) { return test_name(param_info.param); });
 
 TEST(Bounded, KeepsTheGuaranteeOnAGeneratedCity) {
   CityOptions o;

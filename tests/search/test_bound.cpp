@@ -7,7 +7,7 @@
 #include <iostream>
 #include <unordered_map>
 
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 #include "stwo/model/default_scenario.hpp"
 #include "stwo/model/generator.hpp"
 #include "stwo/search/bound.hpp"

@@ -1,5 +1,8 @@
-// Running the real `stwo` binary without a shell: an argv, optional extra
-// environment, a working directory; stdout and stderr captured to files.
+// The test toolkit: what every test executable shares. Numbers compared to a
+// relative tolerance, files read whole, processes run without a shell (argv,
+// working directory, extra environment; stdout and stderr captured).
+// The brute-force oracle and the random scenarios are in support.hpp; the CLI
+// fixture (a temporary directory and the real binary) in cli_fixture.hpp.
 #pragma once
 
 #include <fcntl.h>
@@ -7,6 +10,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,19 +22,26 @@
 
 namespace stwo::test {
 
-struct ProcessResult {
-  int status = -1;  // exit status, or 128 + signal
-  std::string out, err;
-};
+// |a - b| within `rel` of max(1, |b|): what "equal costs" means in the tests
+// (sums of ~100 terms in another order differ in the last bits).
+inline bool near(double a, double b, double rel = 1e-9) {
+  return std::fabs(a - b) <= rel * std::max(1.0, std::fabs(b));
+}
 
-inline std::string slurp_file(const std::filesystem::path& p) {
+// The file's bytes ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
-// A started process; wait() collects it.
+struct ProcessResult {
+  int status = -1;  // exit status, or 128 + signal
+  std::string out, err;
+};
+
+// A started process (fork + execvp, stdin /dev/null); wait() collects it.
 class Process {
  public:
   Process(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
@@ -58,8 +70,8 @@ class Process {
     }
     ProcessResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : WIFSIGNALED(raw) ? 128 + WTERMSIG(raw) : -1;
-    r.out = slurp_file(out_);
-    r.err = slurp_file(err_);
+    r.out = slurp(out_);
+    r.err = slurp(err_);
     std::filesystem::remove(out_);
     std::filesystem::remove(err_);
     return r;

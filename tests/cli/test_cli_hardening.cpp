@@ -7,13 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "cli_testing.hpp"
+#include "testing.hpp"
 #include "csv_testing.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using stwo::test::ProcessResult;
-using stwo::test::slurp_file;
+using stwo::test::slurp;
 
 namespace {
 
@@ -26,7 +26,7 @@ class Hardening : public stwo_testing::TempDirTest {
   }
   void write(const fs::path& p, const std::string& text) const { std::ofstream(p, std::ios::binary) << text; }
   std::string runs(const std::string& sweep) const {
-    return stwo::test::without_timing(slurp_file(path(sweep) / "runs.csv"));
+    return stwo::test::without_timing(slurp(path(sweep) / "runs.csv"));
   }
 };
 
@@ -44,12 +44,12 @@ TEST_F(Hardening, ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed) 
                                          "--beyond-uavs", "20",      "--out", out};
   ProcessResult r = stwo(args, env);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(slurp_file(path(out) / "report-argv.txt").substr(0, out.size() + 1), out + "|");
+  EXPECT_EQ(slurp(path(out) / "report-argv.txt").substr(0, out.size() + 1), out + "|");
   EXPECT_FALSE(fs::exists(path("pwned"))) << "a path must never reach a shell";
   // The beyond-the-paper part: its three sweeps and the bound of each seed.
   for (const char* part : {"methods", "own", "handover"})
     EXPECT_TRUE(fs::exists(path(out) / "beyond" / part / "summary.csv")) << part;
-  EXPECT_EQ(slurp_file(path(out) / "beyond" / "bound.csv").substr(0, 37), "seed,peak_load_lower_bound,at_step\n1,");
+  EXPECT_EQ(slurp(path(out) / "beyond" / "bound.csv").substr(0, 37), "seed,peak_load_lower_bound,at_step\n1,");
 
   // The sweeps are done now, so each rerun only runs the report step.
   write(path("tools") / "report.py", "import sys\nsys.exit(3)\n");
@@ -78,7 +78,7 @@ TEST_F(Hardening, ReproduceRunsTheReportBuilderWithoutAShellAndSaysWhyItFailed) 
   fs::remove(path(out) / "report-argv.txt");
   r = stwo(args, {}, path("prefix/bin/stwo").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(slurp_file(path(out) / "report-argv.txt").find("prefix/share/stwo/tools/report.py"), std::string::npos);
+  EXPECT_NE(slurp(path(out) / "report-argv.txt").find("prefix/share/stwo/tools/report.py"), std::string::npos);
 }
 
 const std::vector<std::string> kSmallSweep = {"sweep",          "--vary",    "uavs=4,5,6", "--methods",
@@ -93,7 +93,7 @@ TEST_F(Hardening, DamagedJobFilesAreRunAgainWithAWarning) {
   ASSERT_EQ(stwo(with(kSmallSweep, {"clean"})).status, 0);
   fs::copy(path("clean"), path("cut"), fs::copy_options::recursive);
   const fs::path jobs = path("cut") / "jobs";
-  const std::string job0 = slurp_file(jobs / "job-000000.csv");
+  const std::string job0 = slurp(jobs / "job-000000.csv");
   write(jobs / "job-000000.csv", job0.substr(0, job0.size() - 5));    // truncated
   write(jobs / "job-000001.csv", "name,address\nalice,1 main st\n");  // foreign
   write(jobs / "job-000002.csv", "");                                 // empty
@@ -132,11 +132,11 @@ TEST_F(Hardening, MergeReadsEveryInputBeforeWritingAndRefusesMissingJobs) {
   EXPECT_FALSE(fs::exists(path("bad")));
 
   // --out may not be one of the inputs, however it is spelled.
-  const std::string sh1_runs = slurp_file(path("sh1") / "runs.csv");
+  const std::string sh1_runs = slurp(path("sh1") / "runs.csv");
   r = stwo({"merge", "sh1", "sh2", "--out", "./sh1/"});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("is the input sweep directory sh1"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp_file(path("sh1") / "runs.csv"), sh1_runs);
+  EXPECT_EQ(slurp(path("sh1") / "runs.csv"), sh1_runs);
 }
 
 TEST_F(Hardening, SweepAndMergeRefuseANonEmptyDirectoryThatIsNotASweep) {
@@ -149,7 +149,7 @@ TEST_F(Hardening, SweepAndMergeRefuseANonEmptyDirectoryThatIsNotASweep) {
   r = stwo({"merge", "sw", "--out", "mine"});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("mine: a non-empty directory that is not a sweep"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp_file(path("mine") / "runs.csv"), "precious\n");
+  EXPECT_EQ(slurp(path("mine") / "runs.csv"), "precious\n");
   EXPECT_FALSE(fs::exists(path("mine") / "jobs"));
   fs::create_directories(path("empty"));
   EXPECT_EQ(stwo(with(kSmallSweep, {"empty"})).status, 0);  // an empty directory is fine
@@ -182,7 +182,7 @@ TEST_F(Hardening, CtrlCDuringASweepSaysHowToResumeAndKeepsFinishedJobs) {
 
 TEST_F(Hardening, OutEqualToAnInputIsRefused) {
   ASSERT_EQ(stwo({"scenario", "--uavs", "3", "--out", "s.json"}).status, 0);
-  const std::string before = slurp_file(path("s.json"));
+  const std::string before = slurp(path("s.json"));
   fs::create_directories(path("sub"));
   fs::create_symlink(path("s.json"), path("link.json"));
   for (const auto& [cmd, out] : std::vector<std::pair<std::string, std::string>>{
@@ -192,7 +192,7 @@ TEST_F(Hardening, OutEqualToAnInputIsRefused) {
     const ProcessResult r = stwo(args);
     EXPECT_EQ(r.status, 1) << cmd << " " << out;
     EXPECT_NE(r.err.find("--out " + out + " is the --scenario file"), std::string::npos) << r.err;
-    EXPECT_EQ(slurp_file(path("s.json")), before);
+    EXPECT_EQ(slurp(path("s.json")), before);
   }
   // A sweep's --scenario may not be one of the files it writes.
   ASSERT_EQ(stwo(with(kSmallSweep, {"sw"})).status, 0);

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "stwo/eval/evaluate.hpp"
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 
 using namespace stwo;
 

@@ -13,8 +13,6 @@ using namespace stwo::test;
 
 namespace {
 
-bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
-
 TEST(Order, ParsesTheDocumentedNames) {
   for (const char* name : {"given", "longest-first", "shortest-first", "random:0", "random:42"})
     EXPECT_EQ(order_name(*parse_order(name)), name);
@@ -61,13 +59,9 @@ TEST(Order, EveryUavIsOptimalUnderTheUavsPlannedBeforeIt) {
       for (Method m : {Method::Optical, Method::Stwo}) {
         const PlanResult r = plan(w, m, options);
         ASSERT_EQ(r.uavs.size(), s.uavs.size());
-        std::vector<UavPlan> earlier;
-        for (int k : r.planning_order) {
-          EXPECT_EQ(r.uavs[k].id, s.uavs[k].id);  // scenario order kept
-          const double best = ref.brute_force_cost(m, earlier, s.uavs[k]);
-          ASSERT_TRUE(near(r.uavs[k].cost, best)) << name << " seed " << seed << " uav " << k;
-          earlier.push_back(r.uavs[k]);
-        }
+        for (std::size_t k = 0; k < r.uavs.size(); ++k) EXPECT_EQ(r.uavs[k].id, s.uavs[k].id);  // scenario order kept
+        ASSERT_EQ(r.planning_order.size(), s.uavs.size());
+        ASSERT_TRUE(every_uav_optimal(ref, m, s, r)) << name << " seed " << seed;
         EXPECT_TRUE(evaluate_plans(w, m, r.uavs, r.planning_order).problems.empty());
         std::vector<int> given(s.uavs.size());
         std::iota(given.begin(), given.end(), 0);

@@ -21,8 +21,6 @@ RandomOptions options_for(std::uint64_t seed) {
   return o;
 }
 
-bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
-
 constexpr int kScenarios = 64;  // per method: every combination of the five options, twice
 
 class Optimality : public ::testing::TestWithParam<Method> {};
@@ -36,14 +34,8 @@ TEST_P(Optimality, EveryUavCostEqualsBruteForceDijkstra) {
     const World world(s);
     const Reference ref(s);
     const PlanResult r = plan(world, method);
-    ASSERT_EQ(r.uavs.size(), s.uavs.size());
-    for (std::size_t k = 0; k < s.uavs.size(); ++k) {
-      const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
-      const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
-      ASSERT_TRUE(near(r.uavs[k].cost, best)) << method_name(method) << " seed " << seed << " uav " << k << ": planner "
-                                              << r.uavs[k].cost << " vs brute force " << best;
-      ++uavs_checked;
-    }
+    ASSERT_TRUE(every_uav_optimal(ref, method, s, r)) << "seed " << seed;
+    uavs_checked += static_cast<int>(s.uavs.size());
     with_wait += o.allow_wait;
     with_departure += o.departures;
     with_floor += o.attach_floor && s.radio.rsrp_min_dbm.has_value();
@@ -71,11 +63,8 @@ TEST_P(Optimality, PolygonBuildingsEveryUavCostEqualsBruteForce) {
     for (int n = 0; n < world.node_count(); ++n)
       ASSERT_EQ(world.passable(n), ref.passable(world.node_i(n), world.node_j(n))) << "seed " << seed << " node " << n;
     const PlanResult r = plan(world, method);
-    for (std::size_t k = 0; k < s.uavs.size(); ++k, ++uavs_checked) {
-      const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
-      const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
-      ASSERT_TRUE(near(r.uavs[k].cost, best)) << method_name(method) << " seed " << seed << " uav " << k;
-    }
+    ASSERT_TRUE(every_uav_optimal(ref, method, s, r)) << "seed " << seed;
+    uavs_checked += static_cast<int>(s.uavs.size());
   }
   EXPECT_GT(polygons, kScenarios / 4);
   EXPECT_GT(raised, 0);
@@ -136,11 +125,7 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
       if (options.cost_to_go == PlanOptions::CostToGo::Regions) region_searches += r.region_tables;
       stale_searches += r.stale_searches;
       stale_capped += r.stale_expansions > 0;
-      for (std::size_t k = 0; k < r.uavs.size(); ++k) {
-        const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
-        const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
-        ASSERT_TRUE(near(r.uavs[k].cost, best)) << "seed " << seed << " uav " << k << " (" << label << ")";
-      }
+      ASSERT_TRUE(every_uav_optimal(ref, method, s, r)) << "seed " << seed << " (" << label << ")";
     }
   }
   if (uses_load_feedback(method)) {
@@ -151,8 +136,8 @@ TEST_P(Optimality, EveryHeuristicSettingIsExact) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, Optimality, ::testing::ValuesIn(kPaperMethods),
-                         [](const auto& param_info) { return method_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(AllMethods, Optimality, ::testing::ValuesIn(kOnePassMethods),
+                         [](const auto& param_info) { return test_name(param_info.param); });
 
 }  // namespace
 

@@ -7,14 +7,14 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "cli_testing.hpp"
+#include "testing.hpp"
 #include "stwo/search/method_registry.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using stwo::test::ProcessResult;
-using stwo::test::slurp_file;
+using stwo::test::slurp;
 
 namespace {
 
@@ -41,12 +41,12 @@ class FirstHour : public stwo_testing::TempDirTest {
 
 TEST_F(FirstHour, ExportAndReportRefuseToOverwriteTheirInput) {
   small_result();
-  const std::string before = slurp_file(path("r.json"));
+  const std::string before = slurp(path("r.json"));
   for (const std::string out : {"r.json", "./r.json"}) {
     expect_one_line(stwo({"export", "r.json", "--format", "csv", "--out", out}), 1,
                     "--out " + out + " is the result file; refusing to overwrite an input");
     expect_one_line(stwo({"report", "r.json", "--out", out}), 1, "--out " + out + " is the result file r.json");
-    EXPECT_EQ(slurp_file(path("r.json")), before);
+    EXPECT_EQ(slurp(path("r.json")), before);
   }
 }
 
@@ -83,9 +83,12 @@ TEST_F(FirstHour, MethodListsAreStrict) {
                   "--methods: item 2 of \"stwo,,vanilla\" is empty");
   expect_one_line(stwo({"sweep", "--vary", "uavs=3", "--methods", "stwo,", "--out", "sw"}), 2,
                   "--methods: item 2 of \"stwo,\" is empty");
-  expect_one_line(
-      stwo({"compare", "--uavs", "3", "--methods", "vanilla,stwoo"}), 2,
-      "--methods: unknown method \"stwoo\"; did you mean stwo? (expected vanilla, signal, optical, stwo or nc)");
+  // Every registered name, in registry order: "vanilla, signal, ..., x or y".
+  std::string names;
+  for (std::size_t i = 0; i < std::size(stwo::kMethods); ++i)
+    names += (i == 0 ? "" : i + 1 == std::size(stwo::kMethods) ? " or " : ", ") + std::string(stwo::kMethods[i].name);
+  expect_one_line(stwo({"compare", "--uavs", "3", "--methods", "vanilla,stwoo"}), 2,
+                  "--methods: unknown method \"stwoo\"; did you mean stwo? (expected " + names + ")");
   EXPECT_FALSE(fs::exists(path("sw")));
   const ProcessResult ok = stwo({"compare", "--uavs", "3", "--methods", "vanilla,signal", "--format", "csv"});
   ASSERT_EQ(ok.status, 0) << ok.err;
@@ -135,7 +138,7 @@ TEST_F(FirstHour, CheckOnAScenarioSaysSoFirstInOneLine) {
 
 TEST_F(FirstHour, CheckRefusesRepeatedFieldsThatDisagreeWithTheScenario) {
   small_result();
-  const json good = json::parse(slurp_file(path("r.json")));
+  const json good = json::parse(slurp(path("r.json")));
   ASSERT_GE(good["links"].size(), 3u);
   const std::vector<std::pair<std::string, std::string>> edits = {
       {"/links/2/capacity_gbps", "links[2].capacity_gbps: "},
@@ -158,7 +161,7 @@ TEST_F(FirstHour, CheckRefusesRepeatedFieldsThatDisagreeWithTheScenario) {
 
 TEST_F(FirstHour, MisspelledRequiredFieldsGetTheSuggestionToo) {
   ASSERT_EQ(stwo({"scenario", "--uavs", "3", "--out", "s.json"}).status, 0);
-  json s = json::parse(slurp_file(path("s.json")));
+  json s = json::parse(slurp(path("s.json")));
   s["links"][0]["capcity_gbps"] = s["links"][0]["capacity_gbps"];
   s["links"][0].erase("capacity_gbps");
   write(path("bad.json"), s.dump());
@@ -166,7 +169,7 @@ TEST_F(FirstHour, MisspelledRequiredFieldsGetTheSuggestionToo) {
                   "bad.json: links[0].capacity_gbps: missing required field; links[0] has \"capcity_gbps\": did "
                   "you mean capacity_gbps?");
   // A known field of another name is no misspelling: x is missing, y is there.
-  s = json::parse(slurp_file(path("s.json")));
+  s = json::parse(slurp(path("s.json")));
   s["base_stations"][0].erase("x");
   write(path("bad.json"), s.dump());
   const ProcessResult r = stwo({"plan", "--scenario", "bad.json", "--method", "stwo", "--out", "x.json"});
@@ -180,7 +183,7 @@ TEST_F(FirstHour, ReproduceRefusesAForeignDirectoryAndDocumentsQuick) {
   write(path("mine") / "notes.txt", "precious\n");
   expect_one_line(stwo({"reproduce", "--quick", "--out", "mine"}), 1,
                   "--out mine: a non-empty directory that is not a reproduce output");
-  EXPECT_EQ(slurp_file(path("mine") / "notes.txt"), "precious\n");
+  EXPECT_EQ(slurp(path("mine") / "notes.txt"), "precious\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(path("mine")), fs::directory_iterator()), 1);
   EXPECT_EQ(stwo({"reproduce", "--quick", "--seeds", "3", "--out", "q"}).status, 2);
   EXPECT_FALSE(fs::exists(path("q")));
@@ -194,7 +197,7 @@ TEST_F(FirstHour, ReproduceQuickRunsOneSeedWithoutTheBeyondSweeps) {
   const std::map<std::string, std::string> env = {{"STWO_TOOLS_DIR", path("tools").string()}};
   const ProcessResult r = stwo({"reproduce", "--quick", "--threads", "2", "--out", "q"}, env);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(json::parse(slurp_file(path("q") / "uavs" / "sweep.json"))["seeds"], 1);
+  EXPECT_EQ(json::parse(slurp(path("q") / "uavs" / "sweep.json"))["seeds"], 1);
   EXPECT_FALSE(fs::exists(path("q") / "beyond"));
   EXPECT_TRUE(fs::exists(path("q") / "REPORT.md"));
   // Its own directory: a rerun resumes it.

@@ -1,7 +1,9 @@
-#include "stwo/eval/metrics.hpp"
+#include "stwo/model/metrics.hpp"
 
 #include <algorithm>
 #include <limits>
+
+#include "stwo/model/optical.hpp"
 
 namespace stwo {
 

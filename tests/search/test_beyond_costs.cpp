@@ -13,8 +13,6 @@ using namespace stwo::test;
 
 namespace {
 
-bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
-
 constexpr double kHandoverCosts[] = {0.0, 3.0, 40.0, 400.0};
 constexpr int kScenarios = 32;
 
@@ -54,15 +52,9 @@ TEST_P(BeyondCosts, EveryUavCostEqualsBruteForceAndReEvaluates) {
       if (mode == 2) options.cost_to_go = PlanOptions::CostToGo::Regions;
       if (mode == 3) options.stale_first_min_work = 0;
       const PlanResult r = plan(world, method, options);
-      for (std::size_t k = 0; k < s.uavs.size(); ++k) {
-        const std::vector<UavPlan> earlier(r.uavs.begin(), r.uavs.begin() + static_cast<long>(k));
-        const double best = ref.brute_force_cost(method, earlier, s.uavs[k]);
-        ASSERT_TRUE(near(r.uavs[k].cost, best))
-            << method_name(method) << " seed " << seed << " mode " << mode << " uav " << k << ": planner "
-            << r.uavs[k].cost << " vs brute force " << best;
-        ++checked;
-        rate_changes += k > 0 && s.uavs[k].rate_mbps != s.uavs[k - 1].rate_mbps;
-      }
+      ASSERT_TRUE(every_uav_optimal(ref, method, s, r)) << "seed " << seed << " mode " << mode;
+      checked += static_cast<int>(s.uavs.size());
+      for (std::size_t k = 1; k < s.uavs.size(); ++k) rate_changes += s.uavs[k].rate_mbps != s.uavs[k - 1].rate_mbps;
       const Evaluation ev = evaluate_plans(world, method, r.uavs);
       ASSERT_TRUE(ev.problems.empty()) << "seed " << seed << ": " << ev.problems.front();
       for (std::size_t k = 0; k < r.uavs.size(); ++k) ASSERT_TRUE(near(ev.costs[k], r.uavs[k].cost)) << seed;
@@ -99,8 +91,8 @@ TEST_P(BeyondCosts, ADearerHandoverNeverGivesTheFirstUavMoreHandovers) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, BeyondCosts, ::testing::ValuesIn(kPaperMethods),
-                         [](const auto& param_info) { return method_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(AllMethods, BeyondCosts, ::testing::ValuesIn(kOnePassMethods),
+                         [](const auto& param_info) { return test_name(param_info.param); });
 
 // Own traffic changes costs (a step on a path of capacity C costs at least
 // gamma * rate / C), and the evaluation tells the two models apart.
@@ -144,6 +136,23 @@ TEST(Handover, EvaluationChecksChoicesAndChargesChanges) {
       if (world.eligible(u.nodes[t]).size() > 1) u.serving[t] = world.eligible(u.nodes[t])[1], changed = true;
   ASSERT_TRUE(changed);
   EXPECT_FALSE(evaluate_plans(world, Method::Vanilla, v.uavs).problems.empty());
+}
+
+// stwo-static is STWO with every UAV planned as if it flew alone: each UAV's
+// cost equals STWO's for a scenario that holds that UAV only.
+TEST(StwoStatic, PlansEachUavAsIfItFlewAlone) {
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    const Scenario s = random_scenario(970 + seed, {});
+    const World world(s);
+    const PlanResult r = plan(world, Method::StwoStatic);
+    ASSERT_TRUE(evaluate_plans(world, Method::StwoStatic, r.uavs).problems.empty());
+    for (std::size_t k = 0; k < s.uavs.size(); ++k) {
+      Scenario alone = s;
+      alone.uavs = {s.uavs[k]};
+      const PlanResult one = plan(World(alone), Method::Stwo);
+      EXPECT_TRUE(near(r.uavs[k].cost, one.uavs[0].cost)) << "seed " << seed << " uav " << k;
+    }
+  }
 }
 
 }  // namespace

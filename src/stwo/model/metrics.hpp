@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "stwo/search/planners.hpp"
+#include "stwo/model/plan.hpp"
 #include "stwo/model/world.hpp"
 
 namespace stwo {

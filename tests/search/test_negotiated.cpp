@@ -17,8 +17,6 @@ using namespace stwo::test;
 
 namespace {
 
-bool near(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
-
 // Plain Dijkstra over (node, tau) with the negotiated node cost.
 double brute_force(const World& w, const UavSpec& u, const std::function<double(int, int)>& node_cost) {
   const auto nodes = validate_uavs(w);
