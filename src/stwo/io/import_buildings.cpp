@@ -57,7 +57,7 @@ std::string feature_id(OGRFeature& f, OGRLayer* layer) {
     return i >= 0 && f.IsFieldSetAndNotNull(i) ? f.GetFieldAsString(i) : "";
   };
   for (const char* key : {"@id", "id"}) {
-    const std::string v = field(key);
+    std::string v = field(key);
     if (!v.empty() && v.find('/') != std::string::npos) return v;  // "way/123" (osmtogeojson, overpass)
   }
   if (const std::string way = field("osm_way_id"); !way.empty()) return "way/" + way;  // OGR OSM driver
@@ -68,7 +68,7 @@ std::string feature_id(OGRFeature& f, OGRLayer* layer) {
            : name == "lines"       ? "way/" + osm
                                    : osm;
   }
-  if (const std::string id = field("id"); !id.empty()) return id;  // Overture and others
+  if (std::string id = field("id"); !id.empty()) return id;  // Overture and others
   return std::string(layer->GetName()) + ":" + std::to_string(f.GetFID());
 }
 

@@ -69,7 +69,7 @@ struct Walker {
   std::string suggest(const std::string& key, const json& siblings) const {
     std::vector<std::string> near_here;
     for (const auto& [k, v] : siblings.items()) near_here.push_back(k);
-    const std::string here = nearest_name(key, near_here);
+    std::string here = nearest_name(key, near_here);
     std::vector<std::string> leaves;
     for (const auto& [leaf, p] : everywhere) leaves.push_back(leaf);
     const std::string there = nearest_name(key, leaves);

@@ -80,18 +80,19 @@ class CostToGoCache {
     int changed_until = 0;  // traffic added since the last update lies before this step
   };
   using GoalTables = std::map<int, GoalTable>;
+  using Entry = typename GoalTables::iterator;
 
   Heuristic heuristic(const StaticCostToGo& h, const StayBound* stay, const CostToGoTable* t, const RegionTable* rt);
   const StayBound* stay_bound(int goal, const StaticCostToGo& h);
   void adopt_own_rate(double rate_mbps);
-  double table_work(GoalTables::iterator entry, int goal) const;
+  double table_work(Entry entry, int goal) const;
   bool solve_coarse(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, SearchResult& r, PlanResult& out);
-  bool search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay,
-                    GoalTables::iterator entry, double work, SearchResult& r, PlanResult& out);
+  bool search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay, Entry entry, double work,
+                    SearchResult& r, PlanResult& out);
   const RegionTable* build_region(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, double work,
                                   PlanResult& out);
-  typename GoalTables::iterator enforce_budget(typename GoalTables::iterator entry, int goal, PlanResult& out);
-  const CostToGoTable* refresh_table(typename GoalTables::iterator entry, int goal, int departure, PlanResult& out);
+  Entry enforce_budget(Entry entry, int goal, PlanResult& out);
+  const CostToGoTable* refresh_table(Entry entry, int goal, int departure, PlanResult& out);
 
   const World& world_;
   const Policy& policy_;
@@ -199,7 +200,7 @@ void CostToGoCache<Policy>::adopt_own_rate(double rate_mbps) {
 // The work the goal's table needs before this search (cell-layers); +inf
 // when it is cut short of the load (it would be weak there) or cannot be kept.
 template <BoundedPolicy Policy>
-double CostToGoCache<Policy>::table_work(GoalTables::iterator entry, int goal) const {
+double CostToGoCache<Policy>::table_work(Entry entry, int goal) const {
   if (CostToGoTable::layers_for(load_) > layer_cap_ || over_budget_.count(goal) ||
       (entry == tables_.end() && tables_.size() >= cost_to_go_detail::kMaxTables))
     return cost_to_go_detail::kInf;
@@ -235,7 +236,7 @@ bool CostToGoCache<Policy>::solve_coarse(const UavNodes& n, const UavSpec& spec,
 // redone. At worst about twice the work, and exact either way.
 template <BoundedPolicy Policy>
 bool CostToGoCache<Policy>::search_stale(const SearchQuery& query, const StaticCostToGo& h, const StayBound* stay,
-                                         GoalTables::iterator entry, double work, SearchResult& r, PlanResult& out) {
+                                         Entry entry, double work, SearchResult& r, PlanResult& out) {
   if (!uses_tables_ || entry == tables_.end() || entry->second.changed_until == 0 ||
       work < options_.stale_first_min_work || work == cost_to_go_detail::kInf ||
       options_.cost_to_go == PlanOptions::CostToGo::Regions)
@@ -287,8 +288,7 @@ const RegionTable* CostToGoCache<Policy>::build_region(const UavNodes& n, const 
 // Past the memory budget the goal's table is dropped, and the goal falls
 // back to the plain bound for good.
 template <BoundedPolicy Policy>
-typename CostToGoCache<Policy>::GoalTables::iterator CostToGoCache<Policy>::enforce_budget(GoalTables::iterator entry,
-                                                                                           int goal, PlanResult& out) {
+typename CostToGoCache<Policy>::Entry CostToGoCache<Policy>::enforce_budget(Entry entry, int goal, PlanResult& out) {
   if (!uses_tables_) return entry;
   const int layers = std::min(CostToGoTable::layers_for(load_), layer_cap_);
   if (CostToGoTable::layers_for(load_) > layer_cap_) out.tables_truncated = true;
@@ -307,8 +307,7 @@ typename CostToGoCache<Policy>::GoalTables::iterator CostToGoCache<Policy>::enfo
 // the traffic added since its last update (layers below the departure may
 // stay stale: lower bounds).
 template <BoundedPolicy Policy>
-const CostToGoTable* CostToGoCache<Policy>::refresh_table(GoalTables::iterator entry, int goal, int departure,
-                                                          PlanResult& out) {
+const CostToGoTable* CostToGoCache<Policy>::refresh_table(Entry entry, int goal, int departure, PlanResult& out) {
   if (uses_tables_ && entry == tables_.end() && !over_budget_.count(goal) &&
       tables_.size() < cost_to_go_detail::kMaxTables) {
     entry = tables_.emplace(goal, GoalTable{}).first;

@@ -66,8 +66,8 @@ class NodeTimeSpace {
   }
   bool dominated(StateTable&, std::uint32_t, int, int, int, double) const { return false; }
   template <class Policy, class H, class Relax>
-  void expand(const Policy& policy, StateTable&, std::uint32_t, int, int, double g, double move_length, int next,
-              int, int t_next, const H&, double h_next, Relax&& relax) const {
+  void expand(const Policy& policy, StateTable&, std::uint32_t, int, int, double g, double move_length, int next, int,
+              int t_next, const H&, double h_next, Relax&& relax) const {
     const Serving s = policy.serve(next, t_next);
     relax(0, g + (alpha_ * move_length + s.cost), h_next);
   }
@@ -127,6 +127,7 @@ class HandoverSpace {
       if (choice.g - least < handover_) relax(choice.slot, choice.g, h.serving(h_next, next, t_next, choice.bs));
     }
   }
+
  private:
   struct Choice {
     int slot, bs;

@@ -60,8 +60,9 @@ class StayBound {
     const double with_handover = h0 + handover_;
     if (d.empty()) return with_handover;  // b does not serve the goal: a handover is certain
     const auto& m = time_prefix[static_cast<std::size_t>(bs)];
-    const double stay = d[static_cast<std::size_t>(node)] +
-                        (m[static_cast<std::size_t>(t + to_goal_->steps[node])] - m[static_cast<std::size_t>(t)]);
+    const std::size_t now = static_cast<std::size_t>(t);
+    const double stay =
+        d[static_cast<std::size_t>(node)] + (m[now + static_cast<std::size_t>(to_goal_->steps[node])] - m[now]);
     return std::min(std::max(h0, stay), with_handover);
   }
 
