@@ -1,15 +1,12 @@
 // A CLI test fixture: a temporary directory per test, the real `stwo` binary run
-// through the shell (for the tests that pipe or redirect) with captured
-// stdout/stderr and exit status. Without a shell: run_process (testing.hpp).
+// from a command line (sh -c, through testing.hpp's run_process) with captured
+// stdout/stderr and exit status. Without a shell: run_process itself.
 #pragma once
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -33,19 +30,17 @@ using stwo::test::slurp;
 
 class CliFixture : public TempDirTest {
  protected:
-  // Runs a shell command line in the test's directory, stdin empty, stdout
-  // and stderr captured.
+  // Runs a shell command line (sh -c, for the word splitting, pipes and
+  // redirections some tests need) in the test's directory through the one
+  // process runner of testing.hpp: stdin empty, stdout and stderr captured.
   CliRun shell(const std::string& cmd) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string full =
-        "cd '" + dir_.string() + "' && (" + cmd + ") >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
     const auto t0 = std::chrono::steady_clock::now();
-    const int raw = std::system(full.c_str());
+    const stwo::test::ProcessResult p = stwo::test::run_process({"/bin/sh", "-c", cmd}, dir_);
     CliRun r;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
+    r.status = p.status;
+    r.out = p.out;
+    r.err = p.err;
     return r;
   }
   // The real binary with `args`.
