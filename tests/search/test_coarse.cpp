@@ -89,6 +89,40 @@ TEST(Coarse, BoundNeverExceedsTheExactCostToGo) {
   EXPECT_GT(waits, 0);
 }
 
+// Charges brought up to date booking by booking (only the blocks whose
+// attaining BS moved are recomputed) equal charges built afresh under the
+// final load, bit for bit, for the block bound and the increment bound.
+TEST(Coarse, ChargesUpdatedAfterBookingsEqualAFreshBuild) {
+  int compared = 0;
+  for (std::uint64_t seed = 0; seed < 16; ++seed) {
+    const Scenario s = random_scenario(700 + seed, options_for(seed));
+    const World world(s);
+    const PlanResult r = plan(world, Method::Stwo);
+    const int steps = time_steps_needed(world);
+    LoadState load(world, steps);
+    const auto background = background_costs(world, s.cost.beta, s.cost.gamma, load);
+    for (int block : {1, 2, 3}) {
+      LoadState booked(world, steps);
+      CoarseCharges charges(world, block, s.cost.beta, s.cost.gamma, booked);
+      CoarseCharges increments(world, block, s.cost.beta, s.cost.gamma, booked, &background);
+      for (const UavPlan& u : r.uavs) {
+        booked.add_traffic(u.departure, u.serving, u.rate_mbps);
+        charges.update(booked, u.departure, u.arrival + 1);
+        increments.update(booked, u.departure, u.arrival + 1);
+      }
+      const CoarseCharges fresh(world, block, s.cost.beta, s.cost.gamma, booked);
+      const CoarseCharges fresh_increments(world, block, s.cost.beta, s.cost.gamma, booked, &background);
+      for (int t = 0; t < charges.time_steps(); ++t)
+        for (int b = 0; b < charges.block_count(); ++b) {
+          ASSERT_EQ(charges.at(b, t), fresh.at(b, t)) << "seed " << seed << " block " << block << " t " << t;
+          ASSERT_EQ(increments.at(b, t), fresh_increments.at(b, t)) << "seed " << seed << " t " << t;
+          ++compared;
+        }
+    }
+  }
+  EXPECT_GT(compared, 10000);
+}
+
 // Every UAV planned through the coarse DP costs its brute-force optimum under
 // its own earlier plans, for every load-aware method and block size, with
 // polygons, holes, attach floors, waits, departures and own traffic.
@@ -105,11 +139,15 @@ TEST(Coarse, EveryUavCostEqualsBruteForce) {
         PlanOptions options;
         options.cost_to_go = PlanOptions::CostToGo::Coarse;
         options.coarse_block = block;
-        // Odd seeds: no guide, so U starts at the bound and is raised.
-        if (seed % 2 == 1) options.coarse_guide_per_step = 0;
+        // Odd seeds: no beam, so U starts at the bound and is raised.
+        if (seed % 2 == 1) options.coarse_beam = 0;
         const PlanResult r = plan(world, method, options);
         solves += r.coarse_solves;
         raised += r.coarse_rounds > r.coarse_solves;
+        // With the beam, U is a real path's cost: one exact round each (region_dp.hpp).
+        if (options.coarse_beam > 0) {
+          ASSERT_EQ(r.coarse_rounds, r.coarse_solves) << "seed " << seed;
+        }
         ASSERT_TRUE(every_uav_optimal(ref, method, s, r)) << "seed " << seed << " block " << block;
         checked += static_cast<int>(s.uavs.size());
         const Evaluation ev = evaluate_plans(world, method, r.uavs);

@@ -93,6 +93,7 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
     stats["coarse_block"] = result.coarse_block;
     stats["coarse_dp_states"] = result.coarse_states;
     stats["coarse_dp_rounds"] = result.coarse_rounds;
+    stats["coarse_beam_states"] = result.coarse_beam_states;
   }
   if (result.stale_searches > 0 || result.stale_expansions > 0) {
     stats["stale_table_searches"] = result.stale_searches;

@@ -64,46 +64,75 @@ CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, d
       }
       start_[static_cast<std::size_t>(bj * bx_ + bi) + 1] = static_cast<std::uint32_t>(sigma_.size());
     }
+  bs_count_ = n_bs;
   charge_.assign(n_blocks * static_cast<std::size_t>(steps_), kInfF);
+  attained_.assign(charge_.size(), kNoBs);
+  seen_.assign(static_cast<std::size_t>(steps_) * static_cast<std::size_t>(n_bs),
+               std::numeric_limits<double>::quiet_NaN());
+  changed_.assign(static_cast<std::size_t>(n_bs), 0);
   update(load, 0, steps_);
+}
+
+// Step t's charges from the C_opt row `copt` (least: its minimum). Only the
+// blocks whose charge may have moved are recomputed: where no BS's C_opt
+// fell, a block whose attaining BS kept its C_opt keeps its charge (every
+// other term of its minimum only rose).
+void CoarseCharges::refresh_step(int t, const double* copt, double least) {
+  const std::size_t n_bs = static_cast<std::size_t>(bs_count_);
+  double* seen = &seen_[static_cast<std::size_t>(t) * n_bs];
+  bool any = false, all = false;
+  for (std::size_t b = 0; b < n_bs; ++b) {
+    changed_[b] = !(copt[b] == seen[b]);
+    any = any || changed_[b];
+    all = all || !(copt[b] >= seen[b]);  // fell, or never computed (NaN)
+  }
+  if (!any) return;
+  // Exact early exit, as StwoPolicy::serve: sigma ascends, and every
+  // charge is >= sigma + gamma * min_b C_opt(b, t).
+  const double floor = gamma_ * least;
+  const std::size_t blocks = static_cast<std::size_t>(block_count());
+  float* row = &charge_[static_cast<std::size_t>(t) * blocks];
+  std::uint16_t* attained = &attained_[static_cast<std::size_t>(t) * blocks];
+  for (std::size_t b = 0; b < blocks; ++b) {
+    if (!all && (attained[b] == kNoBs || !changed_[attained[b]])) continue;
+    double best = kInf;
+    std::uint16_t by = kNoBs;
+    for (std::uint32_t k = start_[b]; k < start_[b + 1]; ++k) {
+      if (sigma_[k] + floor >= best) break;
+      const double c = sigma_[k] + gamma_ * copt[bs_[k]];
+      if (c < best) best = c, by = bs_[k];
+    }
+    row[b] = round_down_to_float(best);
+    attained[b] = by;
+  }
+  std::copy(copt, copt + n_bs, seen);
 }
 
 void CoarseCharges::update(const LoadState& load, int t0, int t1) {
   t0 = std::max(t0, 0);
   t1 = std::min(t1, steps_);
   if (t0 >= t1) return;
-  const int n_blocks = block_count();
   const std::vector<double>& background = load.background_c_opt();
   double background_floor = kInf;
   for (double c : background) background_floor = std::min(background_floor, c);
   // From quiet_from on every step sees the background: one value per block.
   const int quiet = std::clamp(load.quiet_from(), t0, t1);
-  // Exact early exit, as StwoPolicy::serve: sigma ascends, and every
-  // charge is >= sigma + gamma * min_b C_opt(b, t).
-  auto charge = [&](int b, const double* copt, double least) {
-    const double floor = gamma_ * least;
-    double best = kInf;
-    for (std::uint32_t k = start_[static_cast<std::size_t>(b)]; k < start_[static_cast<std::size_t>(b) + 1]; ++k) {
-      if (sigma_[k] + floor >= best) break;
-      best = std::min(best, sigma_[k] + gamma_ * copt[bs_[k]]);
-    }
-    return round_down_to_float(best);
-  };
-  const std::size_t blocks = static_cast<std::size_t>(n_blocks);
-  for (int t = t0; t < quiet; ++t) {
-    float* row = &charge_[static_cast<std::size_t>(t) * blocks];
-    for (int b = 0; b < n_blocks; ++b) row[b] = charge(b, load.c_opt_row(t), load.min_c_opt(t));
-  }
+  for (int t = t0; t < quiet; ++t) refresh_step(t, load.c_opt_row(t), load.min_c_opt(t));
   if (quiet < t1) {
-    float* first = &charge_[static_cast<std::size_t>(quiet) * blocks];
-    for (int b = 0; b < n_blocks; ++b) first[b] = charge(b, background.data(), background_floor);
-    for (int t = quiet + 1; t < t1; ++t)
-      std::copy(first, first + blocks, &charge_[static_cast<std::size_t>(t) * blocks]);
+    refresh_step(quiet, background.data(), background_floor);
+    const std::size_t blocks = static_cast<std::size_t>(block_count()), n_bs = static_cast<std::size_t>(bs_count_);
+    const std::size_t q = static_cast<std::size_t>(quiet);
+    for (std::size_t t = q + 1; t < static_cast<std::size_t>(t1); ++t) {
+      std::copy_n(&charge_[q * blocks], blocks, &charge_[t * blocks]);
+      std::copy_n(&attained_[q * blocks], blocks, &attained_[t * blocks]);
+      std::copy_n(&seen_[q * n_bs], n_bs, &seen_[t * n_bs]);
+    }
   }
 }
 
 double CoarseCharges::bytes() const {
-  return static_cast<double>(charge_.size()) * sizeof(float) + static_cast<double>(sigma_.size()) * 10.0 +
+  return static_cast<double>(charge_.size()) * (sizeof(float) + sizeof(std::uint16_t)) +
+         static_cast<double>(seen_.size()) * sizeof(double) + static_cast<double>(sigma_.size()) * 10.0 +
          static_cast<double>(block_of_.size()) * sizeof(int);
 }
 

@@ -118,7 +118,10 @@ class CoarseCharges {
   double bytes() const;
 
  private:
-  int k_, bx_, by_, steps_;
+  static constexpr std::uint16_t kNoBs = 0xFFFF;  // a block no BS serves
+  void refresh_step(int t, const double* copt, double least);
+
+  int k_, bx_, by_, steps_, bs_count_ = 0;
   double gamma_, per_move_;
   bool increments_ = false;
   std::vector<int> block_of_;
@@ -126,7 +129,10 @@ class CoarseCharges {
   std::vector<std::uint32_t> start_;
   std::vector<double> sigma_;
   std::vector<std::uint16_t> bs_;
-  std::vector<float> charge_;  // [t][block]
+  std::vector<float> charge_;            // [t][block]
+  std::vector<std::uint16_t> attained_;  // [t][block]: the BS attaining the charge
+  std::vector<double> seen_;             // [t][bs]: the C_opt the charges were computed from
+  std::vector<char> changed_;            // scratch: per BS, C_opt moved since
 };
 
 // The aligned table J^ of one goal and the bound h^(p, t) between aligned steps.

@@ -15,7 +15,10 @@ double CoarseCache::bytes_for(const World& world, int block, int goals, int time
   const double blocks =
       std::ceil(world.width() / static_cast<double>(block)) * std::ceil(world.height() / static_cast<double>(block));
   const double nodes = world.node_count();
-  const double charges = blocks * (time_steps + block) * 4.0 + blocks * world.bs_count() * 10.0 + nodes * 4.0;
+  // Per step and block a float charge and its attaining BS; per step and BS the C_opt seen.
+  const double steps = time_steps + block;
+  const double charges =
+      blocks * steps * 6.0 + steps * world.bs_count() * 8.0 + blocks * world.bs_count() * 10.0 + nodes * 4.0;
   const double per_goal =
       2.0 * blocks * (time_steps / static_cast<double>(block) + 2.0) * 4.0 + nodes * 12.0 + blocks * 40.0;
   const double dp = nodes * 24.0;  // per-node stamps, w and h; the states grow with the region

@@ -8,8 +8,10 @@
 // heuristic.hpp; a maximum of admissible bounds is admissible), and the DP
 // returns the optimum whenever it finds a goal, and proves C* > U otherwise
 // (region_dp.hpp). So every U schedule is exact; the schedule only sets the
-// work: U starts a little above the bound at the start and grows to at least
-// the least failed g + h, which C* is known to reach.
+// work. U is the cost of a real path found by a beam over the same layers
+// (region_dp.hpp: the exact round at that U then needs one round); without
+// a beam U starts a little above the bound at the start and grows to at
+// least the least failed g + h, which C* is known to reach.
 #pragma once
 
 #include <algorithm>
@@ -32,23 +34,18 @@ struct CoarseSolve {
   double bound = 0.0;  // the bound at the start, <= cost
   std::vector<int> nodes;
   std::vector<int> serving;
-  int rounds = 0;                     // DP runs (U raised rounds - 1 times)
-  std::size_t states = 0;             // states of the DP runs, summed
-  std::int64_t guide_expansions = 0;  // of the weighted A* that finds U
+  int rounds = 0;               // exact DP runs (U raised rounds - 1 times)
+  std::size_t states = 0;       // states of the exact DP runs, summed
+  std::size_t beam_states = 0;  // of the beam that finds U
 };
 
 class CoarseCache {
  public:
-  // The weighted A* that finds U: its weight, and its default expansion cap
-  // per step of the UAV's shortest route (0: no guide, U from the bound).
-  static constexpr double kGuideWeight = 1.25;
-  static constexpr double kGuideExpansionsPerStep = 50.0;
-
   // Block size K for a grid: about 60-120 blocks a side (see docs/PERFORMANCE.md).
   static int default_block(const World& world);
 
-  explicit CoarseCache(int block = 0, double guide_per_step = kGuideExpansionsPerStep)
-      : block_(block), guide_per_step_(guide_per_step) {}
+  // `beam`: states per layer of the beam that finds U (0: none, U from the bound).
+  CoarseCache(int block, std::size_t beam) : block_(block), beam_(beam) {}
 
   // Drops every table (after the load went down: cost.count_own_traffic with a new rate).
   void reset() {
@@ -61,7 +58,7 @@ class CoarseCache {
   // search.hpp (admissible), combined with the coarse one.
   template <class Policy>
   CoarseSolve solve(const World& world, const Policy& policy, const LoadState& load, const StaticCostToGo& to_goal,
-                    const Heuristic& plain, int start, int departure, int horizon, SearchArena& arena);
+                    const Heuristic& plain, int start, int departure, int horizon);
 
   // After a booking whose steps are [departure, arrival] added traffic.
   void after_booking(const LoadState& load, int departure, int arrival) {
@@ -90,7 +87,7 @@ class CoarseCache {
   std::vector<double> background_costs(const World& world, const Policy& policy, const LoadState& load) const;
 
   int block_;
-  double guide_per_step_;
+  std::size_t beam_;
   std::unique_ptr<CoarseCharges> charges_, increments_;
   std::vector<double> background_;  // w_bg per node
   std::map<int, GoalEntry> goals_;
@@ -116,7 +113,7 @@ std::vector<double> CoarseCache::background_costs(const World& world, const Poli
 template <class Policy>
 CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const LoadState& load,
                                const StaticCostToGo& to_goal, const Heuristic& plain, int start, int departure,
-                               int horizon, SearchArena& arena) {
+                               int horizon) {
   if (block_ <= 0) block_ = default_block(world);
   if (!charges_) {
     background_ = background_costs(world, policy, load);
@@ -148,19 +145,17 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   CoarseSolve out;
   out.bound = bound(start, departure);
   RegionDpQuery q{start, to_goal.goal, departure, horizon, world.scenario().motion.allow_wait};
-  // U: the cost of a real path, from a weighted A* on the same bound (a few
-  // expansions per step; its path lies in the region of its own cost, so the
-  // DP then needs one round). Where it gives up, U starts 2 % above the
+  // U: a real path's cost, from the beam. Without it U starts 2 % above the
   // bound and grows to at least the least failed g + h, geometrically.
   double raise = 0.02;
   q.upper = out.bound * (1.0 + raise);
-  if (guide_per_step_ > 0) {
-    SearchQuery guess{start, to_goal.goal, departure, horizon, world.scenario().motion.allow_wait, kGuideWeight};
-    guess.max_expansions = static_cast<std::int64_t>(guide_per_step_ * std::max(1, to_goal.steps[start]));
-    const SearchResult w =
-        space_time_astar(world, policy, NodeTimeSpace(world.scenario().cost.alpha), guide, guess, arena);
-    out.guide_expansions = w.expansions;
-    if (w.found) q.upper = w.cost;
+  if (beam_ > 0) {
+    RegionDpQuery beam = q;
+    beam.upper = std::numeric_limits<double>::infinity();
+    beam.beam = beam_;
+    const RegionDpResult b = dp_.run(world, policy, bound, to_goal, beam);
+    out.beam_states = b.states;
+    if (b.found) q.upper = b.cost;
   }
   for (;;) {
     RegionDpResult r = dp_.run(world, policy, bound, to_goal, q);

@@ -134,7 +134,7 @@ CostToGoCache<Policy>::CostToGoCache(const World& world, const Policy& policy, L
       budget_(options.table_memory_mb * 1024.0 * 1024.0),
       static_part_(static_lower_bounds(world, policy)),
       prefix_(time_prefix(policy, load.time_steps())),
-      coarse_(options.coarse_block, options.coarse_guide_per_step) {
+      coarse_(options.coarse_block, options.coarse_beam) {
   if constexpr (LoadAwarePolicy<Policy>)
     if (uses_tables_) terms_ = std::make_shared<const SlotTerms>(world, policy.term_scale());
   // Each table keeps at most layer_cap layers, so that the tables of all
@@ -215,11 +215,11 @@ bool CostToGoCache<Policy>::solve_coarse(const UavNodes& n, const UavSpec& spec,
                                          SearchResult& r, PlanResult& out) {
   if (!uses_tables_ || handover_ || !coarse_serves(world_, options_)) return false;
   const Heuristic plain{&h, &prefix_};
-  CoarseSolve c =
-      coarse_.solve(world_, policy_, load_, h, plain, n.start, spec.departure, world_.scenario().horizon(), arena_);
+  CoarseSolve c = coarse_.solve(world_, policy_, load_, h, plain, n.start, spec.departure, world_.scenario().horizon());
   ++out.coarse_solves;
   out.coarse_rounds += c.rounds;
   out.coarse_states += static_cast<double>(c.states);
+  out.coarse_beam_states += static_cast<double>(c.beam_states);
   out.coarse_block = coarse_.block();
   r.found = c.found;
   r.cost = c.cost;

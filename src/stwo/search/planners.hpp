@@ -37,6 +37,7 @@ struct PlanResult {
   int coarse_solves = 0;              // UAVs solved by the coarse-bounded DP
   int coarse_rounds = 0;              // its DP runs (U raised coarse_rounds - coarse_solves times)
   double coarse_states = 0;           // states of those runs, summed
+  double coarse_beam_states = 0;      // states of the beams that found their U, summed
   int coarse_block = 0;               // its block size K (0: unused)
   double suboptimality = 0;           // the EPS the plan ran with (0: exact)
   double wall_ms = 0;
@@ -91,9 +92,10 @@ struct PlanOptions {
   double stale_first_min_work = 5e7;
   // Block size of the coarse tables (0: by the grid's side, coarse_cache.hpp).
   int coarse_block = 0;
-  // Expansions per route step of the weighted A* that finds the coarse DP's
-  // first U (0: none; U then starts at the bound and is raised; tests).
-  double coarse_guide_per_step = 50;
+  // States per layer of the beam that finds the coarse DP's U (0: none; U
+  // then starts at the bound and is raised; tests). 512: measured in
+  // docs/PERFORMANCE.md, "Tuning constants".
+  std::size_t coarse_beam = 512;
   // Threads for the table layers (0: every core); results do not depend on it.
   int threads = 0;
   // Grids with fewer padded cells compute their layers on one thread.

@@ -24,13 +24,24 @@
 // which the caller takes as its next U. The slack 1e-9 (relative) covers the
 // rounding of the bounds (coarse_bound.hpp), far below any real cost gap.
 //
+// The beam (q.beam = M > 0) keeps, after each layer, only its M states of
+// least g + h: then nothing above holds, and the goal it finds is merely a
+// real path P's cost U_P. That is what it is for: every state s of P has
+// g*(s) + h(s) <= g_P(s) + (U_P - g_P(s)) = U_P (h admissible, and P's
+// remainder is one path from s), so the exact programme at U = U_P finds a
+// goal in one round. A beam always finds one: each layer keeps only states
+// that can still arrive in time, and each of those has a move one step
+// nearer to the goal.
+//
 // Work and memory are the visited states (each entry ~20 bytes for the
 // parents), released or reused after the UAV; per layer one dense stamp per
 // node holds each touched node's w and h, so no hashing.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "stwo/model/world.hpp"
@@ -46,6 +57,9 @@ struct RegionDpQuery {
   bool allow_wait = false;
   double upper = std::numeric_limits<double>::infinity();  // U
   std::size_t max_states = std::numeric_limits<std::size_t>::max();
+  // > 0: a beam, keeping only this many states of least g + h per layer. Its
+  // goal is then a real path's cost (an upper bound of C*), not C* itself.
+  std::size_t beam = 0;
 };
 
 struct RegionDpResult {
@@ -71,13 +85,33 @@ class RegionDp {
     std::int32_t node;
     std::int32_t parent;  // entry index in the previous layer, -1 for the start
   };
+  // Every layer's entries in fixed chunks, kept across UAVs: growing never
+  // copies, so the peak is the states themselves (a vector's doubling held
+  // up to three times them while it moved).
+  class Entries {
+   public:
+    Entry& operator[](std::size_t i) { return chunks_[i >> kBits][i & (kChunk - 1)]; }
+    std::size_t size() const { return size_; }
+    void clear() { size_ = 0; }
+    void shrink_to(std::size_t n) { size_ = n; }
+    void push_back(const Entry& e) {
+      if ((size_ >> kBits) == chunks_.size()) chunks_.push_back(std::unique_ptr<Entry[]>(new Entry[kChunk]));
+      (*this)[size_++] = e;
+    }
+
+   private:
+    static constexpr std::size_t kBits = 16, kChunk = std::size_t{1} << kBits;
+    std::vector<std::unique_ptr<Entry[]>> chunks_;
+    std::size_t size_ = 0;
+  };
   // Per node, for the layer being filled: its w and h there and its entry.
   struct Touch {
     std::uint32_t stamp;  // == current_ when set for this layer
     std::int32_t index;   // entry in the layer, -1 when none passed the test yet
     double w, h;
   };
-  std::vector<Entry> entries_;
+  Entries entries_;
+  std::vector<Entry> beam_;  // scratch: one layer, cut to the beam
   std::vector<Touch> touch_;
   std::uint32_t current_ = 0;
 };
@@ -151,26 +185,36 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
         }
       }
     }
-    begin = end;
-    end = entries_.size();
     const Touch& goal = touch_[static_cast<std::size_t>(q.goal)];
     if (goal.stamp == current_ && goal.index >= 0) {
       const std::int32_t at = goal.index;
       if (entries_[static_cast<std::size_t>(at)].g < best_cost) {
-        best = at;
+        best = entries_[static_cast<std::size_t>(at)].parent;  // previous layers never move
         best_cost = entries_[static_cast<std::size_t>(at)].g;
         limit = std::min(limit, best_cost);
       }
     }
+    begin = end;
+    end = entries_.size();
+    if (q.beam > 0 && end - begin > q.beam) {
+      auto f_of = [&](const Entry& x) { return x.g + touch_[static_cast<std::size_t>(x.node)].h; };
+      beam_.clear();
+      for (std::size_t e = begin; e < end; ++e) beam_.push_back(entries_[e]);
+      std::nth_element(beam_.begin(), beam_.begin() + static_cast<std::ptrdiff_t>(q.beam), beam_.end(),
+                       [&](const Entry& x, const Entry& y) { return f_of(x) < f_of(y); });
+      for (std::size_t e = 0; e < q.beam; ++e) entries_[begin + e] = beam_[e];
+      entries_.shrink_to(begin + q.beam);
+      end = entries_.size();
+    }
   }
   out.states = entries_.size();
-  if (best < 0) {
+  if (!(best_cost < kInf)) {
     out.next_upper = least_failed;
     return out;
   }
   out.found = true;
   out.cost = best_cost;
-  std::vector<int> reversed;
+  std::vector<int> reversed{q.goal};
   for (std::int32_t e = best; e >= 0; e = entries_[static_cast<std::size_t>(e)].parent)
     reversed.push_back(entries_[static_cast<std::size_t>(e)].node);
   out.nodes.assign(reversed.rbegin(), reversed.rend());
