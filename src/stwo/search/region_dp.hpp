@@ -33,7 +33,7 @@
 // that can still arrive in time, and each of those has a move one step
 // nearer to the goal.
 //
-// Work and memory are the visited states (each entry ~20 bytes for the
+// Work and memory are the visited states (16 bytes each, with the
 // parents), released or reused after the UAV; per layer one dense stamp per
 // node holds each touched node's w and h, so no hashing.
 #pragma once
