@@ -56,7 +56,6 @@ struct RegionDpQuery {
   int horizon = 0;
   bool allow_wait = false;
   double upper = std::numeric_limits<double>::infinity();  // U
-  std::size_t max_states = std::numeric_limits<std::size_t>::max();
   // > 0: a beam, keeping only this many states of least g + h per layer. Its
   // goal is then a real path's cost (an upper bound of C*), not C* itself.
   std::size_t beam = 0;
@@ -64,7 +63,6 @@ struct RegionDpQuery {
 
 struct RegionDpResult {
   bool found = false;
-  bool capped = false;  // stopped at max_states (nothing proven)
   double cost = 0.0;
   double next_upper = std::numeric_limits<double>::infinity();  // not found: C* >= this
   std::vector<int> nodes;                                       // departure .. arrival
@@ -174,11 +172,6 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
         if (at < 0) {
           at = static_cast<std::int32_t>(entries_.size());
           entries_.push_back({g, n, static_cast<std::int32_t>(e)});
-          if (entries_.size() > q.max_states) {
-            out.capped = true;
-            out.states = entries_.size();
-            return out;
-          }
         } else if (g < entries_[static_cast<std::size_t>(at)].g) {
           entries_[static_cast<std::size_t>(at)].g = g;
           entries_[static_cast<std::size_t>(at)].parent = static_cast<std::int32_t>(e);
