@@ -127,7 +127,7 @@ stwo_layer(stwo_export DIR src/stwo/io
 
 # Two binaries (src/cli/commands.hpp): stwo runs every command without loading
 # GDAL; for import, export and report it execs stwo-geo, which lands beside it.
-add_library(stwo_cli_geo src/cli/cmd_import.cpp src/cli/cmd_export.cpp src/cli/cmd_report.cpp)
+add_library(stwo_cli_geo src/cli/cmd_import.cpp src/cli/cmd_export.cpp src/cli/cmd_report.cpp src/cli/cmd_geo.cpp)
 target_link_libraries(stwo_cli_geo PUBLIC stwo_cli_lib stwo_import stwo_export)
 add_executable(stwo-geo src/cli/main_geo.cpp)
 target_link_libraries(stwo-geo PRIVATE stwo_cli_geo)
@@ -157,6 +157,12 @@ endif()
 
 add_executable(stwo src/cli/main.cpp)
 target_link_libraries(stwo PRIVATE stwo_cli_lib)
+# CLI11 (2.1, header only) costs about 40 s of -O3 compile in every file that
+# includes it: the 18 command files took 700 of the cold build's 1 900 CPU
+# seconds. Compiled as unity batches (two for stwo, one for stwo-geo: two
+# cores), CLI11 is compiled three times instead (docs/DEVELOPING.md).
+set_target_properties(stwo_cli_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+set_target_properties(stwo_cli_geo PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
 add_dependencies(stwo stwo-geo)
 # The CLI binaries land at build/stwo and build/stwo-geo whatever the generator's layout.
 set_target_properties(stwo stwo-geo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -4,8 +4,14 @@
 // GDAL's hundred shared libraries (docs/ARCHITECTURE.md, "Two binaries").
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
+
+// Declared only: CLI11 is header-only and costs ~40 s of compile per file
+// that includes it, so the command files include it (common.hpp) and main.cpp
+// does not.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace stwo::cli {
 

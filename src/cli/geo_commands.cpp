@@ -7,6 +7,8 @@
 #include <iostream>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.hpp"
 
 namespace stwo::cli {

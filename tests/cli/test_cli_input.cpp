@@ -9,9 +9,9 @@ using stwo_testing::CliRun;
 using stwo_testing::slurp;
 namespace fs = std::filesystem;
 
-namespace {
+// Not in an anonymous namespace: TEST_F derives a global class from it, and
+// the unity build (tests/CMakeLists.txt) would warn of its linkage.
 class CliInput : public stwo_testing::CliFixture {};
-}  // namespace
 
 TEST_F(CliInput, BrokenBackhaulPathsAreRefusedNamingTheField) {
   const json s = default_scenario_json();
