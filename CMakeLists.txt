@@ -32,6 +32,12 @@ option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 
+# The command-line and test files compile as unity batches (below and in
+# tests/CMakeLists.txt): CLI11, GoogleTest and nlohmann-json are header-only
+# and cost tens of seconds in every file that includes them. OFF compiles each
+# file alone (what a file must include then is checked too).
+option(STWO_UNITY "Compile the command-line and test files in unity batches" ON)
+
 # `make sanitize`: ASan + UBSan (float-cast-overflow is not part of gcc's
 # "undefined"), stopping at the first report so that ctest fails on it.
 option(STWO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -160,9 +166,9 @@ target_link_libraries(stwo PRIVATE stwo_cli_lib)
 # CLI11 (2.1, header only) costs about 40 s of -O3 compile in every file that
 # includes it: the 18 command files took 700 of the cold build's 1 900 CPU
 # seconds. Compiled as unity batches (two for stwo, one for stwo-geo: two
-# cores), CLI11 is compiled three times instead (docs/DEVELOPING.md).
-set_target_properties(stwo_cli_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
-set_target_properties(stwo_cli_geo PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+# cores), CLI11 is compiled three times instead (STWO_UNITY above).
+set_target_properties(stwo_cli_lib PROPERTIES UNITY_BUILD ${STWO_UNITY} UNITY_BUILD_BATCH_SIZE 7)
+set_target_properties(stwo_cli_geo PROPERTIES UNITY_BUILD ${STWO_UNITY} UNITY_BUILD_BATCH_SIZE 4)
 add_dependencies(stwo stwo-geo)
 # The CLI binaries land at build/stwo and build/stwo-geo whatever the generator's layout.
 set_target_properties(stwo stwo-geo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

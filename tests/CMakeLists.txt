@@ -14,7 +14,7 @@ function(stwo_add_test name)
   # GoogleTest and nlohmann-json are parsed and their templates compiled once per batch of four
   # test files instead of once per file (the CLI tests: 198 s of compile as eight files, 105 s as
   # two batches).
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${STWO_UNITY} UNITY_BUILD_BATCH_SIZE 4)
   if(T_BINARY)
     target_compile_definitions(${name} PRIVATE STWO_BINARY="$<TARGET_FILE:stwo>"
                                                STWO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

@@ -118,6 +118,10 @@ TEST(Negotiated, EveryReplanIsExactUnderTheCostItStates) {
     PlanOptions options;
     options.nc_rounds = 3;
     options.use_tables = seed % 3 != 0;
+    // Some seeds cap the tables to a few layers (the shared cache's budget)
+    // or split their layers over two threads.
+    if (seed % 4 == 1) options.table_memory_mb = 0.004;
+    if (seed % 4 == 2) options.threads = 2, options.parallel_min_cells = 0;
     options.on_replan = [&](int k, const LoadState& others, double present,
                             const std::vector<std::vector<double>>& history, const UavPlan& p) {
       const double best = brute_force(w, s.uavs[k], [&](int q, int t) {
@@ -162,6 +166,41 @@ TEST(Negotiated, ServeMatchesAnIndependentRecomputation) {
       EXPECT_NEAR(negotiated_serve(w, others, rate, present, {}, n, t).cost, best, 1e-6 * std::max(1.0, best));
     }
   }
+}
+
+// The re-plans take their tables from the same cache as plan() (#18: one
+// cost-to-go cache): under a budget too small for a whole table they keep a
+// capped one (before, NC dropped to the plain bound), and the plans stay the
+// same bytes as with a full budget, and with two threads.
+TEST(Negotiated, ReplansUseTheSharedCacheWithinItsBudget) {
+  int capped = 0;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    const Scenario s = random_scenario(760 + seed, {.departures = seed % 2 == 1, .background = true});
+    const World w(s);
+    PlanOptions full;
+    full.nc_rounds = 3;
+    const PlanResult a = plan(w, Method::Nc, full);
+    PlanOptions small = full;
+    small.table_memory_mb = 0.004;  // a few layers of this grid
+    const PlanResult b = plan(w, Method::Nc, small);
+    PlanOptions two = full;
+    two.threads = 2;
+    two.parallel_min_cells = 0;
+    const PlanResult c = plan(w, Method::Nc, two);
+    ASSERT_EQ(a.uavs.size(), b.uavs.size());
+    for (std::size_t k = 0; k < a.uavs.size(); ++k) {
+      EXPECT_TRUE(near(a.uavs[k].cost, b.uavs[k].cost)) << seed << " uav " << k;
+      EXPECT_EQ(a.uavs[k].nodes, c.uavs[k].nodes) << seed << " uav " << k;
+      EXPECT_EQ(a.uavs[k].cost, c.uavs[k].cost) << seed << " uav " << k;
+    }
+    // Round 0 updates each table at most once per UAV; the re-plans add theirs.
+    EXPECT_GT(a.table_updates, static_cast<int>(s.uavs.size())) << seed;
+    if (b.tables_truncated && !b.table_fallback) {
+      ++capped;
+      EXPECT_GT(b.table_updates, static_cast<int>(s.uavs.size())) << seed;
+    }
+  }
+  EXPECT_GT(capped, 0);
 }
 
 TEST(Negotiated, KeepsAPlanNoWorseThanStwoAndReEvaluatesCleanly) {

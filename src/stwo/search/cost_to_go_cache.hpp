@@ -10,8 +10,8 @@
 //     cheaper than the goal's table;
 //   - the coarse option (coarse_cache.hpp) on large grids.
 // With a handover cost a stay bound per goal (stay_bound.hpp) joins them.
-// Used by plan() for every method; the load-aware options need a
-// LoadAwarePolicy.
+// Used by plan() for every method, and by STWO-NC's re-plans (bound_for);
+// the load-aware options need a LoadAwarePolicy.
 #pragma once
 
 #include <algorithm>
@@ -73,6 +73,19 @@ class CostToGoCache {
   SearchResult search(const UavNodes& n, const UavSpec& spec, PlanResult& out);
   // The load gained `p`'s traffic (Alg. 1, line 15).
   void after_booking(const UavPlan& p);
+
+  // For a caller whose load also falls (STWO-NC's rip-ups, negotiated.hpp):
+  // the static bound to `goal` and the goal's exact table under the load as it
+  // is now, for a search departing at `departure`, within the same memory
+  // budget and layer cap as search(). Every layer from `departure` up to the
+  // last changed step is recomputed; the layers below it, which this search
+  // never reads, may stay as they were, and CostToGoTable::update recomputes
+  // them before any later search reads them, whichever way the load moved.
+  // No stale try, region or coarse option: each rests on "load only grows".
+  // Valid until the next after_change.
+  Heuristic bound_for(int goal, int departure, PlanResult& out);
+  // The load changed, in either direction, at steps up to `arrival` only.
+  void after_change(int arrival);
 
  private:
   struct GoalTable {
@@ -352,10 +365,24 @@ SearchResult CostToGoCache<Policy>::search(const UavNodes& n, const UavSpec& spe
 
 template <BoundedPolicy Policy>
 void CostToGoCache<Policy>::after_booking(const UavPlan& p) {
-  for (auto& [goal, entry] : tables_) entry.changed_until = std::max(entry.changed_until, p.arrival + 1);
+  after_change(p.arrival);
   coarse_.after_booking(load_, p.departure, p.arrival);
+}
+
+template <BoundedPolicy Policy>
+void CostToGoCache<Policy>::after_change(int arrival) {
+  for (auto& [goal, entry] : tables_) entry.changed_until = std::max(entry.changed_until, arrival + 1);
   prefix_ = time_prefix(policy_, load_.time_steps());
   stay_time_stale_ = true;
+}
+
+template <BoundedPolicy Policy>
+Heuristic CostToGoCache<Policy>::bound_for(int goal, int departure, PlanResult& out) {
+  const StaticCostToGo& h = static_bound(goal);
+  const CostToGoTable* table = nullptr;
+  if constexpr (LoadAwarePolicy<Policy>)
+    table = refresh_table(enforce_budget(tables_.find(goal), goal, out), goal, departure, out);
+  return heuristic(h, nullptr, table, nullptr);
 }
 
 }  // namespace stwo

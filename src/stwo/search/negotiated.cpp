@@ -2,11 +2,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <memory>
 #include <tuple>
 
 #include "stwo/model/metrics.hpp"
+#include "stwo/search/cost_to_go_cache.hpp"
 
 namespace stwo {
 namespace {
@@ -144,19 +143,13 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
   LoadState table_load(own_world, steps);
   for (const auto& u : out.uavs) table_load.add_traffic(u.departure, u.serving, u.rate_mbps);
   const StwoPolicy stwo(world, table_load);
-  std::vector<double> static_part(world.node_count());
-  for (int n = 0; n < world.node_count(); ++n) static_part[n] = stwo.static_lower_bound(n);
-  // The same per-cell terms as STWO's tables: beta * C_sig per eligible BS.
-  const auto terms = std::make_shared<const SlotTerms>(world, stwo.term_scale());
-  std::map<int, StaticCostToGo> to_go;
-  struct GoalTable {
-    std::unique_ptr<CostToGoTable> table;
-    int changed_until = 0;
-  };
-  std::map<int, GoalTable> tables;
-  const double budget = options.table_memory_mb * 1024.0 * 1024.0;
+  // The same cache as plan()'s (cost_to_go_cache.hpp), with its budget, layer
+  // cap and threads; exact double layers whatever --suboptimality says (the
+  // re-plans are exact searches).
+  PlanOptions table_options = options;
+  table_options.suboptimality = 0;
+  CostToGoCache<StwoPolicy> tables(world, stwo, table_load, nodes, true, table_options);
   SearchArena arena;
-  std::vector<double> per_step(steps);
 
   for (int round = 1; round <= options.nc_rounds; ++round) {
     const double present = kInitialPresent * std::pow(kPresentGrowth, round - 1);
@@ -165,29 +158,11 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       const UavPlan old = current[k];
       load.add_traffic(old.departure, old.serving, -old.rate_mbps);  // rip up
       table_load.add_traffic(old.departure, old.serving, -old.rate_mbps);
-      for (auto& [g, entry] : tables) entry.changed_until = std::max(entry.changed_until, old.arrival + 1);
+      tables.after_change(old.arrival);
       const int goal = nodes[k].goal;
-      auto it = to_go.find(goal);
-      if (it == to_go.end()) it = to_go.emplace(goal, static_cost_to_go(world, goal, static_part, s.cost.alpha)).first;
-      const CostToGoTable* table = nullptr;
-      if (options.use_tables) {
-        auto entry = tables.find(goal);
-        const double bytes = CostToGoTable::bytes_for(world, CostToGoTable::layers_for(table_load)) *
-                             static_cast<double>(tables.size() + (entry == tables.end()));
-        if (entry == tables.end() && bytes <= budget) {
-          entry = tables.emplace(goal, GoalTable{}).first;
-          entry->second.table = std::make_unique<CostToGoTable>(world, goal, terms, s.cost.gamma, table_load);
-        } else if (entry != tables.end() && entry->second.changed_until > 0) {
-          entry->second.table->update(table_load, entry->second.changed_until);
-          entry->second.changed_until = 0;
-        }
-        if (entry != tables.end()) table = entry->second.table.get();
-      }
-      for (int t = 0; t < steps; ++t) per_step[t] = stwo.time_lower_bound(t);
-      const std::vector<double> prefix = prefix_sums(per_step);
       const NegotiatedPolicy policy(world, load, old.rate_mbps, present, history);
       const SearchQuery query{nodes[k].start, goal, old.departure, s.horizon(), s.motion.allow_wait};
-      SearchResult r = plan_search(world, policy, Heuristic{&it->second, &prefix, table}, query, arena);
+      SearchResult r = plan_search(world, policy, tables.bound_for(goal, old.departure, out), query, arena);
       if (!r.found) throw InputError("nc: a re-plan found no path (internal error)");
       UavPlan p = old;
       p.arrival = p.departure + static_cast<int>(r.nodes.size()) - 1;
@@ -203,7 +178,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       changed += p.nodes != old.nodes || p.serving != old.serving;
       load.add_traffic(p.departure, p.serving, p.rate_mbps);
       table_load.add_traffic(p.departure, p.serving, p.rate_mbps);
-      for (auto& [g, entry] : tables) entry.changed_until = std::max(entry.changed_until, p.arrival + 1);
+      tables.after_change(p.arrival);
       current[k] = std::move(p);
     }
     Candidate c = assess(world, current);
