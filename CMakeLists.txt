@@ -27,7 +27,7 @@ find_package(Threads REQUIRED)
 find_package(GDAL CONFIG REQUIRED)  # stwo import: OGR vector formats, PROJ reprojection
 
 # Off by default, so that a build (and the Debian package) runs on any x86-64;
-# `make run` turns it on. Results are the same bytes either way (-ffp-contract=off below).
+# `make run NATIVE=ON` turns it on. Results are the same bytes either way (-ffp-contract=off below).
 option(STWO_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
