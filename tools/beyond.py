@@ -5,6 +5,7 @@ For each case (the default scenario at N = 120/200/240, and a generated "continu
 operations" family: 4 goals, departures over 150 steps) and seed, runs
 
     stwo compare --methods vanilla,signal,stwo,nc --bound --format json
+    stwo compare --methods nc --nc-replan all         (STWO-NC all)
     stwo compare --methods stwo --own-traffic         (STWO+own)
     stwo compare --methods stwo --handover-cost 50    (STWO+H50)
     stwo compare --methods stwo --handover-cost 200   (STWO+H200)
@@ -21,6 +22,7 @@ CONTINUOUS = ["--bs", "10", "--aggs", "3", "--uavs", "200", "--goals", "4", "--d
               "--bs-agg-gbps", "10", "--agg-core-gbps", "40", "--rsrp-min-dbm", "-100"]
 VARIANTS = [  # (label, methods, extra options)
     (None, "vanilla,signal,stwo,nc", []),
+    ("STWO-NC all", "nc", ["--nc-replan", "all"]),
     ("STWO+own", "stwo", ["--own-traffic"]),
     ("STWO+H50", "stwo", ["--handover-cost", "50"]),
     ("STWO+H200", "stwo", ["--handover-cost", "200"]),

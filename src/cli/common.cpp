@@ -52,6 +52,11 @@ void add_search_options(CLI::App& cmd, SearchArgs& a) {
   cmd.add_option("--rounds", a.rounds, "nc: most negotiated-congestion rounds")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--nc-replan", a.nc_replan,
+                 "nc: which UAVs a round re-plans: congested (those using a link above the congestion threshold "
+                 "as the round starts) or all")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"congested", "all"}));
   cmd.add_option("--suboptimality", a.suboptimality,
                  "EPS >= 0: every UAV's cost within (1 + EPS) of its optimum given the load it saw "
                  "(0: exact); the result records uavs[k].bound")

@@ -80,7 +80,7 @@ TEST_F(Beyond, OrderedPlanPassesCheckAndBadOrderIsAUsageError) {
 namespace {
 
 TEST_F(Beyond, NcRecordsItsRoundsAndPassesCheck) {
-  const CliRun r = stwo("plan --uavs 8 --method nc --rounds 2 --out nc.json");
+  const CliRun r = stwo("plan --uavs 8 --method nc --rounds 2 --nc-replan all --out nc.json");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(slurp(dir_ / "nc.json"));
   EXPECT_EQ(j.at("method"), "nc");
@@ -88,6 +88,16 @@ TEST_F(Beyond, NcRecordsItsRoundsAndPassesCheck) {
   ASSERT_GE(rounds.size(), 2u);
   EXPECT_LE(rounds.size(), 3u);
   EXPECT_EQ(rounds[0].at("round"), 0);
+  EXPECT_EQ(rounds[1].at("replanned"), 8);
+  // By default a round re-plans only UAVs on links above the threshold: 8
+  // UAVs load no link that far, so the STWO plan (round 0) is all there is.
+  ASSERT_EQ(stwo("plan --uavs 8 --method nc --out quiet.json").status, 0);
+  const json quiet = json::parse(slurp(dir_ / "quiet.json"));
+  EXPECT_LT(quiet.at("metrics").at("peak_load").get<double>(), 1.0);
+  EXPECT_EQ(quiet.at("stats").at("rounds").size(), 1u);
+  const CliRun bad = stwo("plan --uavs 8 --method nc --nc-replan some --out x.json");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--nc-replan"), std::string::npos) << bad.err;
   EXPECT_LE(j.at("metrics").at("peak_load").get<double>(), rounds[0].at("peak_load").get<double>() + 1e-12);
   const CliRun c = stwo("check nc.json");
   EXPECT_EQ(c.status, 0) << c.out << c.err;

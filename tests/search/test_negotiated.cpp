@@ -86,6 +86,7 @@ TEST(Negotiated, EveryReplanIsExactWithAHandoverCost) {
     const World w(s);
     PlanOptions options;
     options.nc_rounds = 2;
+    options.nc_replan = PlanOptions::NcReplan::All;  // many re-plans to check
     options.on_replan = [&](int k, const LoadState& others, double present,
                             const std::vector<std::vector<double>>& history, const UavPlan& p) {
       const double rate = s.uavs[k].rate_mbps;
@@ -117,6 +118,7 @@ TEST(Negotiated, EveryReplanIsExactUnderTheCostItStates) {
     const World w(s);
     PlanOptions options;
     options.nc_rounds = 3;
+    options.nc_replan = seed % 2 ? PlanOptions::NcReplan::All : PlanOptions::NcReplan::Congested;
     options.use_tables = seed % 3 != 0;
     // Some seeds cap the tables to a few layers (the shared cache's budget)
     // or split their layers over two threads.
@@ -179,6 +181,7 @@ TEST(Negotiated, ReplansUseTheSharedCacheWithinItsBudget) {
     const World w(s);
     PlanOptions full;
     full.nc_rounds = 3;
+    full.nc_replan = PlanOptions::NcReplan::All;
     const PlanResult a = plan(w, Method::Nc, full);
     PlanOptions small = full;
     small.table_memory_mb = 0.004;  // a few layers of this grid
@@ -203,13 +206,72 @@ TEST(Negotiated, ReplansUseTheSharedCacheWithinItsBudget) {
   EXPECT_GT(capped, 0);
 }
 
+// --nc-replan congested (the default): a round re-plans exactly the UAVs
+// whose path uses a link above the threshold when it starts, in planning
+// order, and the run stops once none does. Checked against plans tracked
+// from round 0 and loads recomputed by the reference model.
+TEST(Negotiated, ACongestedRoundReplansExactlyTheUavsOnOverusedLinks) {
+  int rounds_checked = 0, skipped = 0;
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    const Scenario s = random_scenario(800 + seed, {.departures = seed % 2 == 1, .background = true});
+    const World w(s);
+    const Reference ref(s);
+    const int steps = time_steps_needed(w);
+    std::vector<UavPlan> tracked = plan(w, Method::Stwo).uavs;  // NC's round 0
+    const std::vector<int> order = plan(w, Method::Stwo).planning_order;
+    auto overused = [&](const UavPlan& u, double margin) {
+      const auto L = ref.loads(tracked, steps);
+      for (std::size_t k = 0; k < u.serving.size(); ++k)
+        for (const auto& name : s.base_stations[u.serving[k]].backhaul)
+          for (std::size_t l = 0; l < s.links.size(); ++l)
+            if (s.links[l].name == name && L.gbps[l][u.departure + k] / s.links[l].capacity_gbps > 1.0 + margin)
+              return true;
+      return false;
+    };
+    std::vector<int> expected, seen;
+    PlanOptions options;
+    options.nc_rounds = 6;
+    options.on_nc_round = [&](int, int replans) {
+      EXPECT_EQ(seen, expected) << seed;  // the previous round re-planned its set, in order
+      expected.clear(), seen.clear();
+      for (int k : order) {
+        const bool surely = overused(tracked[k], 1e-9), maybe = overused(tracked[k], -1e-9);
+        if (surely)
+          expected.push_back(k);
+        else if (maybe)
+          ADD_FAILURE() << "seed " << seed << ": a load within 1e-9 of the threshold";
+        skipped += !maybe;
+      }
+      EXPECT_EQ(replans, static_cast<int>(expected.size())) << seed;
+      ++rounds_checked;
+    };
+    options.on_replan = [&](int k, const LoadState&, double, const std::vector<std::vector<double>>&,
+                            const UavPlan& p) {
+      seen.push_back(k);
+      tracked[k] = p;
+    };
+    const PlanResult r = plan(w, Method::Nc, options);
+    EXPECT_EQ(seen, expected) << seed;
+    const int last = r.rounds.back().round;
+    if (last < options.nc_rounds && r.rounds.back().changed > 0) {
+      for (int k : order)
+        EXPECT_FALSE(overused(tracked[k], -1e-9)) << seed << ": stopped with UAV " << k << " congested";
+    }
+    for (std::size_t i = 1; i < r.rounds.size(); ++i) EXPECT_GT(r.rounds[i].replanned, 0) << seed;
+  }
+  EXPECT_GT(rounds_checked, 12);
+  EXPECT_GT(skipped, 0);  // some rounds left uncongested UAVs alone
+}
+
 TEST(Negotiated, KeepsAPlanNoWorseThanStwoAndReEvaluatesCleanly) {
   int strictly_better = 0;
   for (std::uint64_t seed = 0; seed < 24; ++seed) {
     const Scenario s = random_scenario(700 + seed, {.departures = seed % 2 == 1});
     const World w(s);
     const Metrics stwo = compute_metrics(w, plan(w, Method::Stwo).uavs);
-    const PlanResult nc = plan(w, Method::Nc);
+    PlanOptions options;
+    if (seed % 3 == 0) options.nc_replan = PlanOptions::NcReplan::All;
+    const PlanResult nc = plan(w, Method::Nc, options);
     const Metrics m = compute_metrics(w, nc.uavs);
     EXPECT_LE(m.peak_load, stwo.peak_load + 1e-12) << seed;
     if (m.peak_load == stwo.peak_load) {
@@ -222,7 +284,7 @@ TEST(Negotiated, KeepsAPlanNoWorseThanStwoAndReEvaluatesCleanly) {
     ASSERT_TRUE(ev.problems.empty()) << ev.problems.front();
     for (std::size_t k = 0; k < nc.uavs.size(); ++k) EXPECT_TRUE(near(ev.costs[k], nc.uavs[k].cost));
     // Deterministic.
-    const PlanResult again = plan(w, Method::Nc);
+    const PlanResult again = plan(w, Method::Nc, options);
     for (std::size_t k = 0; k < nc.uavs.size(); ++k) EXPECT_EQ(again.uavs[k].nodes, nc.uavs[k].nodes);
   }
   EXPECT_GT(strictly_better, 0);

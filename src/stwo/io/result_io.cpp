@@ -34,6 +34,7 @@ json rounds_to_json(const PlanResult& result) {
                       {"total_cost", r.total_cost},
                       {"avg_length_m", r.avg_length_m},
                       {"makespan", r.makespan},
+                      {"replanned", r.replanned},
                       {"changed", r.changed}});
   return rounds;
 }

@@ -69,19 +69,19 @@ void note_table_outcome(Method method, const PlanResult& r) {
                  "served instead (same optimality, much slower)\n";
 }
 
-// Round 0 is the STWO plan (on_progress); each later round re-plans every
-// UAV once, in the planning order (on_replan).
-void report_nc_rounds(const World& world, int rounds, const PlanProgress& progress, PlanOptions& options) {
-  const int uavs = std::max<int>(1, static_cast<int>(world.scenario().uavs.size()));
+// Round 0 is the STWO plan (on_progress); each later round re-plans the UAVs
+// it chose, in the planning order (on_nc_round, then on_replan per UAV).
+void report_nc_rounds(int rounds, const PlanProgress& progress, PlanOptions& options) {
   const std::string of = "/" + std::to_string(rounds);
   if (progress.label) progress.label("stwo: nc round 0" + of);
-  auto replans = std::make_shared<long long>(0);
-  options.on_replan = [progress, replans, uavs, of](int, const LoadState&, double,
-                                                    const std::vector<std::vector<double>>&, const UavPlan&) {
-    const long long n = (*replans)++;
-    const int in_round = static_cast<int>(n % uavs) + 1;
-    if (in_round == 1 && progress.label) progress.label("stwo: nc round " + std::to_string(n / uavs + 1) + of);
-    if (progress.update) progress.update(in_round, uavs);
+  auto state = std::make_shared<std::pair<int, int>>(0, 1);  // done, total in this round
+  options.on_nc_round = [progress, state, of](int round, int replans) {
+    *state = {0, std::max(1, replans)};
+    if (progress.label) progress.label("stwo: nc round " + std::to_string(round) + of);
+  };
+  options.on_replan = [progress, state](int, const LoadState&, double, const std::vector<std::vector<double>>&,
+                                        const UavPlan&) {
+    if (progress.update) progress.update(++state->first, state->second);
   };
 }
 }  // namespace
@@ -98,6 +98,9 @@ PlanOptions plan_options(const World& world, Method method, const SearchArgs& se
                      "\"");
   options.order = *order;
   options.nc_rounds = search.rounds;
+  if (search.nc_replan != "congested" && search.nc_replan != "all")
+    throw UsageError("--nc-replan: expected congested or all, got \"" + search.nc_replan + "\"");
+  options.nc_replan = search.nc_replan == "all" ? PlanOptions::NcReplan::All : PlanOptions::NcReplan::Congested;
   options.suboptimality = search.suboptimality;
   check_cost_to_go(world, method, search, options);
   note_table_memory(world, method, options);
@@ -108,7 +111,7 @@ PlanResult run_plan(const World& world, Method method, const std::string& source
                     const PlanProgress& progress) {
   PlanOptions options = plan_options(world, method, search);
   if (progress.update) options.on_progress = progress.update;
-  if (method == Method::Nc) report_nc_rounds(world, search.rounds, progress, options);
+  if (method == Method::Nc) report_nc_rounds(search.rounds, progress, options);
   try {
     PlanResult r = plan(world, method, options);
     if (progress.finish) progress.finish();

@@ -23,6 +23,7 @@ struct SearchArgs {
   // The sequential methods' planning order (this one changes results).
   std::string order = "given";
   int rounds = PlanOptions{}.nc_rounds;  // nc
+  std::string nc_replan = "congested";   // nc: congested | all
   double suboptimality = 0;
 };
 

@@ -73,6 +73,38 @@ Candidate assess(const World& world, std::vector<UavPlan> uavs) {
   return c;
 }
 
+// Whether some step of u is served by a BS whose backhaul path has a link
+// above the congestion threshold (U > 1, where over() and the history charge).
+bool uses_overused_link(const World& world, const LoadState& load, const UavPlan& u) {
+  for (std::size_t s = 0; s < u.serving.size(); ++s)
+    for (int l : world.backhaul(u.serving[s]))
+      if (load.utilization(l, u.departure + static_cast<int>(s)) > 1.0) return true;
+  return false;
+}
+
+// The UAVs a round re-plans, in planning order, under the load at its start.
+std::vector<int> replan_set(const World& world, const LoadState& load, const std::vector<UavPlan>& current,
+                            const std::vector<int>& order, PlanOptions::NcReplan which) {
+  std::vector<int> chosen;
+  for (int k : order)
+    if (which == PlanOptions::NcReplan::All || uses_overused_link(world, load, current[k])) chosen.push_back(k);
+  return chosen;
+}
+
+// `old` with the path of a re-plan.
+UavPlan replanned(const World& world, const UavPlan& old, SearchResult r) {
+  UavPlan p = old;
+  p.arrival = p.departure + static_cast<int>(r.nodes.size()) - 1;
+  p.length_m = 0;
+  for (std::size_t i = 1; i < r.nodes.size(); ++i)
+    p.length_m += world.move_length(world.move_between(r.nodes[i - 1], r.nodes[i]));
+  p.cost = r.cost;
+  p.expansions = r.expansions;
+  p.nodes = std::move(r.nodes);
+  p.serving = std::move(r.serving);
+  return p;
+}
+
 auto rank(const Candidate& c) { return std::make_tuple(c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost); }
 
 }  // namespace
@@ -119,7 +151,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
 
   Candidate best = assess(world, out.uavs);
   out.rounds.push_back({0, best.metrics.peak_load, best.metrics.congestion_ratio, best.total_cost,
-                        best.metrics.avg_length_m, best.metrics.makespan, 0});
+                        best.metrics.avg_length_m, best.metrics.makespan, 0, 0});
   std::vector<UavPlan> current = out.uavs;
   std::vector<std::vector<double>> history(world.link_count(), std::vector<double>(steps, 0.0));
   auto add_history = [&] {
@@ -152,9 +184,12 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
   SearchArena arena;
 
   for (int round = 1; round <= options.nc_rounds; ++round) {
+    const std::vector<int> chosen = replan_set(world, load, current, out.planning_order, options.nc_replan);
+    if (chosen.empty()) break;  // nothing above the threshold: nothing left to negotiate
+    if (options.on_nc_round) options.on_nc_round(round, static_cast<int>(chosen.size()));
     const double present = kInitialPresent * std::pow(kPresentGrowth, round - 1);
     int changed = 0;
-    for (int k : out.planning_order) {
+    for (int k : chosen) {
       const UavPlan old = current[k];
       load.add_traffic(old.departure, old.serving, -old.rate_mbps);  // rip up
       table_load.add_traffic(old.departure, old.serving, -old.rate_mbps);
@@ -164,15 +199,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       const SearchQuery query{nodes[k].start, goal, old.departure, s.horizon(), s.motion.allow_wait};
       SearchResult r = plan_search(world, policy, tables.bound_for(goal, old.departure, out), query, arena);
       if (!r.found) throw InputError("nc: a re-plan found no path (internal error)");
-      UavPlan p = old;
-      p.arrival = p.departure + static_cast<int>(r.nodes.size()) - 1;
-      p.length_m = 0;
-      for (std::size_t i = 1; i < r.nodes.size(); ++i)
-        p.length_m += world.move_length(world.move_between(r.nodes[i - 1], r.nodes[i]));
-      p.cost = r.cost;
-      p.expansions = r.expansions;
-      p.nodes = std::move(r.nodes);
-      p.serving = std::move(r.serving);
+      UavPlan p = replanned(world, old, std::move(r));
       out.expansions += p.expansions;
       if (options.on_replan) options.on_replan(k, load, present, history, p);
       changed += p.nodes != old.nodes || p.serving != old.serving;
@@ -183,7 +210,7 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
     }
     Candidate c = assess(world, current);
     out.rounds.push_back({round, c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost, c.metrics.avg_length_m,
-                          c.metrics.makespan, changed});
+                          c.metrics.makespan, static_cast<int>(chosen.size()), changed});
     if (rank(c) < rank(best)) best = std::move(c);
     if (changed == 0) break;
     add_history();

@@ -1,17 +1,22 @@
 // STWO-NC (`--method nc`): negotiated-congestion re-planning in the spirit of
 // PathFinder (McMurchie & Ebeling) on top of the STWO plan.
 //
-// Round 0 is the STWO plan. In each round r = 1..R every UAV, in planning
-// order, is ripped up and re-planned exactly (space-time A*) against every
-// other UAV's current traffic under the negotiated step cost into (p, t):
+// Round 0 is the STWO plan. Each round r = 1..R picks, under the load at its
+// start, the UAVs it re-plans (PlanOptions::nc_replan): by default those with
+// a step served by a BS whose backhaul has a link above the congestion
+// threshold (U > 1), as in PathFinder's incremental variants, which rip up
+// only the nets on overused resources; or every UAV. Each, in planning order,
+// is ripped up and re-planned exactly (space-time A*) against every other
+// UAV's current traffic under the negotiated step cost into (p, t):
 //   alpha*C_dist + min_b [ beta*C_sig(p, b)
 //                          + gamma*( C_opt^own(b, t) + pres_r * over(b, t) + hist(b, t) ) ]
 // where C_opt^own is Eq. (6) with the UAV's own rate counted in U (so airborne
 // time is never free), over(b, t) = max(0, U_max^own(b, t) - 1) the overuse of
 // the congestion threshold, pres_r = 0.5 * 1.6^(r-1) the present-congestion
 // factor, and hist(b, t) = max over l in P_b of the history of (l, t): after
-// each round every cell above the threshold adds 0.5 * (U - 1). A round that
-// changes no path and no serving BS stops early. The plan kept is the best
+// each round every cell above the threshold adds 0.5 * (U - 1). The run stops
+// early after a round that changes no path and no serving BS, or before one
+// that has no UAV to re-plan. The plan kept is the best
 // seen, round 0 included, by (PeakLoad, congestion ratio, total cost); a
 // UAV's reported cost is its own-traffic STWO cost under the kept plan's final
 // load (checkable without the negotiation's state).

@@ -48,7 +48,8 @@ struct PlanResult {
     int round = 0;
     double peak_load = 0, congestion_ratio = 0, total_cost = 0, avg_length_m = 0;
     int makespan = 0;
-    int changed = 0;  // UAVs whose path or serving BSs changed in the round
+    int replanned = 0;  // UAVs the round re-planned (PlanOptions::nc_replan)
+    int changed = 0;    // of them, those whose path or serving BSs changed
   };
   std::vector<Round> rounds;
 };
@@ -77,6 +78,14 @@ struct PlanOptions {
   PlanOrder order;
   // STWO-NC: most re-planning rounds (--rounds).
   int nc_rounds = 20;
+  // STWO-NC: which UAVs a round re-plans (--nc-replan): those whose path uses
+  // a link above the congestion threshold (U > 1) when the round starts, or
+  // every UAV (negotiated.hpp).
+  enum class NcReplan { Congested, All };
+  NcReplan nc_replan = NcReplan::Congested;
+  // STWO-NC: called as each round starts, with the round and how many UAVs it
+  // re-plans (progress).
+  std::function<void(int, int)> on_nc_round;
   // STWO-NC, for tests: called after each re-plan with the UAV's index, the
   // other UAVs' load, the present factor, the history [link][t] and the new
   // plan (whose cost is the search's cost under the negotiated step cost).
