@@ -1,9 +1,11 @@
 // Planner benchmarks: wall time of one stwo::plan(world, method) call, i.e. all
 // UAVs of a scenario planned with one method (Alg. 1 for the load-aware ones).
 // Scenario and World are built outside the timed loop. Method numbers:
-// 0 vanilla, 1 signal, 2 optical, 3 stwo (stwo::Method order).
+// 0 vanilla, 1 signal, 2 optical, 3 stwo, 4 nc (stwo::Method order).
 //
 //   BM_DefaultScenario/method:M/uavs:N   embedded paper scenario, N UAVs
+//   BM_Negotiated/replan:R/uavs:N        STWO-NC on it, --nc-replan congested
+//                                        (R 0) or all (R 1)
 //   BM_GridSize/method:M/side:S          generate_city S x S nodes, 100 UAVs
 //   BM_BaseStations/method:M/bs:B        generate_city 100 x 100, B BSs, 100 UAVs
 //   BM_Tables/method:M/tables:T          default scenario, 40 UAVs, exact
@@ -106,6 +108,14 @@ BENCHMARK(BM_DefaultScenario)
     ->Args({kVanilla, 1000})
     ->Args({kStwo, 1000})
     ->Unit(benchmark::kMillisecond);
+
+// 1b. STWO-NC on the default scenario (#18: within 5 x STWO's time at N = 200).
+void BM_Negotiated(benchmark::State& state) {
+  stwo::PlanOptions options;
+  options.nc_replan = state.range(0) ? stwo::PlanOptions::NcReplan::All : stwo::PlanOptions::NcReplan::Congested;
+  time_plan(state, default_with_uavs(static_cast<int>(state.range(1))), Method::Nc, options);
+}
+BENCHMARK(BM_Negotiated)->ArgNames({"replan", "uavs"})->Args({0, 200})->Args({1, 200})->Unit(benchmark::kMillisecond);
 
 // 2. Against grid size: side x side nodes at 10 m, 100 UAVs, 5 BSs, 3 AGGs.
 // generate_city sizes building footprints as a fraction of the side, so a

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "stwo/model/default_scenario.hpp"
 #include "support.hpp"
 
 using namespace stwo;
@@ -110,6 +111,60 @@ TEST(Heuristic, ExactTableIsTheTrueCostToGoUnderItsOwnLoad) {
     }
   }
   EXPECT_GT(checks, 50);
+}
+
+// An update for one start (CostToGoTable::update) makes every cell that a
+// search from there can reach equal to a table built afresh under the same
+// load: after traffic is added, for a second start with no new traffic
+// (the rectangles grow), and after traffic is removed (STWO-NC's rip-ups),
+// on the default scenario's 100 x 100 grid where the reach is far from all.
+TEST(Heuristic, AnUpdateForOneStartIsExactWhereverItsSearchCanReach) {
+  Scenario s = default_scenario();
+  s.uav_generator->count = 40;
+  regenerate_uavs(s);
+  const World world(s);
+  const PlanResult r = plan(world, Method::Stwo);
+  const auto nodes = validate_uavs(world);
+  const int goal = nodes[0].goal, steps = time_steps_needed(world);
+  const auto terms = std::make_shared<const SlotTerms>(world, s.cost.beta);
+  LoadState load(world, steps);
+  auto add = [&](int from, int to, double sign) {
+    int last = 0;
+    for (int u = from; u < to; ++u) {
+      load.add_traffic(r.uavs[u].departure, r.uavs[u].serving, sign * r.uavs[u].rate_mbps);
+      last = std::max(last, r.uavs[u].arrival);
+    }
+    return last + 1;
+  };
+  add(0, 10, 1.0);
+  CostToGoTable table(world, goal, terms, s.cost.gamma, load);
+  long long checked = 0, unreached = 0;
+  auto expect_exact_in_reach = [&](int start, int departure, const char* what) {
+    const CostToGoTable fresh(world, goal, terms, s.cost.gamma, load);
+    ASSERT_EQ(fresh.t_flat(), table.t_flat());
+    for (int t = departure; t <= table.t_flat(); ++t)
+      for (int p = 0; p < world.node_count(); ++p) {
+        const int reach =
+            std::max(std::abs(world.node_i(p) - world.node_i(start)), std::abs(world.node_j(p) - world.node_j(start)));
+        if (!world.passable(p)) continue;
+        if (reach > t - departure) {
+          ++unreached;
+          continue;
+        }
+        ASSERT_EQ(table.at(p, t), fresh.at(p, t)) << what << ": node " << p << " t " << t;
+        ++checked;
+      }
+  };
+  int changed = add(10, 25, 1.0);
+  table.update(load, changed, 0, nodes[25].start);
+  expect_exact_in_reach(nodes[25].start, 0, "after bookings");
+  table.update(load, 0, 0, nodes[30].start);  // no new traffic, another start
+  expect_exact_in_reach(nodes[30].start, 0, "another start");
+  changed = add(5, 20, -1.0);  // rip-ups: the load falls
+  table.update(load, changed, 3, nodes[35].start);
+  expect_exact_in_reach(nodes[35].start, 3, "after rip-ups");
+  EXPECT_GT(checked, 100000);
+  EXPECT_GT(unreached, 10000);  // the reach left much of the grid out
 }
 
 TEST(Heuristic, RoundDownToFloatGivesTheLargestFloatNotAbove) {

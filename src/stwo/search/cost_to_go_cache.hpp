@@ -76,14 +76,14 @@ class CostToGoCache {
 
   // For a caller whose load also falls (STWO-NC's rip-ups, negotiated.hpp):
   // the static bound to `goal` and the goal's exact table under the load as it
-  // is now, for a search departing at `departure`, within the same memory
-  // budget and layer cap as search(). Every layer from `departure` up to the
-  // last changed step is recomputed; the layers below it, which this search
-  // never reads, may stay as they were, and CostToGoTable::update recomputes
-  // them before any later search reads them, whichever way the load moved.
-  // No stale try, region or coarse option: each rests on "load only grows".
-  // Valid until the next after_change.
-  Heuristic bound_for(int goal, int departure, PlanResult& out);
+  // is now, for a search from `start` departing at `departure`, within the
+  // same memory budget and layer cap as search(). Every cell that search can
+  // reach is made exact; the others (layers below the departure, cells out of
+  // its reach), which it never reads, may stay as they were, and
+  // CostToGoTable::update recomputes them before any later search reads them,
+  // whichever way the load moved. No stale try, region or coarse option: each
+  // rests on "load only grows". Valid until the next after_change.
+  Heuristic bound_for(int goal, int start, int departure, PlanResult& out);
   // The load changed, in either direction, at steps up to `arrival` only.
   void after_change(int arrival);
 
@@ -105,7 +105,7 @@ class CostToGoCache {
   const RegionTable* build_region(const UavNodes& n, const UavSpec& spec, const StaticCostToGo& h, double work,
                                   PlanResult& out);
   Entry enforce_budget(Entry entry, int goal, PlanResult& out);
-  const CostToGoTable* refresh_table(Entry entry, int goal, int departure, PlanResult& out);
+  const CostToGoTable* refresh_table(Entry entry, int goal, int departure, int start, PlanResult& out);
 
   const World& world_;
   const Policy& policy_;
@@ -320,17 +320,20 @@ typename CostToGoCache<Policy>::Entry CostToGoCache<Policy>::enforce_budget(Entr
 // the traffic added since its last update (layers below the departure may
 // stay stale: lower bounds).
 template <BoundedPolicy Policy>
-const CostToGoTable* CostToGoCache<Policy>::refresh_table(Entry entry, int goal, int departure, PlanResult& out) {
+const CostToGoTable* CostToGoCache<Policy>::refresh_table(Entry entry, int goal, int departure, int start,
+                                                          PlanResult& out) {
   if (uses_tables_ && entry == tables_.end() && !over_budget_.count(goal) &&
       tables_.size() < cost_to_go_detail::kMaxTables) {
     entry = tables_.emplace(goal, GoalTable{}).first;
     entry->second.table = std::make_unique<CostToGoTable>(world_, goal, terms_, policy_.gamma(), load_, threads_,
                                                           options_.parallel_min_cells, layer_cap_, float_layers_);
     ++out.table_builds;
-  } else if (entry != tables_.end() && entry->second.changed_until > 0) {
-    entry->second.table->update(load_, entry->second.changed_until, departure);
+  } else if (entry != tables_.end()) {
+    // Also without new traffic: the start's reach may leave the cells made
+    // exact so far (CostToGoTable::update).
+    out.table_updates += entry->second.changed_until > 0;
+    entry->second.table->update(load_, entry->second.changed_until, departure, start);
     entry->second.changed_until = 0;
-    ++out.table_updates;
   }
   return entry != tables_.end() ? entry->second.table.get() : nullptr;
 }
@@ -356,7 +359,7 @@ SearchResult CostToGoCache<Policy>::search(const UavNodes& n, const UavSpec& spe
     // A stale search or a region served: the goal's table stays as it is
     // (stale tables remain valid bounds).
     if (stale_found) return r;
-    if (!region) table = refresh_table(entry, n.goal, spec.departure, out);
+    if (!region) table = refresh_table(entry, n.goal, spec.departure, n.start, out);
   }
   r = plan_search(world_, policy_, heuristic(h, stay, table, region), query, arena_);
   if (!region) ++(table ? out.table_searches : out.plain_searches);
@@ -377,11 +380,11 @@ void CostToGoCache<Policy>::after_change(int arrival) {
 }
 
 template <BoundedPolicy Policy>
-Heuristic CostToGoCache<Policy>::bound_for(int goal, int departure, PlanResult& out) {
+Heuristic CostToGoCache<Policy>::bound_for(int goal, int start, int departure, PlanResult& out) {
   const StaticCostToGo& h = static_bound(goal);
   const CostToGoTable* table = nullptr;
   if constexpr (LoadAwarePolicy<Policy>)
-    table = refresh_table(enforce_budget(tables_.find(goal), goal, out), goal, departure, out);
+    table = refresh_table(enforce_budget(tables_.find(goal), goal, out), goal, departure, start, out);
   return heuristic(h, nullptr, table, nullptr);
 }
 

@@ -108,7 +108,7 @@ CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const
   const double oc_floor = gamma_ * *std::min_element(bg.begin(), bg.end());
   std::vector<double> w_background(n, inf), row(stride_);
   for (int j = 0; j < height_; ++j) {
-    node_costs(static_cast<std::size_t>(j) + 1, oc.data(), oc_floor, row.data());
+    node_costs(static_cast<std::size_t>(j) + 1, 0, stride_, oc.data(), oc_floor, row.data());
     for (int i = 0; i < width_; ++i) w_background[world.node(i, j)] = row[static_cast<std::size_t>(i) + 1];
   }
   const std::vector<double> h = static_cost_to_go(world, goal, w_background, alpha).cost;
@@ -125,9 +125,10 @@ CostToGoTable::CostToGoTable(const World& world, int goal, std::shared_ptr<const
 constexpr int kSlotsWithoutExitCheck = 6;
 constexpr std::size_t kHugePage = 2u << 20;
 
-void CostToGoTable::node_costs(std::size_t r, const double* oc, double oc_floor, double* w) const {
+void CostToGoTable::node_costs(std::size_t r, std::size_t lo, std::size_t hi, const double* oc, double oc_floor,
+                               double* w) const {
   const double inf = std::numeric_limits<double>::infinity();
-  std::fill_n(w, stride_, inf);
+  std::fill(w + lo, w + hi, inf);
   const SlotTerms& st = *terms_;
   const std::size_t base = r * stride_;
   const int depth = st.row_slots[r];
@@ -135,7 +136,7 @@ void CostToGoTable::node_costs(std::size_t r, const double* oc, double oc_floor,
     for (int k = 0; k < depth; ++k) {
       const double* term = &st.term[static_cast<std::size_t>(k) * st.cells + base];
       const double c = oc[k];
-      for (std::size_t i = 0; i < stride_; ++i) {
+      for (std::size_t i = lo; i < hi; ++i) {
         const double v = term[i] + c;
         w[i] = v < w[i] ? v : w[i];
       }
@@ -145,8 +146,9 @@ void CostToGoTable::node_costs(std::size_t r, const double* oc, double oc_floor,
   // Segment by segment of the row, each only as deep as its own deepest
   // cell (cells past their eligible count hold +inf, so the min is the same).
   const std::size_t segments = st.segments_per_row;
-  for (std::size_t g = 0; g < segments; ++g) {
-    const std::size_t i0 = g * SlotTerms::kSegment, i1 = std::min(stride_, i0 + SlotTerms::kSegment);
+  for (std::size_t g = lo / SlotTerms::kSegment; g < segments && g * SlotTerms::kSegment < hi; ++g) {
+    const std::size_t i0 = std::max(lo, g * SlotTerms::kSegment);
+    const std::size_t i1 = std::min({stride_, hi, g * SlotTerms::kSegment + SlotTerms::kSegment});
     const int seg_depth = std::min<int>(depth, st.seg_slots[r * segments + g]);
     // The first slots cell by cell, the running minimum in a register (a pass
     // per slot would store and reload w each time); the min over the same
@@ -223,19 +225,21 @@ void min_of_moves(const MoveRows& m, std::size_t i0, std::size_t i1) {
 // (alpha*len + w(q, t+1)) + J(q, t+1). The straight and diagonal candidates
 // of three rows live in a small rolling buffer (9 * stride doubles at
 // `buffers`) that stays in cache; the move loops are branch-free.
-void CostToGoTable::rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor, const double* j_next,
-                         double* j_out, double* buffers) const {
+void CostToGoTable::rows(std::size_t r0, std::size_t r1, std::size_t c0, std::size_t c1, const double* oc,
+                         double oc_floor, const double* j_next, double* j_out, double* buffers) const {
   const std::size_t s = stride_;
   double* w_ = buffers;
   double* a_ = buffers + 3 * s;
   double* d_ = buffers + 6 * s;
+  // Columns c0 - 1 .. c1 of the candidates: what cells [c0, c1) read.
+  const std::size_t lo = c0 - 1, hi = c1 + 1;
   auto fill_row = [&](std::size_t r) {
     double* w = &w_[(r % 3) * s];
     double* a = &a_[(r % 3) * s];
     double* d = &d_[(r % 3) * s];
-    node_costs(r, oc, oc_floor, w);
+    node_costs(r, lo, hi, oc, oc_floor, w);
     const double* jn = &j_next[r * s];
-    for (std::size_t i = 0; i < s; ++i) {
+    for (std::size_t i = lo; i < hi; ++i) {
       a[i] = (alen_straight_ + w[i]) + jn[i];
       d[i] = (alen_diagonal_ + w[i]) + jn[i];
     }
@@ -256,9 +260,9 @@ void CostToGoTable::rows(std::size_t r0, std::size_t r1, const double* oc, doubl
     out[0] = inf;
     out[s - 1] = inf;
     const MoveRows m{a_md, a_up, a_dn, d_up, d_dn, blocked, out};
-    for (std::size_t g = 0; g < segments_per_row_; ++g) {
-      const std::size_t i0 = std::max<std::size_t>(1, g * kMaskSegment);
-      const std::size_t i1 = std::min(s - 1, (g + 1) * kMaskSegment);
+    for (std::size_t g = c0 / kMaskSegment; g < segments_per_row_ && g * kMaskSegment < c1; ++g) {
+      const std::size_t i0 = std::max(c0, g * kMaskSegment);
+      const std::size_t i1 = std::min(c1, (g + 1) * kMaskSegment);
       if (segment_masked_[r * segments_per_row_ + g])
         min_of_moves<true>(m, i0, i1);
       else
@@ -267,7 +271,7 @@ void CostToGoTable::rows(std::size_t r0, std::size_t r1, const double* oc, doubl
     if (allow_wait_) {
       const double* w_md = &w_[(r % 3) * s];
       const double* jn = &j_next[base];
-      for (std::size_t i = 1; i + 1 < s; ++i) {
+      for (std::size_t i = c0; i < c1; ++i) {
         const double stay = (0.0 + w_md[i]) + jn[i];
         out[i] = stay < out[i] ? stay : out[i];
       }
@@ -275,7 +279,7 @@ void CostToGoTable::rows(std::size_t r0, std::size_t r1, const double* oc, doubl
   }
 }
 
-void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, double* j_out) const {
+void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, double* j_out, const Rect& on) const {
   const std::size_t s = stride_;
   const std::size_t n_rows = cells_ / s;
   const double* copt = load.c_opt_row(t + 1);
@@ -285,18 +289,45 @@ void CostToGoTable::layer(const LoadState& load, int t, const double* j_next, do
   const double inf = std::numeric_limits<double>::infinity();
   std::fill_n(j_out, s, inf);
   std::fill_n(j_out + (n_rows - 1) * s, s, inf);
-  const int parts = cells_ >= parallel_min_cells_ ? threads_ : 1;
+  const std::size_t area = static_cast<std::size_t>(on.r1 - on.r0) * static_cast<std::size_t>(on.c1 - on.c0);
+  const int parts = area >= parallel_min_cells_ ? threads_ : 1;
   std::vector<double> buffers(static_cast<std::size_t>(parts) * 9 * s);
-  const long long interior = static_cast<long long>(n_rows) - 2;
-  parallel_slices(interior, parts, [&](long long begin, long long end, int part) {
+  parallel_slices(on.r1 - on.r0, parts, [&](long long begin, long long end, int part) {
     if (begin < end)
-      rows(static_cast<std::size_t>(begin) + 1, static_cast<std::size_t>(end) + 1, oc.data(), oc_floor, j_next, j_out,
+      rows(static_cast<std::size_t>(on.r0 + begin), static_cast<std::size_t>(on.r0 + end),
+           static_cast<std::size_t>(on.c0), static_cast<std::size_t>(on.c1), oc.data(), oc_floor, j_next, j_out,
            &buffers[static_cast<std::size_t>(part) * 9 * s]);
   });
   j_out[padded(goal_)] = 0.0;
 }
 
-void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
+CostToGoTable::Rect CostToGoTable::cover(const Rect& a, const Rect& b) const {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {std::min(a.r0, b.r0), std::max(a.r1, b.r1), std::min(a.c0, b.c0), std::max(a.c1, b.c1)};
+}
+
+std::vector<CostToGoTable::Rect> CostToGoTable::needed(int bottom, int from, int start) const {
+  const Rect all = interior();
+  std::vector<Rect> out(static_cast<std::size_t>(std::max(0, t_flat_ - bottom)));
+  Rect below;  // the rectangle of layer t - 1
+  for (int t = bottom; t < t_flat_; ++t) {
+    Rect want = all;
+    if (start >= 0) {
+      const int r = std::max(0, t - from), row = start / width_ + 1, col = start % width_ + 1;
+      want = {std::max(all.r0, row - r), std::min(all.r1, row + r + 1), std::max(all.c0, col - r),
+              std::min(all.c1, col + r + 1)};
+    }
+    if (!below.empty())
+      below = {std::max(all.r0, below.r0 - 1), std::min(all.r1, below.r1 + 1), std::max(all.c0, below.c0 - 1),
+               std::min(all.c1, below.c1 + 1)};
+    below = cover(cover(want, exact_[static_cast<std::size_t>(t)]), below);
+    out[static_cast<std::size_t>(t - bottom)] = below;
+  }
+  return out;
+}
+
+void CostToGoTable::update(const LoadState& load, int changed_until, int from, int start) {
   const int new_flat = std::min(layers_for(load), max_layers_);
   // New layers replace what was flat there, so every layer below them is
   // recomputed too (top-down from the flat part), before any is read.
@@ -314,24 +345,39 @@ void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
       layers_.push_back(chunks_.back().get() + static_cast<std::size_t>(k) * layer_bytes);
   }
   t_flat_ = std::max(t_flat_, new_flat);
-  stale_until_ = std::max(stale_until_, grew ? t_flat_ : std::min(changed_until, t_flat_));
-  const int top = stale_until_;
-  const int bottom = std::clamp(from, 0, top);
-  stale_until_ = bottom;
-  // New layers below `from` are not computed now: they start as the flat
-  // part, a consistent lower bound in its own right (H_flat <= J everywhere).
+  exact_.resize(static_cast<std::size_t>(t_flat_));
+  // Layers the new traffic can change (all, when layers were added) hold
+  // values of an older load from here on: exact nowhere.
+  const int dirty = grew ? t_flat_ : std::min(changed_until, t_flat_);
+  for (int t = 0; t < dirty; ++t) exact_[static_cast<std::size_t>(t)] = Rect{};
+  const int bottom = std::clamp(from, 0, t_flat_);
+  // New layers start as the flat part, a consistent lower bound in its own
+  // right (H_flat <= J everywhere), except where they are computed in full.
   auto doubles = [&](int t) { return reinterpret_cast<double*>(layers_[static_cast<std::size_t>(t)]); };
   auto floats = [&](int t) { return reinterpret_cast<float*>(layers_[static_cast<std::size_t>(t)]); };
+  const std::vector<Rect> want = needed(bottom, from, float_layers_ ? -1 : start);
+  for (int t = old_flat; t < t_flat_; ++t) {
+    if (float_layers_)
+      std::transform(flat_.begin(), flat_.end(), floats(t), round_down_to_float);
+    else if (t < bottom || !(want[static_cast<std::size_t>(t - bottom)] == interior()))
+      std::copy(flat_.begin(), flat_.end(), doubles(t));
+  }
   if (!float_layers_) {
-    for (int t = old_flat; t < std::min(bottom, t_flat_); ++t) std::copy(flat_.begin(), flat_.end(), doubles(t));
-    for (int t = top - 1; t >= bottom; --t)
-      layer(load, t, t + 1 >= t_flat_ ? flat_.data() : doubles(t + 1), doubles(t));
+    for (int t = t_flat_ - 1; t >= bottom; --t) {
+      const Rect& on = want[static_cast<std::size_t>(t - bottom)];
+      Rect& have = exact_[static_cast<std::size_t>(t)];
+      if (on == have) continue;  // exact there already, whatever the layer above did
+      layer(load, t, t + 1 >= t_flat_ ? flat_.data() : doubles(t + 1), doubles(t), on);
+      have = on;
+    }
     return;
   }
-  // Float layers: the pass runs in double on two rolling layers and stores
-  // each layer rounded down, so the rounding never accumulates down a pass.
-  for (int t = old_flat; t < std::min(bottom, t_flat_); ++t)
-    std::transform(flat_.begin(), flat_.end(), floats(t), round_down_to_float);
+  // Float layers (every cell): the pass runs in double on two rolling layers
+  // and stores each layer rounded down, so the rounding never accumulates
+  // down a pass. The layers not exact everywhere are a run below the rest.
+  int top = bottom;
+  for (int t = bottom; t < t_flat_; ++t)
+    if (!(exact_[static_cast<std::size_t>(t)] == interior())) top = t + 1;
   if (top <= bottom) return;
   std::vector<double> next(cells_), current(cells_);
   if (top >= t_flat_)
@@ -339,8 +385,9 @@ void CostToGoTable::update(const LoadState& load, int changed_until, int from) {
   else
     std::copy(floats(top), floats(top) + cells_, next.begin());
   for (int t = top - 1; t >= bottom; --t) {
-    layer(load, t, next.data(), current.data());
+    layer(load, t, next.data(), current.data(), interior());
     std::transform(current.begin(), current.end(), floats(t), round_down_to_float);
+    exact_[static_cast<std::size_t>(t)] = interior();
     std::swap(next, current);
   }
 }

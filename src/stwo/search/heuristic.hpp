@@ -160,7 +160,24 @@ class CostToGoTable {
   // (the recurrence is monotone in w and load only adds, so a stale J is <= the
   // fresh one: J_old(p,t) <= c_old + J_old(q,t+1) <= c_new + J_new(q,t+1));
   // a later update with a lower `from` recomputes them.
-  void update(const LoadState& load, int changed_until, int from = 0);
+  //
+  // With `start` (a node; -1: every cell), only the cells a search from
+  // (start, from) can reach are made exact: layer t on the square of
+  // Chebyshev radius t - from around start (clipped to the grid), the only
+  // cells at step t that a path departing there can stand on. Exact there:
+  // a cell of layer t reads layer t+1 at its eight neighbours and itself, all
+  // within radius t + 1 - from, and each layer keeps the rectangle where it
+  // is exact under the current load (a booking empties it below its
+  // arrival, the steps whose J it can change); an update grows each layer's
+  // rectangle to cover the square, its old rectangle and the rectangle
+  // below it dilated by one cell, so the rectangle a layer is computed on
+  // always lies, dilated, inside the exact rectangle of the layer above
+  // (recomputing an exact cell gives the same value, so growing a rectangle
+  // never spoils the layer below). Outside its rectangle a cell keeps a value
+  // from an earlier load, or the flat part: a lower bound while load only
+  // grows, never read by the search this update serves. A caller whose load
+  // also falls (STWO-NC) passes the start of every search it serves.
+  void update(const LoadState& load, int changed_until, int from = 0, int start = -1);
 
   double at(int node, int t) const {
     const std::size_t cell = cell_of_[node];
@@ -170,20 +187,32 @@ class CostToGoTable {
   }
 
  private:
+  // Rows [r0, r1) x columns [c0, c1) of padded cells.
+  struct Rect {
+    int r0 = 0, r1 = 0, c0 = 0, c1 = 0;
+    bool empty() const { return r0 >= r1 || c0 >= c1; }
+    bool operator==(const Rect&) const = default;
+  };
+  Rect interior() const { return {1, height_ + 1, 1, width_ + 1}; }
+  Rect cover(const Rect& a, const Rect& b) const;  // the bounding box of both
   std::size_t padded(int node) const {
     return static_cast<std::size_t>(node / width_ + 1) * stride_ + static_cast<std::size_t>(node % width_ + 1);
   }
-  // w(p) for every cell of padded row r (border and impassable cells +inf).
-  void node_costs(std::size_t r, const double* oc, double oc_floor, double* w) const;
-  void layer(const LoadState& load, int t, const double* j_next, double* j_out) const;
-  void rows(std::size_t r0, std::size_t r1, const double* oc, double oc_floor, const double* j_next, double* j_out,
-            double* buffers) const;
+  // w(p) for the cells [lo, hi) of padded row r (border and impassable cells +inf).
+  void node_costs(std::size_t r, std::size_t lo, std::size_t hi, const double* oc, double oc_floor, double* w) const;
+  // Layer t from layer t+1 on `on` (a rectangle of interior cells).
+  void layer(const LoadState& load, int t, const double* j_next, double* j_out, const Rect& on) const;
+  void rows(std::size_t r0, std::size_t r1, std::size_t c0, std::size_t c1, const double* oc, double oc_floor,
+            const double* j_next, double* j_out, double* buffers) const;
+  // The rectangles each layer t in [bottom, t_flat_) must be exact on after an update.
+  std::vector<Rect> needed(int bottom, int from, int start) const;
 
   int goal_;
   int width_, height_;
   std::size_t stride_, cells_;
   int t_flat_ = 0;
-  int stale_until_ = 0;  // layers below it may predate the latest load
+  // Per layer t < t_flat_: the rectangle where it is exact under the latest load (update()).
+  std::vector<Rect> exact_;
   int bs_count_;
   std::shared_ptr<const SlotTerms> terms_;
   double gamma_;

@@ -197,7 +197,8 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       const int goal = nodes[k].goal;
       const NegotiatedPolicy policy(world, load, old.rate_mbps, present, history);
       const SearchQuery query{nodes[k].start, goal, old.departure, s.horizon(), s.motion.allow_wait};
-      SearchResult r = plan_search(world, policy, tables.bound_for(goal, old.departure, out), query, arena);
+      SearchResult r =
+          plan_search(world, policy, tables.bound_for(goal, nodes[k].start, old.departure, out), query, arena);
       if (!r.found) throw InputError("nc: a re-plan found no path (internal error)");
       UavPlan p = replanned(world, old, std::move(r));
       out.expansions += p.expansions;

@@ -24,9 +24,9 @@
 // Exactness when load falls. The cost-to-go table of heuristic.hpp was built
 // for "load only grows"; here it comes from plan()'s cache
 // (CostToGoCache::bound_for, same budget, layer cap and threads) and is
-// brought up to date before each re-plan (every layer the search reads, from
-// its departure up to the last step whose load changed, whichever direction
-// it changed in) to the load of all other UAVs, so it is the
+// brought up to date before each re-plan (every cell the search can reach,
+// from its departure up to the last step whose load changed, whichever
+// direction it changed in) to the load of all other UAVs, so it is the
 // exact cost to go of the STWO cost under that load, and the negotiated cost is
 // at least that cost step by step (own traffic only raises U, C_opt is
 // monotone in U, the penalties are >= 0). A consistent bound of a smaller step
