@@ -80,7 +80,8 @@ def plot(rows, path):
     cases = [c for c in dict.fromkeys(r["case"] for r in rows)]
     fig, axes = plt.subplots(1, len(cases), figsize=(4.2 * len(cases), 3.6), squeeze=False)
     for ax, case in zip(axes[0], cases):
-        for v, marker in [("STWO", "o"), ("STWO+H50", "s"), ("STWO+H200", "^"), ("STWO-NC", "D"), ("STWO+own", "v")]:
+        for v, marker in [("STWO", "o"), ("STWO+H50", "s"), ("STWO+H200", "^"), ("STWO-NC", "D"), ("STWO-NC all", "P"),
+                          ("STWO+own", "v")]:
             sel = [r for r in rows if r["case"] == case and r["variant"] == v]
             if sel:
                 ax.scatter([float(r["handovers"]) for r in sel], [100 * float(r["peak_load"]) for r in sel],

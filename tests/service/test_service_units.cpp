@@ -159,11 +159,11 @@ TEST(ServiceUnits, KeptTablesAgreeWithAFreshSearchAfterReleases) {
     EXPECT_EQ(r.serving, fresh.serving) << k;
     const int arrival = departure + static_cast<int>(r.nodes.size()) - 1;
     load.add_traffic(departure, r.serving, rate);
-    kept.load_changed(arrival + 1, false);
+    kept.load_changed(arrival + 1);
     if (k % 3 == 2) {  // release the one before
       const UavPlan& p = booked.back();
       load.add_traffic(p.departure, p.serving, -rate);
-      kept.load_changed(p.arrival + 1, true);
+      kept.load_changed(p.arrival + 1);
       booked.pop_back();
     }
     UavPlan p;

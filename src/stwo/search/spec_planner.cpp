@@ -13,7 +13,6 @@ struct SpecPlanner::Goal {
   StaticCostToGo to_go;
   std::unique_ptr<CostToGoTable> table;
   int changed_until = 0;  // load changed below this step since the table's last update
-  bool released = false;  // ... and some of it was released
   int time_steps = 0;     // of the load the table was built for
   double own_rate = 0;
 };
@@ -22,11 +21,8 @@ SpecPlanner::SpecPlanner(const World& world, Method method, double table_memory_
     : world_(world), method_(method), table_memory_mb_(table_memory_mb) {}
 SpecPlanner::~SpecPlanner() = default;
 
-void SpecPlanner::load_changed(int until, bool released) {
-  for (auto& [goal, g] : goals_) {
-    g->changed_until = std::max(g->changed_until, until);
-    g->released = g->released || released;
-  }
+void SpecPlanner::load_changed(int until) {
+  for (auto& [goal, g] : goals_) g->changed_until = std::max(g->changed_until, until);
 }
 
 SearchResult SpecPlanner::plan(const LoadState& load, const UavSpec& spec) {
@@ -65,13 +61,13 @@ SearchResult SpecPlanner::plan(const LoadState& load, const UavSpec& spec) {
             resolve_threads(0), CostToGoTable::kParallelMinCells, layer_cap, false);
         g.time_steps = load.time_steps();
         g.own_rate = load.own_rate();
-      } else if (g.changed_until > 0) {
-        // As plan() after added traffic: layers below the departure may stay
-        // stale (lower bounds); after a release every layer is redone.
-        g.table->update(load, g.changed_until, g.released ? 0 : spec.departure);
+      } else {
+        // As plan(): every cell this search can reach is made exact, whichever
+        // way the load moved; the others wait for a search that reaches them
+        // (CostToGoTable::update).
+        g.table->update(load, g.changed_until, spec.departure, start);
       }
       g.changed_until = 0;
-      g.released = false;
       table = g.table.get();
     }
     return plan_search(world_, policy, Heuristic{&g.to_go, &prefix, table, nullptr},

@@ -24,8 +24,8 @@ class SpecPlanner {
  public:
   SpecPlanner(const World& world, Method method, double table_memory_mb = 3072);
   ~SpecPlanner();
-  // Traffic was added (released: false) or released at steps < until.
-  void load_changed(int until, bool released);
+  // Traffic was added or released at steps < until.
+  void load_changed(int until);
   SearchResult plan(const LoadState& load, const UavSpec& spec);
 
  private:

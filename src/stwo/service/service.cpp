@@ -122,7 +122,7 @@ void Service::ensure_steps(int departure) {
 void Service::add_flight(const std::string& id, UavPlan plan, json reply) {
   ensure_steps(plan.departure);
   load_->add_traffic(plan.departure, plan.serving, plan.rate_mbps);
-  planner_->load_changed(plan.arrival + 1, false);
+  planner_->load_changed(plan.arrival + 1);
   by_id_[id] = flights_.size();
   flights_.push_back({id, std::move(plan), std::move(reply), false});
   events_.emplace_back(true, id);
@@ -131,7 +131,7 @@ void Service::add_flight(const std::string& id, UavPlan plan, json reply) {
 void Service::release(const std::string& id) {
   Flight& f = flights_.at(by_id_.at(id));
   load_->add_traffic(f.plan.departure, f.plan.serving, -f.plan.rate_mbps);  // as negotiated.cpp rips up
-  planner_->load_changed(f.plan.arrival + 1, true);
+  planner_->load_changed(f.plan.arrival + 1);
   f.cancelled = true;
   events_.emplace_back(false, id);
 }
