@@ -208,8 +208,8 @@ TEST_F(FirstHour, ReproduceQuickRunsOneSeedWithoutTheBeyondSweeps) {
 
 TEST_F(FirstHour, NcShowsProgressOnATerminal) {
   // script(1) gives the run a terminal; the bar shows after one second.
-  const std::string line =
-      std::string("'") + STWO_BINARY + "' plan --method nc --nc-replan all --uavs 200 --rounds 4 --out nc.json";  // a few seconds
+  const std::string line = std::string("'") + STWO_BINARY +
+                           "' plan --method nc --nc-replan all --uavs 200 --rounds 4 --out nc.json";  // a few seconds
   const ProcessResult r = stwo::test::run_process({"script", "-qec", line, "/dev/null"}, dir_);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("stwo: nc round "), std::string::npos) << r.out;
