@@ -174,5 +174,27 @@ TEST(ServiceUnits, KeptTablesAgreeWithAFreshSearchAfterReleases) {
   }
 }
 
+// More goals than the kept tables: the least recently used goal's bound and
+// table go, and a later booking to it rebuilds them; every booking still
+// matches a fresh search under the same load.
+TEST(ServiceUnits, KeptBoundsOfMoreGoalsThanTablesAgreeWithAFreshSearch) {
+  Scenario s = default_scenario();
+  const World world(s);
+  LoadState load(world, 20 + s.horizon() + 1);
+  SpecPlanner kept(world, Method::Stwo);
+  const double rate = 20000;
+  for (int k = 0; k < 30; ++k) {
+    const int g = k % 10;  // ten goals, two more than the tables kept
+    const UavSpec spec{k, {100.0 + 10 * (k % 7), 100.0}, {300.0 + 60 * g, 900.0 - 40 * g}, rate, (k % 3) * 10};
+    const SearchResult r = kept.plan(load, spec);
+    const SearchResult fresh = plan_spec(world, Method::Stwo, load, spec);
+    ASSERT_TRUE(r.found) << k;
+    EXPECT_EQ(r.cost, fresh.cost) << k;
+    EXPECT_EQ(r.nodes, fresh.nodes) << k;
+    load.add_traffic(spec.departure, r.serving, rate);
+    kept.load_changed(spec.departure + static_cast<int>(r.nodes.size()));
+  }
+}
+
 }  // namespace
 }  // namespace stwo

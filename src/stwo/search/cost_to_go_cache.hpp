@@ -65,6 +65,10 @@ class CostToGoCache {
   // traffic, sets its own rate) and is told of each booking.
   CostToGoCache(const World& world, const Policy& policy, LoadState& load, const std::vector<UavNodes>& nodes,
                 bool sequential, const PlanOptions& options);
+  // The same for UAVs that are not known in advance (the planning service):
+  // the memory budget is shared as if `goals` goals (at most kMaxTables) kept tables.
+  CostToGoCache(const World& world, const Policy& policy, LoadState& load, int goals, bool sequential,
+                const PlanOptions& options);
 
   // The static bound to `goal` (one backward Dijkstra per distinct goal).
   const StaticCostToGo& static_bound(int goal);
@@ -82,7 +86,9 @@ class CostToGoCache {
   // its reach), which it never reads, may stay as they were, and
   // CostToGoTable::update recomputes them before any later search reads them,
   // whichever way the load moved. No stale try, region or coarse option: each
-  // rests on "load only grows". Valid until the next after_change.
+  // rests on "load only grows". Valid until the next after_change. A goal
+  // beyond the kMaxTables kept ones evicts the least recently used goal's
+  // static bound and table (a caller that meets goals as they come).
   Heuristic bound_for(int goal, int start, int departure, PlanResult& out);
   // The load changed, in either direction, at steps up to `arrival` only.
   void after_change(int arrival);
@@ -127,13 +133,28 @@ class CostToGoCache {
   std::vector<std::vector<double>> stay_time_;
   bool stay_time_stale_ = true;
   SearchArena arena_;
+  std::map<int, std::uint64_t> last_use_;  // bound_for's goals, by their last use
+  std::uint64_t uses_ = 0;
 };
+
+namespace cost_to_go_detail {
+inline int distinct_goals(const std::vector<UavNodes>& nodes) {
+  std::set<int> goals;
+  for (const auto& n : nodes) goals.insert(n.goal);
+  return static_cast<int>(goals.size());
+}
+}  // namespace cost_to_go_detail
 
 // ---- implementation ----
 
 template <BoundedPolicy Policy>
 CostToGoCache<Policy>::CostToGoCache(const World& world, const Policy& policy, LoadState& load,
                                      const std::vector<UavNodes>& nodes, bool sequential, const PlanOptions& options)
+    : CostToGoCache(world, policy, load, cost_to_go_detail::distinct_goals(nodes), sequential, options) {}
+
+template <BoundedPolicy Policy>
+CostToGoCache<Policy>::CostToGoCache(const World& world, const Policy& policy, LoadState& load, int goals,
+                                     bool sequential, const PlanOptions& options)
     : world_(world),
       policy_(policy),
       load_(load),
@@ -153,10 +174,9 @@ CostToGoCache<Policy>::CostToGoCache(const World& world, const Policy& policy, L
   // Each table keeps at most layer_cap layers, so that the tables of all
   // goals fit the budget together (the flat part serves beyond: still exact).
   if (uses_tables_) {
-    std::set<int> goals;
-    for (const auto& n : nodes) goals.insert(n.goal);
     const double per_layer = CostToGoTable::bytes_for(world, 1, float_layers_);
-    const double table_count = static_cast<double>(std::min(goals.size(), cost_to_go_detail::kMaxTables));
+    const double table_count = static_cast<double>(
+        std::clamp<std::size_t>(static_cast<std::size_t>(std::max(goals, 1)), 1, cost_to_go_detail::kMaxTables));
     layer_cap_ = static_cast<int>(std::clamp(std::floor(budget_ / table_count / per_layer), 1.0, 1e9));
   }
 }
@@ -381,6 +401,17 @@ void CostToGoCache<Policy>::after_change(int arrival) {
 
 template <BoundedPolicy Policy>
 Heuristic CostToGoCache<Policy>::bound_for(int goal, int start, int departure, PlanResult& out) {
+  // A new goal beyond kMaxTables evicts the least recently used one's bound and table.
+  if (!last_use_.count(goal) && last_use_.size() >= cost_to_go_detail::kMaxTables) {
+    auto oldest = last_use_.begin();
+    for (auto it = last_use_.begin(); it != last_use_.end(); ++it)
+      if (it->second < oldest->second) oldest = it;
+    tables_.erase(oldest->first);
+    to_goal_.erase(oldest->first);
+    over_budget_.erase(oldest->first);
+    last_use_.erase(oldest);
+  }
+  last_use_[goal] = ++uses_;
   const StaticCostToGo& h = static_bound(goal);
   const CostToGoTable* table = nullptr;
   if constexpr (LoadAwarePolicy<Policy>)

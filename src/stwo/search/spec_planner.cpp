@@ -1,81 +1,81 @@
 // SpecPlanner and plan_spec (spec_planner.hpp): plan()'s search for one UAV
-// that is not in the world's scenario (stwo serve).
+// that is not in the world's scenario (stwo serve), its bounds kept by the
+// cost-to-go cache plan() and STWO-NC use (cost_to_go_cache.hpp).
 #include "stwo/search/spec_planner.hpp"
 
 #include <algorithm>
-#include <cmath>
 
-#include "stwo/model/parallel.hpp"
+#include "stwo/search/cost_to_go_cache.hpp"
 
 namespace stwo {
 
-struct SpecPlanner::Goal {
-  StaticCostToGo to_go;
-  std::unique_ptr<CostToGoTable> table;
-  int changed_until = 0;  // load changed below this step since the table's last update
-  int time_steps = 0;     // of the load the table was built for
-  double own_rate = 0;
+// One method's policy and its cache, both bound to one LoadState.
+struct SpecPlanner::Bounds {
+  virtual ~Bounds() = default;
+  virtual SearchResult plan(int start, int goal, int departure, SearchArena& arena) = 0;
+  virtual void changed(int until) = 0;
+  const LoadState* load = nullptr;  // the load it was built on, with
+  int time_steps = 0;               // its step count
+  double own_rate = 0;              // and own rate
 };
+
+namespace {
+
+template <class Policy>
+class CachedBounds final : public SpecPlanner::Bounds {
+ public:
+  CachedBounds(const World& world, const Policy& policy, LoadState& on, const PlanOptions& options)
+      : world_(world),
+        policy_(policy),
+        options_(options),
+        cache_(world, policy_, on, static_cast<int>(cost_to_go_detail::kMaxTables), true, options_) {}
+  SearchResult plan(int start, int goal, int departure, SearchArena& arena) override {
+    const auto& s = world_.scenario();
+    PlanResult counts;  // the cache's counters; a booking reports none
+    return plan_search(world_, policy_, cache_.bound_for(goal, start, departure, counts),
+                       SearchQuery{start, goal, departure, s.horizon(), s.motion.allow_wait, 1.0}, arena);
+  }
+  // after_change(arrival) marks the steps up to arrival + 1.
+  void changed(int until) override { cache_.after_change(until - 1); }
+
+ private:
+  const World& world_;
+  const Policy policy_;
+  const PlanOptions options_;
+  CostToGoCache<Policy> cache_;
+};
+
+}  // namespace
 
 SpecPlanner::SpecPlanner(const World& world, Method method, double table_memory_mb)
     : world_(world), method_(method), table_memory_mb_(table_memory_mb) {}
 SpecPlanner::~SpecPlanner() = default;
 
 void SpecPlanner::load_changed(int until) {
-  for (auto& [goal, g] : goals_) g->changed_until = std::max(g->changed_until, until);
+  if (bounds_) bounds_->changed(until);
 }
 
-SearchResult SpecPlanner::plan(const LoadState& load, const UavSpec& spec) {
+SearchResult SpecPlanner::plan(LoadState& load, const UavSpec& spec) {
   const int start = world_.snap(spec.start), goal = world_.snap(spec.goal);
   if (start < 0 || goal < 0 || !world_.passable(start) || !world_.passable(goal))
     throw InputError("plan_spec: start or goal is off the grid or not passable");
-  const auto& s = world_.scenario();
-  return with_policy(method_, world_, load, [&](const auto& policy) {
-    using Policy = std::decay_t<decltype(policy)>;
-    auto it = goals_.find(goal);
-    if (it == goals_.end()) {
-      constexpr std::size_t kMaxGoals = 8;  // as plan()'s tables
-      if (goals_.size() >= kMaxGoals) {
-        goals_.erase(goal_order_.front());
-        goal_order_.erase(goal_order_.begin());
-      }
-      auto g = std::make_unique<Goal>();
-      g->to_go = static_cost_to_go(world_, goal, static_lower_bounds(world_, policy), s.cost.alpha);
-      it = goals_.emplace(goal, std::move(g)).first;
-    } else {
-      goal_order_.erase(std::find(goal_order_.begin(), goal_order_.end(), goal));
-    }
-    goal_order_.push_back(goal);
-    Goal& g = *it->second;
-    const std::vector<double> prefix = time_prefix(policy, load.time_steps());
-    const CostToGoTable* table = nullptr;
-    if constexpr (LoadAwarePolicy<Policy>) {
-      // plan()'s table for one goal, its layers capped by the memory budget;
-      // rebuilt where the load arrays or the own rate changed under it.
-      if (!g.table || g.time_steps != load.time_steps() || g.own_rate != load.own_rate()) {
-        const double per_layer = CostToGoTable::bytes_for(world_, 1, false);
-        const int layer_cap =
-            static_cast<int>(std::clamp(std::floor(table_memory_mb_ * 1024.0 * 1024.0 / per_layer), 1.0, 1e9));
-        g.table = std::make_unique<CostToGoTable>(
-            world_, goal, std::make_shared<const SlotTerms>(world_, policy.term_scale()), policy.gamma(), load,
-            resolve_threads(0), CostToGoTable::kParallelMinCells, layer_cap, false);
-        g.time_steps = load.time_steps();
-        g.own_rate = load.own_rate();
-      } else {
-        // As plan(): every cell this search can reach is made exact, whichever
-        // way the load moved; the others wait for a search that reaches them
-        // (CostToGoTable::update).
-        g.table->update(load, g.changed_until, spec.departure, start);
-      }
-      g.changed_until = 0;
-      table = g.table.get();
-    }
-    return plan_search(world_, policy, Heuristic{&g.to_go, &prefix, table, nullptr},
-                       SearchQuery{start, goal, spec.departure, s.horizon(), s.motion.allow_wait, 1.0}, arena_);
-  });
+  // Rebuilt where the load arrays or the own rate changed under it: a lower
+  // own rate lowers costs, which kept tables do not follow.
+  if (!bounds_ || bounds_->load != &load || bounds_->time_steps != load.time_steps() ||
+      bounds_->own_rate != load.own_rate()) {
+    PlanOptions options;
+    options.table_memory_mb = table_memory_mb_ * static_cast<double>(cost_to_go_detail::kMaxTables);
+    bounds_ = with_policy(method_, world_, load, [&](const auto& policy) -> std::unique_ptr<Bounds> {
+      return std::make_unique<CachedBounds<std::decay_t<decltype(policy)>>>(world_, policy, load, options);
+    });
+    bounds_->load = &load;
+    bounds_->time_steps = load.time_steps();
+    bounds_->own_rate = load.own_rate();
+  }
+  return bounds_->plan(start, goal, spec.departure, arena_);
 }
 
-SearchResult plan_spec(const World& world, Method method, const LoadState& load, const UavSpec& spec,
+SearchResult plan_spec(const World& world, Method method, LoadState& load, const UavSpec& spec,
                        double table_memory_mb) {
   return SpecPlanner(world, method, table_memory_mb).plan(load, spec);
 }
