@@ -138,6 +138,8 @@ TEST(Heuristic, AnUpdateForOneStartIsExactWhereverItsSearchCanReach) {
   };
   add(0, 10, 1.0);
   CostToGoTable table(world, goal, terms, s.cost.gamma, load);
+  // The same with every layer's rows split over two threads, however small.
+  CostToGoTable split(world, goal, terms, s.cost.gamma, load, 2, 0);
   long long checked = 0, unreached = 0;
   auto expect_exact_in_reach = [&](int start, int departure, const char* what) {
     const CostToGoTable fresh(world, goal, terms, s.cost.gamma, load);
@@ -152,17 +154,29 @@ TEST(Heuristic, AnUpdateForOneStartIsExactWhereverItsSearchCanReach) {
           continue;
         }
         ASSERT_EQ(table.at(p, t), fresh.at(p, t)) << what << ": node " << p << " t " << t;
+        ASSERT_EQ(split.at(p, t), fresh.at(p, t)) << what << " (two threads): node " << p << " t " << t;
         ++checked;
       }
   };
+  auto update = [&](int changed, int from, int start) {
+    table.update(load, changed, from, start);
+    split.update(load, changed, from, start);
+  };
   int changed = add(10, 25, 1.0);
-  table.update(load, changed, 0, nodes[25].start);
+  update(changed, 0, nodes[25].start);
   expect_exact_in_reach(nodes[25].start, 0, "after bookings");
-  table.update(load, 0, 0, nodes[30].start);  // no new traffic, another start
+  update(0, 0, nodes[30].start);  // no new traffic, another start
   expect_exact_in_reach(nodes[30].start, 0, "another start");
   changed = add(5, 20, -1.0);  // rip-ups: the load falls
-  table.update(load, changed, 3, nodes[35].start);
+  update(changed, 3, nodes[35].start);
   expect_exact_in_reach(nodes[35].start, 3, "after rip-ups");
+  // Then a search departing earlier, from the grid's border.
+  int border = -1;
+  for (int p = 0; p < world.node_count() && border < 0; ++p)
+    if (world.passable(p) && world.node_j(p) == 0) border = p;
+  ASSERT_GE(border, 0);
+  update(0, 0, border);
+  expect_exact_in_reach(border, 0, "an earlier departure from the border");
   EXPECT_GT(checked, 100000);
   EXPECT_GT(unreached, 10000);  // the reach left much of the grid out
 }

@@ -228,10 +228,11 @@ TEST(Negotiated, ACongestedRoundReplansExactlyTheUavsOnOverusedLinks) {
               return true;
       return false;
     };
-    std::vector<int> expected, seen;
+    std::vector<int> expected, seen, per_round;
     PlanOptions options;
     options.nc_rounds = 6;
     options.on_nc_round = [&](int, int replans) {
+      per_round.push_back(0);
       EXPECT_EQ(seen, expected) << seed;  // the previous round re-planned its set, in order
       expected.clear(), seen.clear();
       for (int k : order) {
@@ -248,6 +249,7 @@ TEST(Negotiated, ACongestedRoundReplansExactlyTheUavsOnOverusedLinks) {
     options.on_replan = [&](int k, const LoadState&, double, const std::vector<std::vector<double>>&,
                             const UavPlan& p) {
       seen.push_back(k);
+      ++per_round.back();
       tracked[k] = p;
     };
     const PlanResult r = plan(w, Method::Nc, options);
@@ -257,7 +259,8 @@ TEST(Negotiated, ACongestedRoundReplansExactlyTheUavsOnOverusedLinks) {
       for (int k : order)
         EXPECT_FALSE(overused(tracked[k], -1e-9)) << seed << ": stopped with UAV " << k << " congested";
     }
-    for (std::size_t i = 1; i < r.rounds.size(); ++i) EXPECT_GT(r.rounds[i].replanned, 0) << seed;
+    ASSERT_EQ(r.rounds.size(), per_round.size() + 1) << seed;
+    for (std::size_t i = 1; i < r.rounds.size(); ++i) EXPECT_EQ(r.rounds[i].replanned, per_round[i - 1]) << seed;
   }
   EXPECT_GT(rounds_checked, 12);
   EXPECT_GT(skipped, 0);  // some rounds left uncongested UAVs alone

@@ -337,8 +337,10 @@ typename CostToGoCache<Policy>::Entry CostToGoCache<Policy>::enforce_budget(Entr
 }
 
 // The goal's table before a full search: built, or brought up to date with
-// the traffic added since its last update (layers below the departure may
-// stay stale: lower bounds).
+// the traffic added since its last update, on the cells a search from
+// `start` can reach (CostToGoTable::update; the others may stay stale:
+// lower bounds). table_work() still charges whole layers, an overestimate
+// of such an update (speed only).
 template <BoundedPolicy Policy>
 const CostToGoTable* CostToGoCache<Policy>::refresh_table(Entry entry, int goal, int departure, int start,
                                                           PlanResult& out) {

@@ -153,7 +153,8 @@ class CostToGoTable {
   bool float_layers() const { return float_layers_; }
   int t_flat() const { return t_flat_; }
 
-  // Brings the layers t >= `from` to `load` after UAVs whose steps all lie
+  // Brings the layers t >= `from` (with `start`: the cells a search from
+  // there can reach, below) to `load` after UAVs whose steps all lie
   // before `changed_until` added traffic (pass a large value for a full
   // rebuild). Layers below `from` may stay stale: built under less load they
   // are still lower bounds and still consistent with the fresh layers above
@@ -167,16 +168,24 @@ class CostToGoTable {
   // cells at step t that a path departing there can stand on. Exact there:
   // a cell of layer t reads layer t+1 at its eight neighbours and itself, all
   // within radius t + 1 - from, and each layer keeps the rectangle where it
-  // is exact under the current load (a booking empties it below its
-  // arrival, the steps whose J it can change); an update grows each layer's
+  // is exact under the current load (a change up to step `arrival` empties
+  // the rectangles of layers t <= arrival: J(., t) reads w only at steps
+  // > t, so one layer more than needed); an update grows each layer's
   // rectangle to cover the square, its old rectangle and the rectangle
   // below it dilated by one cell, so the rectangle a layer is computed on
   // always lies, dilated, inside the exact rectangle of the layer above
   // (recomputing an exact cell gives the same value, so growing a rectangle
   // never spoils the layer below). Outside its rectangle a cell keeps a value
-  // from an earlier load, or the flat part: a lower bound while load only
-  // grows, never read by the search this update serves. A caller whose load
-  // also falls (STWO-NC) passes the start of every search it serves.
+  // from an earlier load, or the flat part. The search this update serves
+  // never reads it; a stale-first search (cost_to_go_cache.hpp) may, and needs
+  // the table consistent, which it stays while load only grows: a cell is
+  // only ever overwritten by a value at least as large (exact under a load
+  // at least as large, new layers start as the flat part, the least of all),
+  // so a cell computed from layer t+1 under an earlier load keeps
+  // J(p,t) <= c_then + J_then(q,t+1) <= c_now + J_now(q,t+1). A caller whose
+  // load also falls (STWO-NC, the service) passes the start of every search
+  // it serves and runs no stale search. Float layers (--suboptimality) are
+  // always computed over every cell.
   void update(const LoadState& load, int changed_until, int from = 0, int start = -1);
 
   double at(int node, int t) const {
