@@ -162,17 +162,16 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
 
   // The heuristic's parts: STWO's static bound and, per goal, a cost-to-go
   // table kept exact for the load of the other UAVs (see negotiated.hpp) plus
-  // the smallest rate of any UAV on every link (just below it, so that
-  // rounding cannot lift it above a UAV's own-traffic U): every re-planned
-  // UAV counts at least that much own traffic wherever it flies, so the table
-  // stays a lower bound of the negotiated cost and is far tighter than one
-  // without own traffic (every airborne step then costs its marginal load).
+  // the smallest rate of any UAV on every link of each BS's path (LoadState's
+  // own rate, just below it, so that rounding cannot lift it above a UAV's
+  // own-traffic U): every re-planned UAV counts at least that much own traffic
+  // wherever it flies, so the table stays a lower bound of the negotiated cost
+  // and is far tighter than one without own traffic (every airborne step then
+  // costs its marginal load).
   double min_rate = std::numeric_limits<double>::infinity();
   for (const auto& u : s.uavs) min_rate = std::min(min_rate, u.rate_mbps);
-  Scenario with_own = s;
-  for (auto& l : with_own.links) l.background_gbps += min_rate * (1 - 1e-9) / 1000.0;
-  const World own_world(with_own);
-  LoadState table_load(own_world, steps);
+  LoadState table_load(world, steps);
+  table_load.set_own_rate(min_rate * (1 - 1e-9));  // on every link of a BS's path, as own traffic
   for (const auto& u : out.uavs) table_load.add_traffic(u.departure, u.serving, u.rate_mbps);
   const StwoPolicy stwo(world, table_load);
   // The same cache as plan()'s (cost_to_go_cache.hpp), with its budget, layer
