@@ -196,5 +196,27 @@ TEST(ServiceUnits, KeptBoundsOfMoreGoalsThanTablesAgreeWithAFreshSearch) {
   }
 }
 
+// The caller may replace its LoadState (a longer one) and report a change
+// before the next search: the kept bounds must not touch the old one (the
+// sanitized suite catches a read of it) and serve the new one exactly.
+TEST(ServiceUnits, KeptBoundsFollowAReplacedLoadState) {
+  Scenario s = default_scenario();
+  const World world(s);
+  SpecPlanner kept(world, Method::Stwo);
+  const UavSpec first{0, {100.0, 100.0}, {900, 900}, 20000, 0};
+  auto load = std::make_unique<LoadState>(world, s.horizon() + 1);
+  const SearchResult r = kept.plan(*load, first);
+  ASSERT_TRUE(r.found);
+  load = std::make_unique<LoadState>(world, 30 + s.horizon() + 1);  // the old one is gone
+  load->add_traffic(first.departure, r.serving, first.rate_mbps);
+  kept.load_changed(static_cast<int>(r.nodes.size()));
+  const UavSpec second{1, {120.0, 100.0}, {900, 900}, 20000, 30};
+  const SearchResult again = kept.plan(*load, second);
+  const SearchResult fresh = plan_spec(world, Method::Stwo, *load, second);
+  ASSERT_TRUE(again.found);
+  EXPECT_EQ(again.cost, fresh.cost);
+  EXPECT_EQ(again.nodes, fresh.nodes);
+}
+
 }  // namespace
 }  // namespace stwo

@@ -9,14 +9,16 @@
 
 namespace stwo {
 
-// One method's policy and its cache, both bound to one LoadState.
+// One method's policy and its cache, both bound to one LoadState. Load
+// changes are only noted until the next search: by then the caller may have
+// replaced the LoadState (a longer one), and the cache must not read the old.
 struct SpecPlanner::Bounds {
   virtual ~Bounds() = default;
   virtual SearchResult plan(int start, int goal, int departure, SearchArena& arena) = 0;
-  virtual void changed(int until) = 0;
   const LoadState* load = nullptr;  // the load it was built on, with
   int time_steps = 0;               // its step count
   double own_rate = 0;              // and own rate
+  int changed_until = 0;            // the load changed at steps below this since the last search
 };
 
 namespace {
@@ -30,13 +32,13 @@ class CachedBounds final : public SpecPlanner::Bounds {
         options_(options),
         cache_(world, policy_, on, static_cast<int>(cost_to_go_detail::kMaxTables), true, options_) {}
   SearchResult plan(int start, int goal, int departure, SearchArena& arena) override {
+    if (changed_until > 0) cache_.after_change(changed_until - 1);  // marks the steps below arrival + 1
+    changed_until = 0;
     const auto& s = world_.scenario();
     PlanResult counts;  // the cache's counters; a booking reports none
     return plan_search(world_, policy_, cache_.bound_for(goal, start, departure, counts),
                        SearchQuery{start, goal, departure, s.horizon(), s.motion.allow_wait, 1.0}, arena);
   }
-  // after_change(arrival) marks the steps up to arrival + 1.
-  void changed(int until) override { cache_.after_change(until - 1); }
 
  private:
   const World& world_;
@@ -52,7 +54,7 @@ SpecPlanner::SpecPlanner(const World& world, Method method, double table_memory_
 SpecPlanner::~SpecPlanner() = default;
 
 void SpecPlanner::load_changed(int until) {
-  if (bounds_) bounds_->changed(until);
+  if (bounds_) bounds_->changed_until = std::max(bounds_->changed_until, until);
 }
 
 SearchResult SpecPlanner::plan(LoadState& load, const UavSpec& spec) {
