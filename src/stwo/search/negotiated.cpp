@@ -91,20 +91,6 @@ std::vector<int> replan_set(const World& world, const LoadState& load, const std
   return chosen;
 }
 
-// `old` with the path of a re-plan.
-UavPlan replanned(const World& world, const UavPlan& old, SearchResult r) {
-  UavPlan p = old;
-  p.arrival = p.departure + static_cast<int>(r.nodes.size()) - 1;
-  p.length_m = 0;
-  for (std::size_t i = 1; i < r.nodes.size(); ++i)
-    p.length_m += world.move_length(world.move_between(r.nodes[i - 1], r.nodes[i]));
-  p.cost = r.cost;
-  p.expansions = r.expansions;
-  p.nodes = std::move(r.nodes);
-  p.serving = std::move(r.serving);
-  return p;
-}
-
 auto rank(const Candidate& c) { return std::make_tuple(c.metrics.peak_load, c.metrics.congestion_ratio, c.total_cost); }
 
 }  // namespace
@@ -199,7 +185,8 @@ PlanResult plan_negotiated(const World& world, const PlanOptions& options) {
       SearchResult r =
           plan_search(world, policy, tables.bound_for(goal, nodes[k].start, old.departure, out), query, arena);
       if (!r.found) throw InputError("nc: a re-plan found no path (internal error)");
-      UavPlan p = replanned(world, old, std::move(r));
+      UavPlan p = uav_plan(world, s.uavs[k], std::move(r));
+      p.bound = old.bound;  // as kept from round 0 (NC reports re-evaluated costs)
       out.expansions += p.expansions;
       if (options.on_replan) options.on_replan(k, load, present, history, p);
       changed += p.nodes != old.nodes || p.serving != old.serving;

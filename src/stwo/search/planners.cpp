@@ -60,23 +60,6 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
 // where the threshold comes from: docs/PERFORMANCE.md, "Tuning constants".
 constexpr double kCoarseMinTableWork = 5e7;
 
-// The plan of one UAV from its search.
-UavPlan uav_plan(const World& world, const UavSpec& spec, SearchResult r) {
-  UavPlan p;
-  p.id = spec.id;
-  p.rate_mbps = spec.rate_mbps;
-  p.departure = spec.departure;
-  p.arrival = spec.departure + static_cast<int>(r.nodes.size()) - 1;
-  for (std::size_t s = 1; s < r.nodes.size(); ++s)
-    p.length_m += world.move_length(world.move_between(r.nodes[s - 1], r.nodes[s]));
-  p.cost = r.cost;
-  p.bound = r.bound;
-  p.expansions = r.expansions;
-  p.nodes = std::move(r.nodes);
-  p.serving = std::move(r.serving);
-  return p;
-}
-
 // Alg. 1: every UAV in planning order, each searched against the load of
 // those before it (sequential) or alone, with the cheapest exact bound the
 // cost-to-go cache has for it.
@@ -111,6 +94,22 @@ void plan_all(const World& world, const Policy& policy, LoadState& load, bool se
 }
 
 }  // namespace
+
+UavPlan uav_plan(const World& world, const UavSpec& spec, SearchResult r) {
+  UavPlan p;
+  p.id = spec.id;
+  p.rate_mbps = spec.rate_mbps;
+  p.departure = spec.departure;
+  p.arrival = spec.departure + static_cast<int>(r.nodes.size()) - 1;
+  for (std::size_t s = 1; s < r.nodes.size(); ++s)
+    p.length_m += world.move_length(world.move_between(r.nodes[s - 1], r.nodes[s]));
+  p.cost = r.cost;
+  p.bound = r.bound;
+  p.expansions = r.expansions;
+  p.nodes = std::move(r.nodes);
+  p.serving = std::move(r.serving);
+  return p;
+}
 
 bool coarse_serves(const World& world, const PlanOptions& options) {
   if (options.cost_to_go == PlanOptions::CostToGo::Coarse) return true;

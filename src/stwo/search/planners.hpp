@@ -150,6 +150,10 @@ void check_plannable(const World& world);
 // Steps the load arrays must cover: latest departure + horizon + 1.
 int time_steps_needed(const World& world);
 
+// The plan of one UAV from its search: path, serving BSs, arrival, length,
+// cost, bound and expansions, with the spec's id, rate and departure.
+UavPlan uav_plan(const World& world, const UavSpec& spec, SearchResult r);
+
 // The heuristic a search of `method` uses under `load` (exposed for tests and
 // tools): the static-plus-time bound and, for the load-aware methods when
 // asked, the exact cost-to-go table.

@@ -245,16 +245,7 @@ Reply Service::book_one(Request& q, std::vector<Store::Booking>& staged) {
   if (!r.found)
     return error(422, "goal: no path joins start and goal within motion.horizon = " +
                           std::to_string(world_->scenario().horizon()) + " steps");
-  UavPlan p;
-  p.rate_mbps = req.spec.rate_mbps;
-  p.departure = req.spec.departure;
-  p.arrival = req.spec.departure + static_cast<int>(r.nodes.size()) - 1;
-  for (std::size_t s = 1; s < r.nodes.size(); ++s)
-    p.length_m += world_->move_length(world_->move_between(r.nodes[s - 1], r.nodes[s]));
-  p.cost = r.cost;
-  p.expansions = r.expansions;
-  p.nodes = std::move(r.nodes);
-  p.serving = std::move(r.serving);
+  UavPlan p = uav_plan(*world_, req.spec, std::move(r));
   json reply = flight_json(id, p);
   const std::string text = reply.dump();
   staged.push_back({id, text, key, {canonical, 201, text}});  // committed before the reply
