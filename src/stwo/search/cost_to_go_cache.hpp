@@ -10,7 +10,7 @@
 //     cheaper than the goal's table;
 //   - the coarse option (coarse_cache.hpp) on large grids.
 // With a handover cost a stay bound per goal (stay_bound.hpp) joins them.
-// Used by plan() for every method, and by STWO-NC's re-plans (bound_for);
+// Used by plan() for every method, and by STWO-NC's re-plans and the service's bookings (bound_for);
 // the load-aware options need a LoadAwarePolicy.
 #pragma once
 
@@ -44,19 +44,12 @@ inline constexpr double kStaleWorkFactor = 200.0;
 inline constexpr double kStaleExpansionsPerStep = 40.0;
 inline constexpr std::size_t kMaxTables = 8;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace cost_to_go_detail
-
-// M_b(t) per BS: prefix sums of the choices' time parts (stay_bound.hpp).
-template <BoundedPolicy Policy>
-std::vector<std::vector<double>> stay_time_prefix(const World& world, const Policy& policy, int steps) {
-  std::vector<std::vector<double>> out(static_cast<std::size_t>(world.bs_count()));
-  std::vector<double> per_step(static_cast<std::size_t>(steps));
-  for (int b = 0; b < world.bs_count(); ++b) {
-    for (int t = 0; t < steps; ++t) per_step[static_cast<std::size_t>(t)] = policy.choice_time(b, t);
-    out[static_cast<std::size_t>(b)] = prefix_sums(per_step);
-  }
-  return out;
+inline int distinct_goals(const std::vector<UavNodes>& nodes) {
+  std::set<int> goals;
+  for (const auto& n : nodes) goals.insert(n.goal);
+  return static_cast<int>(goals.size());
 }
+}  // namespace cost_to_go_detail
 
 template <BoundedPolicy Policy>
 class CostToGoCache {
@@ -137,14 +130,6 @@ class CostToGoCache {
   std::uint64_t uses_ = 0;
 };
 
-namespace cost_to_go_detail {
-inline int distinct_goals(const std::vector<UavNodes>& nodes) {
-  std::set<int> goals;
-  for (const auto& n : nodes) goals.insert(n.goal);
-  return static_cast<int>(goals.size());
-}
-}  // namespace cost_to_go_detail
-
 // ---- implementation ----
 
 template <BoundedPolicy Policy>
@@ -175,8 +160,8 @@ CostToGoCache<Policy>::CostToGoCache(const World& world, const Policy& policy, L
   // goals fit the budget together (the flat part serves beyond: still exact).
   if (uses_tables_) {
     const double per_layer = CostToGoTable::bytes_for(world, 1, float_layers_);
-    const double table_count = static_cast<double>(
-        std::clamp<std::size_t>(static_cast<std::size_t>(std::max(goals, 1)), 1, cost_to_go_detail::kMaxTables));
+    const double table_count =
+        static_cast<double>(std::min(static_cast<std::size_t>(std::max(goals, 1)), cost_to_go_detail::kMaxTables));
     layer_cap_ = static_cast<int>(std::clamp(std::floor(budget_ / table_count / per_layer), 1.0, 1e9));
   }
 }

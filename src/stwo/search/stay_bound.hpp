@@ -26,6 +26,7 @@
 
 #include <vector>
 
+#include "stwo/search/cost_policy.hpp"
 #include "stwo/search/heuristic.hpp"
 
 namespace stwo {
@@ -71,5 +72,17 @@ class StayBound {
   double handover_;
   std::vector<std::vector<double>> cost_;  // D_b per node; empty: b is no choice at the goal
 };
+
+// M_b(t) per BS: prefix sums of the choices' time parts time_b(t).
+template <BoundedPolicy Policy>
+std::vector<std::vector<double>> stay_time_prefix(const World& world, const Policy& policy, int steps) {
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(world.bs_count()));
+  std::vector<double> per_step(static_cast<std::size_t>(steps));
+  for (int b = 0; b < world.bs_count(); ++b) {
+    for (int t = 0; t < steps; ++t) per_step[static_cast<std::size_t>(t)] = policy.choice_time(b, t);
+    out[static_cast<std::size_t>(b)] = prefix_sums(per_step);
+  }
+  return out;
+}
 
 }  // namespace stwo
