@@ -219,8 +219,7 @@ TEST(Negotiated, ACongestedRoundReplansExactlyTheUavsOnOverusedLinks) {
     const int steps = time_steps_needed(w);
     std::vector<UavPlan> tracked = plan(w, Method::Stwo).uavs;  // NC's round 0
     const std::vector<int> order = plan(w, Method::Stwo).planning_order;
-    auto overused = [&](const UavPlan& u, double margin) {
-      const auto L = ref.loads(tracked, steps);
+    auto overused = [&](const Reference::Loads& L, const UavPlan& u, double margin) {
       for (std::size_t k = 0; k < u.serving.size(); ++k)
         for (const auto& name : s.base_stations[u.serving[k]].backhaul)
           for (std::size_t l = 0; l < s.links.size(); ++l)
@@ -235,8 +234,9 @@ TEST(Negotiated, ACongestedRoundReplansExactlyTheUavsOnOverusedLinks) {
       per_round.push_back(0);
       EXPECT_EQ(seen, expected) << seed;  // the previous round re-planned its set, in order
       expected.clear(), seen.clear();
+      const auto L = ref.loads(tracked, steps);
       for (int k : order) {
-        const bool surely = overused(tracked[k], 1e-9), maybe = overused(tracked[k], -1e-9);
+        const bool surely = overused(L, tracked[k], 1e-9), maybe = overused(L, tracked[k], -1e-9);
         if (surely)
           expected.push_back(k);
         else if (maybe)
@@ -256,8 +256,9 @@ TEST(Negotiated, ACongestedRoundReplansExactlyTheUavsOnOverusedLinks) {
     EXPECT_EQ(seen, expected) << seed;
     const int last = r.rounds.back().round;
     if (last < options.nc_rounds && r.rounds.back().changed > 0) {
+      const auto L = ref.loads(tracked, steps);
       for (int k : order)
-        EXPECT_FALSE(overused(tracked[k], -1e-9)) << seed << ": stopped with UAV " << k << " congested";
+        EXPECT_FALSE(overused(L, tracked[k], -1e-9)) << seed << ": stopped with UAV " << k << " congested";
     }
     ASSERT_EQ(r.rounds.size(), per_round.size() + 1) << seed;
     for (std::size_t i = 1; i < r.rounds.size(); ++i) EXPECT_EQ(r.rounds[i].replanned, per_round[i - 1]) << seed;
