@@ -141,6 +141,9 @@ TEST(Coarse, EveryUavCostEqualsBruteForce) {
         options.coarse_block = block;
         // Odd seeds: no beam, so U starts at the bound and is raised.
         if (seed % 2 == 1) options.coarse_beam = 0;
+        // Every third seed splits every DP layer over two threads (region_dp.hpp).
+        options.threads = seed % 3 == 1 ? 2 : 1;
+        options.parallel_min_layer = 1;
         const PlanResult r = plan(world, method, options);
         solves += r.coarse_solves;
         raised += r.coarse_rounds > r.coarse_solves;
@@ -197,13 +200,15 @@ TEST(Coarse, GivesTheTablesCostsOnAMidSizeCity) {
   }
 }
 
-// Results do not depend on the thread count.
+// Results do not depend on the thread count, with every DP layer split in
+// two (region_dp.hpp: the merge keeps one thread's order and ties).
 TEST(Coarse, SameResultsForOneAndTwoThreads) {
   const World world(generate_city(loaded_city(50, 20, 9)));
   PlanOptions one, two;
   one.cost_to_go = two.cost_to_go = PlanOptions::CostToGo::Coarse;
   one.threads = 1;
   two.threads = 2;
+  two.parallel_min_layer = 1;
   const PlanResult a = plan(world, Method::Stwo, one), b = plan(world, Method::Stwo, two);
   for (std::size_t k = 0; k < a.uavs.size(); ++k) {
     EXPECT_EQ(a.uavs[k].nodes, b.uavs[k].nodes) << k;

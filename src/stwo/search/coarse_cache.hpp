@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "stwo/model/optical.hpp"
+#include "stwo/model/parallel.hpp"
 #include "stwo/search/coarse_bound.hpp"
 #include "stwo/search/heuristic.hpp"
 #include "stwo/search/region_dp.hpp"
@@ -45,7 +46,10 @@ class CoarseCache {
   static int default_block(const World& world);
 
   // `beam`: states per layer of the beam that finds U (0: none, U from the bound).
-  CoarseCache(int block, std::size_t beam) : block_(block), beam_(beam) {}
+  // `threads` (1 or more): the two bounds are kept up to date side by side,
+  // and the DP's layers of at least `parallel_min` states split in two.
+  CoarseCache(int block, std::size_t beam, int threads = 1, std::size_t parallel_min = RegionDpQuery{}.parallel_min)
+      : block_(block), beam_(beam), threads_(std::min(threads, 2)), parallel_min_(parallel_min) {}
 
   // Drops every table (after the load went down: cost.count_own_traffic with a new rate).
   void reset() {
@@ -63,8 +67,7 @@ class CoarseCache {
   // After a booking whose steps are [departure, arrival] added traffic.
   void after_booking(const LoadState& load, int departure, int arrival) {
     if (!charges_) return;
-    charges_->update(load, departure, arrival + 1);
-    increments_->update(load, departure, arrival + 1);
+    both([&](int k) { (k == 0 ? charges_ : increments_)->update(load, departure, arrival + 1); });
     for (auto& [goal, entry] : goals_) entry.changed_until = std::max(entry.changed_until, arrival + 1);
   }
 
@@ -86,8 +89,18 @@ class CoarseCache {
   template <class Policy>
   std::vector<double> background_costs(const World& world, const Policy& policy, const LoadState& load) const;
 
+  // f(0) and f(1), on two threads when threads_ > 1 (each touches one bound's data).
+  template <class F>
+  void both(F&& f) const {
+    parallel_slices(2, threads_, [&](long long b, long long e, int) {
+      for (long long k = b; k < e; ++k) f(static_cast<int>(k));
+    });
+  }
+
   int block_;
   std::size_t beam_;
+  int threads_;
+  std::size_t parallel_min_;
   std::unique_ptr<CoarseCharges> charges_, increments_;
   std::vector<double> background_;  // w_bg per node
   std::map<int, GoalEntry> goals_;
@@ -117,9 +130,13 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   if (block_ <= 0) block_ = default_block(world);
   if (!charges_) {
     background_ = background_costs(world, policy, load);
-    charges_ = std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load);
-    increments_ =
-        std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load, &background_);
+    both([&](int k) {
+      if (k == 0)
+        charges_ = std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load);
+      else
+        increments_ =
+            std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load, &background_);
+    });
   }
   if (!goals_.count(to_goal.goal) && goals_.size() >= kMaxGoals) {
     auto oldest = goals_.begin();  // least recently used goal table goes
@@ -130,11 +147,15 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   GoalEntry& entry = goals_[to_goal.goal];
   entry.used = ++uses_;
   if (!entry.table) {
-    entry.table = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *charges_, background_, load);
-    entry.increment = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *increments_, background_, load);
+    both([&](int k) {
+      (k == 0 ? entry.table : entry.increment) =
+          std::make_unique<CoarseCostToGo>(world, to_goal.goal, k == 0 ? *charges_ : *increments_, background_, load);
+    });
   } else if (entry.changed_until > 0) {
-    entry.table->update(*charges_, load, departure, entry.changed_until);
-    entry.increment->update(*increments_, load, departure, entry.changed_until);
+    both([&](int k) {
+      (k == 0 ? entry.table : entry.increment)
+          ->update(k == 0 ? *charges_ : *increments_, load, departure, entry.changed_until);
+    });
   }
   entry.changed_until = 0;
   Heuristic guide = plain;
@@ -145,6 +166,8 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   CoarseSolve out;
   out.bound = bound(start, departure);
   RegionDpQuery q{start, to_goal.goal, departure, horizon, world.scenario().motion.allow_wait};
+  q.threads = threads_;
+  q.parallel_min = parallel_min_;
   // U: a real path's cost, from the beam. Without it U starts 2 % above the
   // bound and grows to at least the least failed g + h, geometrically.
   double raise = 0.02;

@@ -153,7 +153,7 @@ CostToGoCache<Policy>::CostToGoCache(const World& world, const Policy& policy, L
       budget_(options.table_memory_mb * 1024.0 * 1024.0),
       static_part_(static_lower_bounds(world, policy)),
       prefix_(time_prefix(policy, load.time_steps())),
-      coarse_(options.coarse_block, options.coarse_beam) {
+      coarse_(options.coarse_block, options.coarse_beam, threads_, options.parallel_min_layer) {
   if constexpr (LoadAwarePolicy<Policy>)
     if (uses_tables_) terms_ = std::make_shared<const SlotTerms>(world, policy.term_scale());
   // Each table keeps at most layer_cap layers, so that the tables of all

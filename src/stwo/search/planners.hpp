@@ -15,6 +15,7 @@
 #include "stwo/search/method_registry.hpp"
 #include "stwo/search/order.hpp"
 #include "stwo/search/policies.hpp"
+#include "stwo/search/region_dp.hpp"
 #include "stwo/search/search.hpp"
 #include "stwo/model/world.hpp"
 
@@ -109,6 +110,8 @@ struct PlanOptions {
   int threads = 0;
   // Grids with fewer padded cells compute their layers on one thread.
   std::size_t parallel_min_cells = CostToGoTable::kParallelMinCells;
+  // The coarse DP expands layers of fewer states on one thread (region_dp.hpp).
+  std::size_t parallel_min_layer = RegionDpQuery{}.parallel_min;
   // When > 0, plan() refuses (InputError, before any table is built) a plan
   // whose engine_memory_bytes() exceed this many MiB.
   double memory_budget_mb = 0;

@@ -33,9 +33,19 @@
 // that can still arrive in time, and each of those has a move one step
 // nearer to the goal.
 //
-// Work and memory are the visited states (16 bytes each, with the
-// parents), released or reused after the UAV; per layer one dense stamp per
-// node holds each touched node's w and h, so no hashing.
+// Two threads. A large layer (q.parallel_min states or more) is split into
+// its first and second half, each expanded into its own candidates with its
+// own per-node stamps, and the halves merged: a node keeps the first half's
+// candidate unless the second half offers a strictly lower g, and the nodes
+// only the second half reached follow the first half's in their own order.
+// That is exactly what one thread does (it expands the first half before
+// the second, keeps the earliest of equal g and appends each node when it
+// first passes), so the layer, its order and every tie are the same for any
+// thread count; the least failed g + h is a minimum over the same offers.
+//
+// Work and memory are the visited states (8 bytes each for the path, plus
+// g for the two layers in hand), released or reused after the UAV; per layer
+// one dense stamp per node holds each touched node's w and h, so no hashing.
 #pragma once
 
 #include <algorithm>
@@ -44,6 +54,7 @@
 #include <memory>
 #include <vector>
 
+#include "stwo/model/parallel.hpp"
 #include "stwo/model/world.hpp"
 #include "stwo/search/heuristic.hpp"
 
@@ -59,6 +70,9 @@ struct RegionDpQuery {
   // > 0: a beam, keeping only this many states of least g + h per layer. Its
   // goal is then a real path's cost (an upper bound of C*), not C* itself.
   std::size_t beam = 0;
+  // Layers of at least `parallel_min` states are expanded on `threads` (1 or 2).
+  int threads = 1;
+  std::size_t parallel_min = 4096;
 };
 
 struct RegionDpResult {
@@ -72,64 +86,162 @@ struct RegionDpResult {
 class RegionDp {
  public:
   // h(node, t) must be an admissible bound of the cost to go under the
-  // policy's costs; `to_goal.steps` gives the fewest steps to the goal.
+  // policy's costs; `to_goal.steps` gives the fewest steps to the goal. Both
+  // h and the policy are called from two threads at once when q.threads > 1.
   template <class Policy, class Bound>
   RegionDpResult run(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                      const RegionDpQuery& q);
 
  private:
-  struct Entry {
+  // A state kept for the path: its node and its predecessor's index (-1: the start).
+  struct Link {
+    std::int32_t node;
+    std::int32_t parent;
+  };
+  struct Candidate {
     double g;
     std::int32_t node;
-    std::int32_t parent;  // entry index in the previous layer, -1 for the start
+    std::int32_t parent;
   };
-  // Every layer's entries in fixed chunks, kept across UAVs: growing never
+  // Every layer's links in fixed chunks, kept across UAVs: growing never
   // copies, so the peak is the states themselves (a vector's doubling held
   // up to three times them while it moved).
-  class Entries {
+  class Links {
    public:
-    Entry& operator[](std::size_t i) { return chunks_[i >> kBits][i & (kChunk - 1)]; }
+    Link& operator[](std::size_t i) { return chunks_[i >> kBits][i & (kChunk - 1)]; }
     std::size_t size() const { return size_; }
     void clear() { size_ = 0; }
-    void shrink_to(std::size_t n) { size_ = n; }
-    void push_back(const Entry& e) {
-      if ((size_ >> kBits) == chunks_.size()) chunks_.push_back(std::unique_ptr<Entry[]>(new Entry[kChunk]));
+    void push_back(const Link& e) {
+      if ((size_ >> kBits) == chunks_.size()) chunks_.push_back(std::unique_ptr<Link[]>(new Link[kChunk]));
       (*this)[size_++] = e;
     }
 
    private:
     static constexpr std::size_t kBits = 16, kChunk = std::size_t{1} << kBits;
-    std::vector<std::unique_ptr<Entry[]>> chunks_;
+    std::vector<std::unique_ptr<Link[]>> chunks_;
     std::size_t size_ = 0;
   };
-  // Per node, for the layer being filled: its w and h there and its entry.
+  // Per node, for the layer being filled: its w and h there and its candidate.
   struct Touch {
-    std::uint32_t stamp;  // == current_ when set for this layer
-    std::int32_t index;   // entry in the layer, -1 when none passed the test yet
+    std::uint32_t stamp;  // == Part::current when set for this layer
+    std::int32_t index;   // candidate in Part::next, -1 when none passed the test yet
     double w, h;
   };
-  Entries entries_;
-  std::vector<Entry> beam_;  // scratch: one layer, cut to the beam
-  std::vector<Touch> touch_;
-  std::uint32_t current_ = 0;
+  // What one slice of a layer offers the next layer.
+  struct Part {
+    std::vector<Touch> touch;
+    std::uint32_t current = 0;
+    std::vector<Candidate> next;
+    double least_failed = std::numeric_limits<double>::infinity();
+    void begin_layer(std::size_t n_nodes);
+  };
+  template <class Policy, class Bound>
+  void expand(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
+              const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, Part& part);
+  void merge_second_part();
+  void keep_beam(std::size_t beam);
+
+  Links links_;
+  std::vector<double> g_;  // the current layer's g, by position in it
+  std::size_t begin_ = 0;  // the current layer's first link
+  Part parts_[2];
 };
+
+inline void RegionDp::Part::begin_layer(std::size_t n_nodes) {
+  if (touch.size() != n_nodes) {
+    touch.assign(n_nodes, Touch{0, -1, 0.0, 0.0});
+    current = 0;
+  }
+  if (++current == 0) {  // stamps wrapped: clear them once
+    for (Touch& x : touch) x.stamp = 0;
+    current = 1;
+  }
+  next.clear();
+  least_failed = std::numeric_limits<double>::infinity();
+}
+
+inline void RegionDp::merge_second_part() {
+  Part& a = parts_[0];
+  const Part& b = parts_[1];
+  for (const Candidate& c : b.next) {
+    Touch& x = a.touch[static_cast<std::size_t>(c.node)];
+    if (x.stamp != a.current) {
+      x = b.touch[static_cast<std::size_t>(c.node)];
+      x.stamp = a.current;
+      x.index = -1;
+    }
+    if (x.index < 0) {
+      x.index = static_cast<std::int32_t>(a.next.size());
+      a.next.push_back(c);
+    } else if (c.g < a.next[static_cast<std::size_t>(x.index)].g) {
+      a.next[static_cast<std::size_t>(x.index)].g = c.g;
+      a.next[static_cast<std::size_t>(x.index)].parent = c.parent;
+    }
+  }
+  a.least_failed = std::min(a.least_failed, b.least_failed);
+}
+
+inline void RegionDp::keep_beam(std::size_t beam) {
+  Part& a = parts_[0];
+  if (beam == 0 || a.next.size() <= beam) return;
+  auto f_of = [&](const Candidate& x) { return x.g + a.touch[static_cast<std::size_t>(x.node)].h; };
+  std::nth_element(a.next.begin(), a.next.begin() + static_cast<std::ptrdiff_t>(beam), a.next.end(),
+                   [&](const Candidate& x, const Candidate& y) { return f_of(x) < f_of(y); });
+  a.next.resize(beam);
+}
+
+template <class Policy, class Bound>
+void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
+                      const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, Part& part) {
+  const double alpha = world.scenario().cost.alpha;
+  const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
+  const int t_next = q.departure + tau + 1;
+  for (std::size_t e = begin; e < end; ++e) {
+    const int p = links_[e].node;
+    if (p == q.goal) continue;  // arrived: terminal
+    const double g0 = g_[e - begin_];
+    const std::uint8_t mask = world.move_mask(p);
+    for (int m = 0; m <= last_move; ++m) {
+      if (m < kMoveCount && !(mask & (1u << m))) continue;
+      const int n = world.move_target(p, m);
+      const std::size_t nq = static_cast<std::size_t>(n);
+      if (tau + 1 + to_goal.steps[nq] > q.horizon) continue;
+      Touch& x = part.touch[nq];
+      if (x.stamp != part.current) {
+        x.stamp = part.current;
+        x.index = -1;
+        x.w = policy.serve(n, t_next).cost;
+        x.h = n == q.goal ? 0.0 : h(n, t_next);
+      }
+      const double g = g0 + (alpha * world.move_length(m) + x.w);
+      const double f = g + x.h;
+      if (!(f <= limit)) {
+        part.least_failed = std::min(part.least_failed, f);
+        continue;
+      }
+      if (x.index < 0) {
+        x.index = static_cast<std::int32_t>(part.next.size());
+        part.next.push_back({g, n, static_cast<std::int32_t>(e)});
+      } else if (g < part.next[static_cast<std::size_t>(x.index)].g) {
+        part.next[static_cast<std::size_t>(x.index)].g = g;
+        part.next[static_cast<std::size_t>(x.index)].parent = static_cast<std::int32_t>(e);
+      }
+    }
+  }
+}
 
 template <class Policy, class Bound>
 RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                              const RegionDpQuery& q) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::size_t n_nodes = static_cast<std::size_t>(world.node_count());
-  if (touch_.size() != n_nodes) {
-    touch_.assign(n_nodes, Touch{0, -1, 0.0, 0.0});
-    current_ = 0;
-  }
   RegionDpResult out;
-  const double alpha = world.scenario().cost.alpha;
   double limit = q.upper * (1.0 + 1e-9) + 1e-9;
-  const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
-  entries_.clear();
-  entries_.push_back({0.0, q.start, -1});
-  std::size_t begin = 0, end = 1;  // the current layer's entries
+  links_.clear();
+  links_.push_back({q.start, -1});
+  g_.assign(1, 0.0);
+  begin_ = 0;
+  std::size_t end = 1;  // the current layer is [begin_, end)
   std::int32_t best = -1;
   double best_cost = kInf;
   double least_failed = kInf;
@@ -139,68 +251,42 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
     out.states = 1;
     return out;
   }
-  for (int tau = 0; tau < q.horizon && begin < end; ++tau) {
-    const int t_next = q.departure + tau + 1;
-    if (++current_ == 0) {  // stamps wrapped: clear them once
-      for (Touch& x : touch_) x.stamp = 0;
-      current_ = 1;
+  Part& a = parts_[0];
+  for (int tau = 0; tau < q.horizon && begin_ < end; ++tau) {
+    a.begin_layer(n_nodes);
+    if (q.threads > 1 && end - begin_ >= std::max<std::size_t>(q.parallel_min, 2)) {
+      parts_[1].begin_layer(n_nodes);
+      const std::size_t mid = begin_ + (end - begin_) / 2;
+      parallel_slices(2, 2, [&](long long, long long, int k) {
+        if (k == 0)
+          expand(world, policy, h, to_goal, q, tau, limit, begin_, mid, a);
+        else
+          expand(world, policy, h, to_goal, q, tau, limit, mid, end, parts_[1]);
+      });
+      merge_second_part();
+    } else {
+      expand(world, policy, h, to_goal, q, tau, limit, begin_, end, a);
     }
-    for (std::size_t e = begin; e < end; ++e) {
-      const int p = entries_[e].node;
-      if (p == q.goal) continue;  // arrived: terminal
-      const double g0 = entries_[e].g;
-      const std::uint8_t mask = world.move_mask(p);
-      for (int m = 0; m <= last_move; ++m) {
-        if (m < kMoveCount && !(mask & (1u << m))) continue;
-        const int n = world.move_target(p, m);
-        const std::size_t nq = static_cast<std::size_t>(n);
-        if (tau + 1 + to_goal.steps[nq] > q.horizon) continue;
-        Touch& x = touch_[nq];
-        if (x.stamp != current_) {
-          x.stamp = current_;
-          x.index = -1;
-          x.w = policy.serve(n, t_next).cost;
-          x.h = n == q.goal ? 0.0 : h(n, t_next);
-        }
-        const double g = g0 + (alpha * world.move_length(m) + x.w);
-        const double f = g + x.h;
-        if (!(f <= limit)) {
-          least_failed = std::min(least_failed, f);
-          continue;
-        }
-        std::int32_t& at = x.index;
-        if (at < 0) {
-          at = static_cast<std::int32_t>(entries_.size());
-          entries_.push_back({g, n, static_cast<std::int32_t>(e)});
-        } else if (g < entries_[static_cast<std::size_t>(at)].g) {
-          entries_[static_cast<std::size_t>(at)].g = g;
-          entries_[static_cast<std::size_t>(at)].parent = static_cast<std::int32_t>(e);
-        }
-      }
-    }
-    const Touch& goal = touch_[static_cast<std::size_t>(q.goal)];
-    if (goal.stamp == current_ && goal.index >= 0) {
-      const std::int32_t at = goal.index;
-      if (entries_[static_cast<std::size_t>(at)].g < best_cost) {
-        best = entries_[static_cast<std::size_t>(at)].parent;  // previous layers never move
-        best_cost = entries_[static_cast<std::size_t>(at)].g;
+    least_failed = std::min(least_failed, a.least_failed);
+    const Touch& goal = a.touch[static_cast<std::size_t>(q.goal)];
+    if (goal.stamp == a.current && goal.index >= 0) {
+      const Candidate& at = a.next[static_cast<std::size_t>(goal.index)];
+      if (at.g < best_cost) {
+        best = at.parent;  // previous layers never move
+        best_cost = at.g;
         limit = std::min(limit, best_cost);
       }
     }
-    begin = end;
-    end = entries_.size();
-    if (q.beam > 0 && end - begin > q.beam) {
-      auto f_of = [&](const Entry& x) { return x.g + touch_[static_cast<std::size_t>(x.node)].h; };
-      beam_.clear();
-      for (std::size_t e = begin; e < end; ++e) beam_.push_back(entries_[e]);
-      std::nth_element(beam_.begin(), beam_.begin() + static_cast<std::ptrdiff_t>(q.beam), beam_.end(),
-                       [&](const Entry& x, const Entry& y) { return f_of(x) < f_of(y); });
-      for (std::size_t e = 0; e < q.beam; ++e) entries_[begin + e] = beam_[e];
-      entries_.shrink_to(begin + q.beam);
-      end = entries_.size();
+    keep_beam(q.beam);
+    begin_ = end;
+    g_.resize(a.next.size());
+    for (std::size_t k = 0; k < a.next.size(); ++k) {
+      links_.push_back({a.next[k].node, a.next[k].parent});
+      g_[k] = a.next[k].g;
     }
+    end = links_.size();
   }
-  out.states = entries_.size();
+  out.states = links_.size();
   if (!(best_cost < kInf)) {
     out.next_upper = least_failed;
     return out;
@@ -208,8 +294,8 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
   out.found = true;
   out.cost = best_cost;
   std::vector<int> reversed{q.goal};
-  for (std::int32_t e = best; e >= 0; e = entries_[static_cast<std::size_t>(e)].parent)
-    reversed.push_back(entries_[static_cast<std::size_t>(e)].node);
+  for (std::int32_t e = best; e >= 0; e = links_[static_cast<std::size_t>(e)].parent)
+    reversed.push_back(links_[static_cast<std::size_t>(e)].node);
   out.nodes.assign(reversed.rbegin(), reversed.rend());
   return out;
 }
