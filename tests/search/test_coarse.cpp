@@ -127,7 +127,7 @@ TEST(Coarse, ChargesUpdatedAfterBookingsEqualAFreshBuild) {
 // its own earlier plans, for every load-aware method and block size, with
 // polygons, holes, attach floors, waits, departures and own traffic.
 TEST(Coarse, EveryUavCostEqualsBruteForce) {
-  int checked = 0, solves = 0, raised = 0, own = 0;
+  int checked = 0, solves = 0, raised = 0, own = 0, probed = 0;
   for (std::uint64_t seed = 0; seed < kScenarios; ++seed) {
     Scenario s = random_scenario(600 + seed, options_for(seed));
     s.cost.count_own_traffic = seed % 3 == 2;
@@ -147,9 +147,11 @@ TEST(Coarse, EveryUavCostEqualsBruteForce) {
         const PlanResult r = plan(world, method, options);
         solves += r.coarse_solves;
         raised += r.coarse_rounds > r.coarse_solves;
-        // With the beam, U is a real path's cost: one exact round each (region_dp.hpp).
+        // With the beam, U is a real path's cost: one exact round each
+        // (region_dp.hpp), unless the probe found the optimum first.
         if (options.coarse_beam > 0) {
-          ASSERT_EQ(r.coarse_rounds, r.coarse_solves) << "seed " << seed;
+          ASSERT_EQ(r.coarse_rounds + r.coarse_probe_hits, r.coarse_solves) << "seed " << seed;
+          probed += r.coarse_probe_hits;
         }
         ASSERT_TRUE(every_uav_optimal(ref, method, s, r)) << "seed " << seed << " block " << block;
         checked += static_cast<int>(s.uavs.size());
@@ -161,6 +163,8 @@ TEST(Coarse, EveryUavCostEqualsBruteForce) {
   EXPECT_GE(checked, 6 * 3 * kScenarios);
   EXPECT_EQ(solves, checked);  // every UAV went through the DP
   EXPECT_GT(raised, 0);        // and U had to be raised somewhere
+  EXPECT_GT(probed, 0);        // probes solved some, the beam and its round the others
+  EXPECT_LT(probed, solves / 2);
   EXPECT_GT(own, 0);
 }
 

@@ -95,6 +95,8 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
     stats["coarse_dp_states"] = result.coarse_states;
     stats["coarse_dp_rounds"] = result.coarse_rounds;
     stats["coarse_beam_states"] = result.coarse_beam_states;
+    stats["coarse_probe_states"] = result.coarse_probe_states;
+    stats["coarse_probe_hits"] = result.coarse_probe_hits;
   }
   if (result.stale_searches > 0 || result.stale_expansions > 0) {
     stats["stale_table_searches"] = result.stale_searches;

@@ -35,9 +35,11 @@ struct CoarseSolve {
   double bound = 0.0;  // the bound at the start, <= cost
   std::vector<int> nodes;
   std::vector<int> serving;
-  int rounds = 0;               // exact DP runs (U raised rounds - 1 times)
-  std::size_t states = 0;       // states of the exact DP runs, summed
-  std::size_t beam_states = 0;  // of the beam that finds U
+  int rounds = 0;                // exact DP runs (U raised rounds - 1 times)
+  std::size_t states = 0;        // states of the exact DP runs, summed
+  std::size_t beam_states = 0;   // of the beam that finds U
+  std::size_t probe_states = 0;  // of the capped probe at U just above the bound
+  bool probe_found = false;      // the probe found the optimum: no beam, no round
 };
 
 class CoarseCache {
@@ -86,6 +88,13 @@ class CoarseCache {
     std::uint64_t used = 0;
   };
   std::uint64_t uses_ = 0;
+  // The probe's cap in states per step (docs/PERFORMANCE.md, "Tuning constants").
+  static constexpr std::size_t kProbeStatesPerStep = 16;
+  template <class Policy, class Bound>
+  bool probe(const World& world, const Policy& policy, const Bound& bound, const StaticCostToGo& to_goal,
+             const RegionDpQuery& q, CoarseSolve& out);
+  template <class Policy>
+  static void set_serving(const Policy& policy, int departure, CoarseSolve& out);
   template <class Policy>
   std::vector<double> background_costs(const World& world, const Policy& policy, const LoadState& load) const;
 
@@ -172,6 +181,7 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   // bound and grows to at least the least failed g + h, geometrically.
   double raise = 0.02;
   q.upper = out.bound * (1.0 + raise);
+  if (beam_ > 0 && probe(world, policy, bound, to_goal, q, out)) return out;
   if (beam_ > 0) {
     RegionDpQuery beam = q;
     beam.upper = std::numeric_limits<double>::infinity();
@@ -194,12 +204,39 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
     raise *= 2.0;
     q.upper = std::max(r.next_upper, q.upper * (1.0 + raise));
   }
-  if (out.found) {
-    out.serving.resize(out.nodes.size());
-    for (std::size_t s = 0; s < out.nodes.size(); ++s)
-      out.serving[s] = policy.serve(out.nodes[s], departure + static_cast<int>(s)).bs;
-  }
+  if (out.found) set_serving(policy, departure, out);
   return out;
+}
+
+template <class Policy>
+void CoarseCache::set_serving(const Policy& policy, int departure, CoarseSolve& out) {
+  out.serving.resize(out.nodes.size());
+  for (std::size_t s = 0; s < out.nodes.size(); ++s)
+    out.serving[s] = policy.serve(out.nodes[s], departure + static_cast<int>(s)).bs;
+}
+
+// The probe: the exact programme at U = the bound at the start, capped at a
+// few states per step. Any goal it finds is the optimum, whatever U
+// (region_dp.hpp), so where the bound is exact at the start (the first UAVs,
+// light load) it solves the UAV for about one state per step, where the
+// beam alone costs its width per step. A capped or failed probe proves
+// nothing and costs at most its cap; the beam and the exact round follow.
+// (U even 2 % above the bound already passes the cap on such UAVs: the
+// volume grows that fast with U, which is why the beam, not a raise, sets U.)
+template <class Policy, class Bound>
+bool CoarseCache::probe(const World& world, const Policy& policy, const Bound& bound, const StaticCostToGo& to_goal,
+                        const RegionDpQuery& q, CoarseSolve& out) {
+  RegionDpQuery p = q;
+  p.upper = out.bound;
+  p.max_states = kProbeStatesPerStep * static_cast<std::size_t>(to_goal.steps[static_cast<std::size_t>(q.start)] + 1);
+  RegionDpResult r = dp_.run(world, policy, bound, to_goal, p);
+  out.probe_states = r.states;
+  if (!r.found) return false;
+  out.found = out.probe_found = true;
+  out.cost = r.cost;
+  out.nodes = std::move(r.nodes);
+  set_serving(policy, q.departure, out);
+  return true;
 }
 
 }  // namespace stwo

@@ -238,11 +238,13 @@ bool CostToGoCache<Policy>::solve_coarse(const UavNodes& n, const UavSpec& spec,
   out.coarse_rounds += c.rounds;
   out.coarse_states += static_cast<double>(c.states);
   out.coarse_beam_states += static_cast<double>(c.beam_states);
+  out.coarse_probe_states += static_cast<double>(c.probe_states);
+  out.coarse_probe_hits += c.probe_found;
   out.coarse_block = coarse_.block();
   r.found = c.found;
   r.cost = c.cost;
   r.bound = c.cost;
-  r.expansions = static_cast<std::int64_t>(c.states);
+  r.expansions = static_cast<std::int64_t>(c.states + c.probe_states);
   r.nodes = std::move(c.nodes);
   r.serving = std::move(c.serving);
   return true;  // found, or proven pathless

@@ -73,6 +73,8 @@ struct RegionDpQuery {
   // Layers of at least `parallel_min` states are expanded on `threads` (1 or 2).
   int threads = 1;
   std::size_t parallel_min = 4096;
+  // > 0: give up (capped, nothing proven) once this many states were entered.
+  std::size_t max_states = 0;
 };
 
 struct RegionDpResult {
@@ -81,6 +83,7 @@ struct RegionDpResult {
   double next_upper = std::numeric_limits<double>::infinity();  // not found: C* >= this
   std::vector<int> nodes;                                       // departure .. arrival
   std::size_t states = 0;                                       // states entered in all layers
+  bool capped = false;                                          // stopped at q.max_states
 };
 
 class RegionDp {
@@ -285,6 +288,11 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
       g_[k] = a.next[k].g;
     }
     end = links_.size();
+    if (q.max_states > 0 && end > q.max_states) {
+      out.states = end;
+      out.capped = true;
+      return out;
+    }
   }
   out.states = links_.size();
   if (!(best_cost < kInf)) {
