@@ -4,7 +4,9 @@
 Runs `stwo generate` and `stwo plan` (the CLI a user runs) for each point, timing the
 whole plan command and reading its peak resident set from /usr/bin/time. Writes one CSV row
 per (sweep, value, method) and prints the fitted growth exponent of each sweep (least squares
-of log time against log value). A run past --timeout is recorded as such, not fitted.
+of log time against log value). Each point is the fastest of --repeat runs (this shared VM's
+timings vary by up to a third between runs; its peak memory does not); the repeats go round all
+of a sweep's points. A run past --timeout is recorded as such, not fitted.
 
     python3 tools/growth.py --stwo build/stwo --out docs/growth.csv --plot docs/growth.svg
 """
@@ -58,6 +60,7 @@ def main():
     ap.add_argument("--methods", default="vanilla,stwo")
     ap.add_argument("--sweeps", default="side,uavs,bs")
     ap.add_argument("--timeout", type=float, default=150)
+    ap.add_argument("--repeat", type=int, default=3, help="runs per point; the fastest is kept")
     ap.add_argument("--seed", default="1")
     ap.add_argument("--plot", help="also draw the curves into this SVG/PNG (matplotlib)")
     ap.add_argument("--from-csv", help="read the rows from this CSV instead of running (to re-fit or re-plot)")
@@ -74,17 +77,25 @@ def main():
         for sweep in args.sweeps.split(","):
             values, options = SWEEPS[sweep]
             for method in args.methods.split(","):
-                timed_out = False
-                for v in values:
-                    scenario = os.path.join(tmp, f"{sweep}-{v}.json")
-                    if not os.path.exists(scenario):
-                        subprocess.run([args.stwo, "generate", "--seed", args.seed, "--out", scenario] + options(v),
-                                       check=True, capture_output=True)
-                    if timed_out:  # a larger point of a sweep that already timed out
-                        wall = rss = exp = None
-                    else:
+                best = {v: None for v in values}
+                timed_out = set()
+                # Repeats go round all the points, so a slow spell of the VM
+                # does not fall on one point's every run.
+                for _ in range(args.repeat):
+                    for v in values:
+                        scenario = os.path.join(tmp, f"{sweep}-{v}.json")
+                        if not os.path.exists(scenario):
+                            subprocess.run([args.stwo, "generate", "--seed", args.seed, "--out", scenario] +
+                                           options(v), check=True, capture_output=True)
+                        if any(t <= v for t in timed_out):  # this or a smaller point timed out
+                            continue
                         wall, rss, exp = run_plan(args.stwo, scenario, method, args.timeout, [])
-                        timed_out = wall is None
+                        if wall is None:
+                            timed_out.add(v)
+                        elif best[v] is None or wall < best[v][0]:
+                            best[v] = (wall, rss, exp)
+                for v in values:
+                    wall, rss, exp = best[v] if best[v] and v not in timed_out else (None, None, None)
                     rows.append({"sweep": sweep, "value": v, "method": method,
                                  "wall_s": "" if wall is None else f"{wall:.2f}",
                                  "peak_mb": "" if rss is None else f"{rss:.0f}",

@@ -58,7 +58,7 @@ HeuristicParts parts_for(const World& world, const Policy& policy, int steps, in
 // Auto takes the coarse option for every UAV of a plan whose goal table
 // would span at least this many cell-layers (padded cells x time steps);
 // where the threshold comes from: docs/PERFORMANCE.md, "Tuning constants".
-constexpr double kCoarseMinTableWork = 5e7;
+constexpr double kCoarseMinTableWork = 2e7;
 
 // Alg. 1: every UAV in planning order, each searched against the load of
 // those before it (sequential) or alone, with the cheapest exact bound the
