@@ -89,6 +89,43 @@ TEST(Coarse, BoundNeverExceedsTheExactCostToGo) {
   EXPECT_GT(waits, 0);
 }
 
+// What the DP's guide shares per block (coarse_cache.hpp) is what at() gives
+// each node: on every block at least K from the goal, for the block bound and
+// the increment bound, bit for bit, at every step (past quiet_from too).
+TEST(Coarse, BlockPartsGiveEachNodesBoundOnUniformBlocks) {
+  int uniform = 0, near = 0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    const Scenario s = random_scenario(520 + seed, options_for(seed * 9));
+    const World world(s);
+    const PlanResult r = plan(world, Method::Stwo);
+    LoadState load(world, time_steps_needed(world));
+    for (const UavPlan& u : r.uavs) load.add_traffic(u.departure, u.serving, u.rate_mbps);
+    const std::vector<double> bg = background_costs(world, s.cost.beta, s.cost.gamma, load);
+    const int goal = validate_uavs(world)[0].goal;
+    for (int block : {2, 3}) {
+      const CoarseCharges plain(world, block, s.cost.beta, s.cost.gamma, load);
+      const CoarseCharges increments(world, block, s.cost.beta, s.cost.gamma, load, &bg);
+      for (const CoarseCharges* charges : {&plain, &increments}) {
+        const CoarseCostToGo table(world, goal, *charges, bg, load);
+        for (int p = 0; p < world.node_count(); ++p) {
+          if (!world.passable(p)) continue;
+          const int b = table.block_of(p);
+          if (!table.uniform(b)) {
+            ++near;
+            continue;
+          }
+          ++uniform;
+          for (int t = -1; t < time_steps_needed(world); ++t)
+            ASSERT_EQ(table.at(p, t), table.with_background(table.block_part(b, t), table.background_to_go(p)))
+                << "seed " << seed << " block " << block << " node " << p << " t " << t;
+        }
+      }
+    }
+  }
+  EXPECT_GT(uniform, 500);  // nodes, each at every step
+  EXPECT_GT(near, 0);
+}
+
 // Charges brought up to date booking by booking (only the blocks whose
 // attaining BS moved are recomputed) equal charges built afresh under the
 // final load, bit for bit, for the block bound and the increment bound.

@@ -242,30 +242,28 @@ void CoarseCostToGo::update(const CoarseCharges& charges, const LoadState& load,
   for (int a = hi; a >= lo; --a) layer(a);
 }
 
-double CoarseCostToGo::at(int node, int t) const {
-  const double bg = h_bg_.cost[static_cast<std::size_t>(node)];
+double CoarseCostToGo::block_part(int b, int t) const {
   const int a = (t + k_ - 1) / k_;
-  if (t < 0 || a >= quiet_layer_) return bg;
-  const double v = coarse_at(node, t, a);
-  return charges_.increments() ? bg + v : std::max(v, bg);
+  if (t < 0 || a >= quiet_layer_) return charges_.increments() ? 0.0 : -std::numeric_limits<double>::infinity();
+  const int r = a * k_ - t;
+  if (r == 0)
+    return static_cast<double>(
+        j_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
+  double v = r * charges_.per_move();
+  for (int j = 1; j <= r; ++j) v += static_cast<double>(charges_.at(b, t + j));
+  return v + static_cast<double>(
+                 near_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
 }
 
-double CoarseCostToGo::coarse_at(int node, int t, int a) const {
+double CoarseCostToGo::at(int node, int t) const {
   const int b = charges_.block_of(node);
-  const int r = a * k_ - t;
-  double v;
-  if (r == 0) {
-    v = static_cast<double>(
-        j_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
-  } else {
-    v = r * charges_.per_move();
-    for (int j = 1; j <= r; ++j) v += static_cast<double>(charges_.at(b, t + j));
-    v += static_cast<double>(
-        near_[static_cast<std::size_t>(a) * static_cast<std::size_t>(blocks_) + static_cast<std::size_t>(b)]);
+  double v = block_part(b, t);
+  const int a = (t + k_ - 1) / k_, r = a * k_ - t;
+  if (t >= 0 && a < quiet_layer_ && r > 0) {
     const int d = std::max(std::abs(world_.node_i(node) - goal_i_), std::abs(world_.node_j(node) - goal_j_));
     if (d < r) v = std::min(v, terminal(b, t, d));
   }
-  return v;
+  return with_background(v, background_to_go(node));
 }
 
 double CoarseCostToGo::bytes() const {

@@ -73,6 +73,7 @@
 // against side^2 x T for an exact table.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -145,6 +146,7 @@ class CoarseCostToGo {
                  const LoadState& load);
 
   int goal() const { return goal_; }
+  int block_of(int node) const { return charges_.block_of(node); }
 
   // Brings the aligned layers that serve steps >= `from` up to the charges
   // after bookings whose steps all lie before `changed_until`.
@@ -152,6 +154,15 @@ class CoarseCostToGo {
 
   // h^(p, t) <= J(p, t) (see above).
   double at(int node, int t) const;
+  // A block at least K from the goal never takes the terminal charge, so
+  // at(p, t) = with_background(block_part(B, t), background_to_go(p)) for
+  // every p of it: what the nodes of a block share at t (its macro sum, the
+  // aligned layer; -inf or 0 where the table is past quiet_from).
+  bool uniform(int block) const { return dmin_[static_cast<std::size_t>(block)] >= k_; }
+  double block_part(int block, int t) const;
+  double with_background(double part, double bg) const {
+    return charges_.increments() ? bg + part : std::max(part, bg);
+  }
   // The exact static cost to go under background load: H_bg(p) <= J(p, t) for every t.
   double background_to_go(int node) const { return h_bg_.cost[static_cast<std::size_t>(node)]; }
 
@@ -161,7 +172,6 @@ class CoarseCostToGo {
   void layer(int a);
   void neighbourhood(int a);
   double terminal(int b, int t, int d) const;
-  double coarse_at(int node, int t, int a) const;
 
   const World& world_;
   const CoarseCharges& charges_;

@@ -88,6 +88,38 @@ class CoarseCache {
     std::uint64_t used = 0;
   };
   std::uint64_t uses_ = 0;
+  // h of the DP: max(plain, h^, H_bg + D) as search.hpp's Heuristic forms it,
+  // with each uniform block's parts of the two coarse bounds kept per calling
+  // part for the step in hand (a block's 16-100 nodes share them, so they
+  // are summed once instead of once per node; coarse_bound.hpp).
+  struct Memo {
+    int t;
+    double table, increment;
+  };
+  class Guide {
+   public:
+    Guide(const Heuristic& plain, const CoarseCostToGo& table, const CoarseCostToGo& increment, int blocks,
+          std::vector<Memo> (&memo)[2])
+        : plain_(plain), table_(table), increment_(increment), memo_(memo) {
+      for (auto& m : memo_) m.assign(static_cast<std::size_t>(blocks), Memo{std::numeric_limits<int>::min(), 0, 0});
+    }
+    double operator()(int node, int t, int part) const {
+      const double simple = plain_.simple(node, t);
+      const int b = table_.block_of(node);
+      if (!table_.uniform(b)) return std::max({simple, table_.at(node, t), increment_.at(node, t)});
+      Memo& m = memo_[part][static_cast<std::size_t>(b)];
+      if (m.t != t) m = {t, table_.block_part(b, t), increment_.block_part(b, t)};
+      return std::max({simple, table_.with_background(m.table, table_.background_to_go(node)),
+                       increment_.with_background(m.increment, increment_.background_to_go(node))});
+    }
+
+   private:
+    const Heuristic& plain_;
+    const CoarseCostToGo &table_, &increment_;
+    std::vector<Memo> (&memo_)[2];
+  };
+  std::vector<Memo> memo_[2];
+
   // The probe's cap in states per step (docs/PERFORMANCE.md, "Tuning constants").
   static constexpr std::size_t kProbeStatesPerStep = 16;
   template <class Policy, class Bound>
@@ -167,13 +199,10 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
     });
   }
   entry.changed_until = 0;
-  Heuristic guide = plain;
-  guide.coarse = entry.table.get();
-  guide.increment = entry.increment.get();
-  auto bound = [&](int n, int t) { return guide(n, t); };
+  const Guide bound(plain, *entry.table, *entry.increment, charges_->block_count(), memo_);
 
   CoarseSolve out;
-  out.bound = bound(start, departure);
+  out.bound = bound(start, departure, 0);
   RegionDpQuery q{start, to_goal.goal, departure, horizon, world.scenario().motion.allow_wait};
   q.threads = threads_;
   q.parallel_min = parallel_min_;

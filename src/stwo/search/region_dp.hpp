@@ -88,9 +88,10 @@ struct RegionDpResult {
 
 class RegionDp {
  public:
-  // h(node, t) must be an admissible bound of the cost to go under the
-  // policy's costs; `to_goal.steps` gives the fewest steps to the goal. Both
-  // h and the policy are called from two threads at once when q.threads > 1.
+  // h(node, t, part) must be an admissible bound of the cost to go under the
+  // policy's costs; `to_goal.steps` gives the fewest steps to the goal. With
+  // q.threads > 1, h and the policy are called from two threads at once, h
+  // with part 0 on one and 1 on the other (scratch of its own per part).
   template <class Policy, class Bound>
   RegionDpResult run(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                      const RegionDpQuery& q);
@@ -140,7 +141,7 @@ class RegionDp {
   };
   template <class Policy, class Bound>
   void expand(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
-              const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, Part& part);
+              const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, int k);
   void merge_second_part();
   void keep_beam(std::size_t beam);
 
@@ -195,7 +196,8 @@ inline void RegionDp::keep_beam(std::size_t beam) {
 
 template <class Policy, class Bound>
 void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
-                      const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, Part& part) {
+                      const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, int k) {
+  Part& part = parts_[k];
   const double alpha = world.scenario().cost.alpha;
   const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
   const int t_next = q.departure + tau + 1;
@@ -214,7 +216,7 @@ void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, 
         x.stamp = part.current;
         x.index = -1;
         x.w = policy.serve(n, t_next).cost;
-        x.h = n == q.goal ? 0.0 : h(n, t_next);
+        x.h = n == q.goal ? 0.0 : h(n, t_next, k);
       }
       const double g = g0 + (alpha * world.move_length(m) + x.w);
       const double f = g + x.h;
@@ -262,13 +264,13 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
       const std::size_t mid = begin_ + (end - begin_) / 2;
       parallel_slices(2, 2, [&](long long, long long, int k) {
         if (k == 0)
-          expand(world, policy, h, to_goal, q, tau, limit, begin_, mid, a);
+          expand(world, policy, h, to_goal, q, tau, limit, begin_, mid, 0);
         else
-          expand(world, policy, h, to_goal, q, tau, limit, mid, end, parts_[1]);
+          expand(world, policy, h, to_goal, q, tau, limit, mid, end, 1);
       });
       merge_second_part();
     } else {
-      expand(world, policy, h, to_goal, q, tau, limit, begin_, end, a);
+      expand(world, policy, h, to_goal, q, tau, limit, begin_, end, 0);
     }
     least_failed = std::min(least_failed, a.least_failed);
     const Touch& goal = a.touch[static_cast<std::size_t>(q.goal)];

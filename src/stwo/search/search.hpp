@@ -79,8 +79,12 @@ struct Heuristic {
   double serving(double h0, int node, int t, int bs) const {
     return stay ? stay->raise(h0, node, t, bs, *stay_time) : h0;
   }
+  // The static-plus-time bound alone.
+  double simple(int node, int t) const {
+    return to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
+  }
   double operator()(int node, int t) const {
-    const double simple = to_go->cost[node] + ((*time_prefix)[t + to_go->steps[node]] - (*time_prefix)[t]);
+    const double simple = this->simple(node, t);
     if (region) return std::max(simple, region->at(node, t));
     if (coarse) return std::max({simple, coarse->at(node, t), increment->at(node, t)});
     return table ? std::max(simple, table->at(node, t)) : simple;
