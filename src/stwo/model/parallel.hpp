@@ -4,6 +4,9 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -30,5 +33,59 @@ void parallel_slices(long long count, int parts, F&& f) {
   f(bound(0), bound(1), 0);
   for (auto& w : workers) w.join();
 }
+
+// A second thread kept for work split in two many times over (the coarse
+// DP's layers): run(f) calls f(1) on it and f(0) on the caller and returns
+// when both are done. Handing over costs a few microseconds where starting
+// a thread costs about 40 (this VM); the worker spins briefly, then sleeps
+// on the counter (C++20 atomic wait). f must not throw.
+class PairWorker {
+ public:
+  PairWorker() : thread_([this] { loop(); }) {}
+  PairWorker(const PairWorker&) = delete;
+  PairWorker& operator=(const PairWorker&) = delete;
+  ~PairWorker() {
+    stop_.store(true, std::memory_order_relaxed);
+    go_.fetch_add(1, std::memory_order_release);
+    go_.notify_one();
+    thread_.join();
+  }
+  void run(const std::function<void(int)>& f) {
+    task_ = &f;
+    const std::uint32_t round = go_.fetch_add(1, std::memory_order_release) + 1;
+    go_.notify_one();
+    f(0);
+    await(done_, round);
+  }
+
+ private:
+  static constexpr int kSpins = 20000;
+  // Returns once `a` holds `want` (spinning first, then sleeping on it).
+  static void await(std::atomic<std::uint32_t>& a, std::uint32_t want) {
+    for (int i = 0; i < kSpins; ++i)
+      if (a.load(std::memory_order_acquire) == want) return;
+    for (std::uint32_t v; (v = a.load(std::memory_order_acquire)) != want;) a.wait(v, std::memory_order_acquire);
+  }
+  void loop() {
+    for (std::uint32_t seen = 0;;) {
+      await_change(seen);
+      seen = go_.load(std::memory_order_acquire);
+      if (stop_.load(std::memory_order_relaxed)) return;
+      (*task_)(1);
+      done_.store(seen, std::memory_order_release);
+      done_.notify_one();
+    }
+  }
+  void await_change(std::uint32_t seen) {
+    for (int i = 0; i < kSpins; ++i)
+      if (go_.load(std::memory_order_acquire) != seen) return;
+    go_.wait(seen, std::memory_order_acquire);
+  }
+
+  std::atomic<std::uint32_t> go_{0}, done_{0};
+  std::atomic<bool> stop_{false};
+  const std::function<void(int)>* task_ = nullptr;
+  std::thread thread_;  // last: it starts once the counters exist
+};
 
 }  // namespace stwo

@@ -72,7 +72,7 @@ struct RegionDpQuery {
   std::size_t beam = 0;
   // Layers of at least `parallel_min` states are expanded on `threads` (1 or 2).
   int threads = 1;
-  std::size_t parallel_min = 4096;
+  std::size_t parallel_min = 1024;
   // > 0: give up (capped, nothing proven) once this many states were entered.
   std::size_t max_states = 0;
 };
@@ -149,6 +149,7 @@ class RegionDp {
   std::vector<double> g_;  // the current layer's g, by position in it
   std::size_t begin_ = 0;  // the current layer's first link
   Part parts_[2];
+  std::unique_ptr<PairWorker> worker_;  // started on the first split layer
 };
 
 inline void RegionDp::Part::begin_layer(std::size_t n_nodes) {
@@ -262,7 +263,8 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
     if (q.threads > 1 && end - begin_ >= std::max<std::size_t>(q.parallel_min, 2)) {
       parts_[1].begin_layer(n_nodes);
       const std::size_t mid = begin_ + (end - begin_) / 2;
-      parallel_slices(2, 2, [&](long long, long long, int k) {
+      if (!worker_) worker_ = std::make_unique<PairWorker>();
+      worker_->run([&](int k) {
         if (k == 0)
           expand(world, policy, h, to_goal, q, tau, limit, begin_, mid, 0);
         else
