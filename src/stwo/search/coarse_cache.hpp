@@ -38,7 +38,7 @@ struct CoarseSolve {
   int rounds = 0;                // exact DP runs (U raised rounds - 1 times)
   std::size_t states = 0;        // states of the exact DP runs, summed
   std::size_t beam_states = 0;   // of the beam that finds U
-  std::size_t probe_states = 0;  // of the capped probe at U just above the bound
+  std::size_t probe_states = 0;  // of the capped probe at U = the bound
   bool probe_found = false;      // the probe found the optimum: no beam, no round
 };
 
@@ -88,7 +88,7 @@ class CoarseCache {
     std::uint64_t used = 0;
   };
   std::uint64_t uses_ = 0;
-  // h of the DP: max(plain, h^, H_bg + D) as search.hpp's Heuristic forms it,
+  // h of the DP: max(plain, h^, H_bg + D), the three admissible bounds,
   // with each uniform block's parts of the two coarse bounds kept per calling
   // part for the step in hand (a block's 16-100 nodes share them, so they
   // are summed once instead of once per node; coarse_bound.hpp).
@@ -250,7 +250,7 @@ void CoarseCache::set_serving(const Policy& policy, int departure, CoarseSolve& 
 // light load) it solves the UAV for about one state per step, where the
 // beam alone costs its width per step. A capped or failed probe proves
 // nothing and costs at most its cap; the beam and the exact round follow.
-// (U even 2 % above the bound already passes the cap on such UAVs: the
+// (With U 2 % above the bound no district UAV stayed under the cap: the
 // volume grows that fast with U, which is why the beam, not a raise, sets U.)
 template <class Policy, class Bound>
 bool CoarseCache::probe(const World& world, const Policy& policy, const Bound& bound, const StaticCostToGo& to_goal,

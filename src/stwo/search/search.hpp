@@ -14,7 +14,6 @@
 #include <utility>
 #include <vector>
 
-#include "stwo/search/coarse_bound.hpp"
 #include "stwo/search/cost_policy.hpp"
 #include "stwo/search/heuristic.hpp"
 #include "stwo/search/region_table.hpp"
@@ -66,10 +65,6 @@ struct Heuristic {
   const std::vector<double>* time_prefix = nullptr;  // M(t), absolute time
   const CostToGoTable* table = nullptr;
   const RegionTable* region = nullptr;
-  // The coupled coarse bounds of one goal (coarse_bound.hpp), admissible:
-  // the block bound and H_bg plus the load-increment bound.
-  const CoarseCostToGo* coarse = nullptr;
-  const CoarseCostToGo* increment = nullptr;
   // With a handover cost: the stay bound of the UAV's goal and M_b per BS.
   const StayBound* stay = nullptr;
   const std::vector<std::vector<double>>* stay_time = nullptr;
@@ -86,7 +81,6 @@ struct Heuristic {
   double operator()(int node, int t) const {
     const double simple = this->simple(node, t);
     if (region) return std::max(simple, region->at(node, t));
-    if (coarse) return std::max({simple, coarse->at(node, t), increment->at(node, t)});
     return table ? std::max(simple, table->at(node, t)) : simple;
   }
 };
