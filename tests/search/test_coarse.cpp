@@ -66,7 +66,9 @@ TEST(Coarse, BoundNeverExceedsTheExactCostToGo) {
       for (int block : {1, 2, 3, 4}) {
         for (const LoadState* seen : {&light, &heavy}) {
           const CoarseCharges charges(world, block, scale, s.cost.gamma, *seen);
-          const CoarseCostToGo coarse(world, goal, charges, background_costs(world, scale, s.cost.gamma, *seen), *seen);
+          const StaticCostToGo h_bg =
+              static_cost_to_go(world, goal, background_costs(world, scale, s.cost.gamma, *seen), s.cost.alpha);
+          const CoarseCostToGo coarse(world, goal, charges, h_bg, *seen);
           for (int t = 0; t < time_steps_needed(world); ++t)
             for (int p = 0; p < world.node_count(); ++p) {
               if (!world.passable(p)) continue;
@@ -102,11 +104,12 @@ TEST(Coarse, BlockPartsGiveEachNodesBoundOnUniformBlocks) {
     for (const UavPlan& u : r.uavs) load.add_traffic(u.departure, u.serving, u.rate_mbps);
     const std::vector<double> bg = background_costs(world, s.cost.beta, s.cost.gamma, load);
     const int goal = validate_uavs(world)[0].goal;
+    const StaticCostToGo h_bg = static_cost_to_go(world, goal, bg, s.cost.alpha);
     for (int block : {2, 3}) {
       const CoarseCharges plain(world, block, s.cost.beta, s.cost.gamma, load);
       const CoarseCharges increments(world, block, s.cost.beta, s.cost.gamma, load, &bg);
       for (const CoarseCharges* charges : {&plain, &increments}) {
-        const CoarseCostToGo table(world, goal, *charges, bg, load);
+        const CoarseCostToGo table(world, goal, *charges, h_bg, load);
         for (int p = 0; p < world.node_count(); ++p) {
           if (!world.passable(p)) continue;
           const int b = table.block_of(p);
@@ -282,8 +285,9 @@ TEST(Coarse, CoupledBoundIsTightOnALoadedCity) {
       const CoarseCharges charges(world, block, s.cost.beta, s.cost.gamma, load);
       const auto background = background_costs(world, s.cost.beta, s.cost.gamma, load);
       const CoarseCharges increments(world, block, s.cost.beta, s.cost.gamma, load, &background);
-      const CoarseCostToGo a(world, nodes[k].goal, charges, background, load);
-      const CoarseCostToGo b(world, nodes[k].goal, increments, background, load);
+      const StaticCostToGo h_bg = static_cost_to_go(world, nodes[k].goal, background, s.cost.alpha);
+      const CoarseCostToGo a(world, nodes[k].goal, charges, h_bg, load);
+      const CoarseCostToGo b(world, nodes[k].goal, increments, h_bg, load);
       const int start = nodes[k].start, dep = s.uavs[k].departure;
       const double h = std::max(a.at(start, dep), b.at(start, dep));
       EXPECT_LE(h, r.uavs[k].cost * (1 + 1e-12)) << k;

@@ -137,17 +137,18 @@ double CoarseCharges::bytes() const {
 }
 
 CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges,
-                               const std::vector<double>& background, const LoadState& load)
+                               const StaticCostToGo& background_to_go, const LoadState& load)
     : world_(world),
       charges_(charges),
       goal_(goal),
       goal_i_(world.node_i(goal)),
       goal_j_(world.node_j(goal)),
       k_(charges.block()),
-      blocks_(charges.block_count()) {
+      blocks_(charges.block_count()),
+      h_bg_(background_to_go) {
+  if (h_bg_.goal != goal) throw std::invalid_argument("CoarseCostToGo: H_bg of another goal");
   // Layer A-1 stands at or past the last step of the load: background there.
   layers_ = (load.time_steps() + k_ - 1) / k_ + 1;
-  h_bg_ = static_cost_to_go(world, goal, background, world.scenario().cost.alpha);
   base_.assign(static_cast<std::size_t>(blocks_), charges.increments() ? 0.0f : kInfF);
   if (!charges.increments())
     for (int n = 0; n < world.node_count(); ++n) {
@@ -268,7 +269,6 @@ double CoarseCostToGo::at(int node, int t) const {
 
 double CoarseCostToGo::bytes() const {
   return static_cast<double>(j_.size() + near_.size() + base_.size()) * sizeof(float) +
-         static_cast<double>(h_bg_.cost.size()) * (sizeof(double) + sizeof(int)) +
          static_cast<double>(dmin_.size()) * sizeof(int);
 }
 

@@ -139,10 +139,12 @@ class CoarseCharges {
 // The aligned table J^ of one goal and the bound h^(p, t) between aligned steps.
 class CoarseCostToGo {
  public:
-  // `background` holds w(q, t) under background load alone per node (the
-  // node cost at any step from quiet_from on); the table is built in full.
-  // With increment charges the table is D and at() gives H_bg + D.
-  CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges, const std::vector<double>& background,
+  // `background_to_go` is H_bg: static_cost_to_go to `goal` of w(q, t) under
+  // background load alone (the node cost at any step from quiet_from on),
+  // kept by the caller, as the charges are, so the block bound and the
+  // increment bound of one goal share it. The table is built in full. With
+  // increment charges the table is D and at() gives H_bg + D.
+  CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges, const StaticCostToGo& background_to_go,
                  const LoadState& load);
 
   int goal() const { return goal_; }
@@ -165,7 +167,7 @@ class CoarseCostToGo {
   }
   // The exact static cost to go under background load: H_bg(p) <= J(p, t) for every t.
   double background_to_go(int node) const { return h_bg_.cost[static_cast<std::size_t>(node)]; }
-
+  // The table's own arrays (not the charges, not H_bg).
   double bytes() const;
 
  private:
@@ -178,7 +180,7 @@ class CoarseCostToGo {
   int goal_, goal_i_, goal_j_;
   int k_, blocks_, layers_;
   int quiet_layer_ = 0;  // first aligned layer a with aK >= quiet_from
-  StaticCostToGo h_bg_;
+  const StaticCostToGo& h_bg_;
   std::vector<float> base_;     // per block: min over its nodes of H_bg
   std::vector<int> dmin_;       // per block: min Chebyshev distance of its nodes to the goal
   std::vector<int> near_goal_;  // blocks with dmin < K

@@ -82,6 +82,7 @@ class CoarseCache {
 
  private:
   struct GoalEntry {
+    StaticCostToGo background_to_go;            // H_bg, shared by the two bounds
     std::unique_ptr<CoarseCostToGo> table;      // the block bound
     std::unique_ptr<CoarseCostToGo> increment;  // H_bg + the load-increment bound
     int changed_until = 0;
@@ -188,9 +189,10 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   GoalEntry& entry = goals_[to_goal.goal];
   entry.used = ++uses_;
   if (!entry.table) {
+    entry.background_to_go = static_cost_to_go(world, to_goal.goal, background_, world.scenario().cost.alpha);
     both([&](int k) {
-      (k == 0 ? entry.table : entry.increment) =
-          std::make_unique<CoarseCostToGo>(world, to_goal.goal, k == 0 ? *charges_ : *increments_, background_, load);
+      (k == 0 ? entry.table : entry.increment) = std::make_unique<CoarseCostToGo>(
+          world, to_goal.goal, k == 0 ? *charges_ : *increments_, entry.background_to_go, load);
     });
   } else if (entry.changed_until > 0) {
     both([&](int k) {

@@ -39,7 +39,7 @@ struct PlanResult {
   int coarse_rounds = 0;              // its DP runs (U raised coarse_rounds - coarse_solves times)
   double coarse_states = 0;           // states of those runs, summed
   double coarse_beam_states = 0;      // states of the beams that found their U, summed
-  double coarse_probe_states = 0;     // states of the capped probes at U just above the bound
+  double coarse_probe_states = 0;     // states of the capped probes at U = the bound
   int coarse_probe_hits = 0;          // UAVs a probe solved (no beam, no round)
   int coarse_block = 0;               // its block size K (0: unused)
   double suboptimality = 0;           // the EPS the plan ran with (0: exact)
