@@ -32,7 +32,7 @@ target_compile_definitions(stwo_model_tests PRIVATE STWO_GRAZE_DATA="${CMAKE_CUR
 stwo_add_test(stwo_search_tests LIBS stwo_run stwo_eval
   SOURCES search/test_optimality.cpp search/test_heuristic.cpp search/test_scale.cpp search/test_suboptimality.cpp
           search/test_bound.cpp search/test_order.cpp search/test_negotiated.cpp search/test_beyond_costs.cpp
-          search/test_coarse.cpp)
+          search/test_coarse.cpp search/test_region_dp.cpp)
 stwo_add_test(stwo_eval_tests LIBS stwo_run stwo_eval SOURCES eval/test_evaluate.cpp)
 stwo_add_test(stwo_io_tests LIBS stwo_run stwo_eval stwo_import SOURCES io/test_io.cpp io/test_files.cpp io/test_import.cpp)
 stwo_add_test(stwo_export_tests LIBS stwo_export SOURCES io/test_exports.cpp)

@@ -95,6 +95,7 @@ json result_to_json(const World& world, const PlanResult& result, const Metrics&
     stats["coarse_dp_states"] = result.coarse_states;
     stats["coarse_dp_rounds"] = result.coarse_rounds;
     stats["coarse_beam_states"] = result.coarse_beam_states;
+    stats["coarse_tightenings"] = result.coarse_tightenings;
     stats["coarse_probe_states"] = result.coarse_probe_states;
     stats["coarse_probe_hits"] = result.coarse_probe_hits;
   }

@@ -37,7 +37,8 @@ struct CoarseSolve {
   std::vector<int> serving;
   int rounds = 0;                // exact DP runs (U raised rounds - 1 times)
   std::size_t states = 0;        // states of the exact DP runs, summed
-  std::size_t beam_states = 0;   // of the beam that finds U
+  std::size_t beam_states = 0;   // of the beams that find U and lower it on the way
+  int tightenings = 0;           // times a beam on the way lowered U (region_dp.hpp)
   std::size_t probe_states = 0;  // of the capped probe at U = the bound
   bool probe_found = false;      // the probe found the optimum: no beam, no round
 };
@@ -123,6 +124,8 @@ class CoarseCache {
 
   // The probe's cap in states per step (docs/PERFORMANCE.md, "Tuning constants").
   static constexpr std::size_t kProbeStatesPerStep = 16;
+  // The first beam on the way against the first beam's width (same place).
+  static constexpr std::size_t kTightenWidth = 4;
   template <class Policy, class Bound>
   bool probe(const World& world, const Policy& policy, const Bound& bound, const StaticCostToGo& to_goal,
              const RegionDpQuery& q, CoarseSolve& out);
@@ -220,11 +223,16 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
     const RegionDpResult b = dp_.run(world, policy, bound, to_goal, beam);
     out.beam_states = b.states;
     if (b.found) q.upper = b.cost;
+    // The beams on the way start kTightenWidth times as wide (and as dear).
+    q.tighten_width = kTightenWidth * beam_;
+    q.tighten_cost = kTightenWidth * b.states;
   }
   for (;;) {
     RegionDpResult r = dp_.run(world, policy, bound, to_goal, q);
     ++out.rounds;
     out.states += r.states;
+    out.beam_states += r.tighten_states;
+    out.tightenings += r.tightenings;
     if (r.found) {
       out.found = true;
       out.cost = r.cost;

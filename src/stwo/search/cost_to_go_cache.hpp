@@ -238,6 +238,7 @@ bool CostToGoCache<Policy>::solve_coarse(const UavNodes& n, const UavSpec& spec,
   out.coarse_rounds += c.rounds;
   out.coarse_states += static_cast<double>(c.states);
   out.coarse_beam_states += static_cast<double>(c.beam_states);
+  out.coarse_tightenings += c.tightenings;
   out.coarse_probe_states += static_cast<double>(c.probe_states);
   out.coarse_probe_hits += c.probe_found;
   out.coarse_block = coarse_.block();

@@ -38,7 +38,8 @@ struct PlanResult {
   int coarse_solves = 0;              // UAVs solved by the coarse-bounded DP
   int coarse_rounds = 0;              // its DP runs (U raised coarse_rounds - coarse_solves times)
   double coarse_states = 0;           // states of those runs, summed
-  double coarse_beam_states = 0;      // states of the beams that found their U, summed
+  double coarse_beam_states = 0;      // states of the beams that found and lowered U, summed
+  int coarse_tightenings = 0;         // times a beam on the way lowered U
   double coarse_probe_states = 0;     // states of the capped probes at U = the bound
   int coarse_probe_hits = 0;          // UAVs a probe solved (no beam, no round)
   int coarse_block = 0;               // its block size K (0: unused)
@@ -105,9 +106,10 @@ struct PlanOptions {
   // Block size of the coarse tables (0: by the grid's side, coarse_cache.hpp).
   int coarse_block = 0;
   // States per layer of the beam that finds the coarse DP's U (0: none; U
-  // then starts at the bound and is raised; tests). 512: measured in
-  // docs/PERFORMANCE.md, "Tuning constants".
-  std::size_t coarse_beam = 512;
+  // then starts at the bound and is raised; tests); the beams that lower it
+  // on the way start 4 times as wide. 64: measured in docs/PERFORMANCE.md,
+  // "Tuning constants".
+  std::size_t coarse_beam = 64;
   // Threads for the table layers (0: every core); results do not depend on it.
   int threads = 0;
   // Grids with fewer padded cells compute their layers on one thread.

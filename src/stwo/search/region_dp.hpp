@@ -33,6 +33,20 @@
 // that can still arrive in time, and each of those has a move one step
 // nearer to the goal.
 //
+// Lowering U on the way. U' may drop at any layer to any real path's cost
+// c (times the same slack): the optimal path's states have g* + h <= C* <= c,
+// so (1) still holds for the later layers, and the states of the layer in
+// hand with g + h above the new U' are dropped (they are not P*'s). Such a c
+// comes from a beam run from the layer in hand (q.tighten_width > 0): its
+// best states by g + h, with their g, which are real prefixes. A beam from
+// an exact layer starts on P*'s prefix, which is why it often reaches C*
+// where a beam from the start overshoots. The j-th such beam is 2^j times
+// q.tighten_width wide and runs once the states entered since the last one
+// (or the start) reach four times its expected states (the first's is
+// q.tighten_cost, each later one's twice its predecessor's): the beams on
+// the way cost at most about a quarter of the exact states, and a UAV whose
+// region is small never runs one.
+//
 // Two threads. A large layer (q.parallel_min states or more) is split into
 // its first and second half, each expanded into its own candidates with its
 // own per-node stamps, and the halves merged: a node keeps the first half's
@@ -75,6 +89,10 @@ struct RegionDpQuery {
   std::size_t parallel_min = 1024;
   // > 0: give up (capped, nothing proven) once this many states were entered.
   std::size_t max_states = 0;
+  // > 0 (exact runs): the first width and expected states of the beams that
+  // lower U on the way (see "Lowering U on the way" above).
+  std::size_t tighten_width = 0;
+  std::size_t tighten_cost = 0;
 };
 
 struct RegionDpResult {
@@ -84,6 +102,8 @@ struct RegionDpResult {
   std::vector<int> nodes;                                       // departure .. arrival
   std::size_t states = 0;                                       // states entered in all layers
   bool capped = false;                                          // stopped at q.max_states
+  std::size_t tighten_states = 0;                               // of the beams run on the way
+  int tightenings = 0;                                          // of them, those that lowered U
 };
 
 class RegionDp {
@@ -115,6 +135,7 @@ class RegionDp {
     Link& operator[](std::size_t i) { return chunks_[i >> kBits][i & (kChunk - 1)]; }
     std::size_t size() const { return size_; }
     void clear() { size_ = 0; }
+    void shrink(std::size_t n) { size_ = std::min(size_, n); }
     void push_back(const Link& e) {
       if ((size_ >> kBits) == chunks_.size()) chunks_.push_back(std::unique_ptr<Link[]>(new Link[kChunk]));
       (*this)[size_++] = e;
@@ -142,6 +163,13 @@ class RegionDp {
   template <class Policy, class Bound>
   void expand(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
               const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, int k);
+  template <class Policy, class Bound>
+  RegionDpResult run_layers(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
+                            const RegionDpQuery& q);
+  template <class Policy, class Bound>
+  std::size_t tighten(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
+                      const RegionDpQuery& q, int layer, std::size_t width, double& limit, RegionDpResult& out);
+  std::size_t drop_above(double limit);
   void merge_second_part();
   void keep_beam(std::size_t beam);
 
@@ -150,6 +178,7 @@ class RegionDp {
   std::size_t begin_ = 0;  // the current layer's first link
   Part parts_[2];
   std::unique_ptr<PairWorker> worker_;  // started on the first split layer
+  std::unique_ptr<RegionDp> sub_;       // runs the beams that lower U
 };
 
 inline void RegionDp::Part::begin_layer(std::size_t n_nodes) {
@@ -239,24 +268,35 @@ void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, 
 template <class Policy, class Bound>
 RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                              const RegionDpQuery& q) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const std::size_t n_nodes = static_cast<std::size_t>(world.node_count());
-  RegionDpResult out;
-  double limit = q.upper * (1.0 + 1e-9) + 1e-9;
-  links_.clear();
-  links_.push_back({q.start, -1});
-  g_.assign(1, 0.0);
-  begin_ = 0;
-  std::size_t end = 1;  // the current layer is [begin_, end)
-  std::int32_t best = -1;
-  double best_cost = kInf;
-  double least_failed = kInf;
   if (q.start == q.goal) {
+    RegionDpResult out;
     out.found = true;
     out.nodes = {q.start};
     out.states = 1;
     return out;
   }
+  links_.clear();
+  links_.push_back({q.start, -1});
+  g_.assign(1, 0.0);
+  return run_layers(world, policy, h, to_goal, q);
+}
+
+// The programme from the layer in links_ (parents -1) and g_, at q.departure.
+template <class Policy, class Bound>
+RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, const Bound& h,
+                                    const StaticCostToGo& to_goal, const RegionDpQuery& q) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::size_t n_nodes = static_cast<std::size_t>(world.node_count());
+  RegionDpResult out;
+  double limit = q.upper * (1.0 + 1e-9) + 1e-9;
+  begin_ = 0;
+  std::size_t end = links_.size();  // the current layer is [begin_, end)
+  std::int32_t best = -1;
+  double best_cost = kInf;
+  double least_failed = kInf;
+  std::size_t width = q.tighten_width, expected = q.tighten_cost;  // the next beam on the way
+  std::size_t next_tighten = 4 * expected;
+  std::size_t dropped = 0;
   Part& a = parts_[0];
   for (int tau = 0; tau < q.horizon && begin_ < end; ++tau) {
     a.begin_layer(n_nodes);
@@ -297,8 +337,16 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
       out.capped = true;
       return out;
     }
+    if (width > 0 && q.beam == 0 && begin_ < end && end >= next_tighten && tau + 1 < q.horizon) {
+      const std::size_t before = links_.size();
+      expected = 2 * tighten(world, policy, h, to_goal, q, tau + 1, width, limit, out);
+      end = links_.size();
+      dropped += before - end;
+      width *= 2;
+      next_tighten = end + 4 * expected;
+    }
   }
-  out.states = links_.size();
+  out.states = links_.size() + dropped;
   if (!(best_cost < kInf)) {
     out.next_upper = least_failed;
     return out;
@@ -310,6 +358,65 @@ RegionDpResult RegionDp::run(const World& world, const Policy& policy, const Bou
     reversed.push_back(links_[static_cast<std::size_t>(e)].node);
   out.nodes.assign(reversed.rbegin(), reversed.rend());
   return out;
+}
+
+// The current layer [begin_, links_.size()) keeps its states of g + h <= limit, in order.
+inline std::size_t RegionDp::drop_above(double limit) {
+  const Part& a = parts_[0];
+  std::size_t kept = 0;
+  for (std::size_t k = 0; begin_ + k < links_.size(); ++k) {
+    const Link e = links_[begin_ + k];
+    if (!(g_[k] + a.touch[static_cast<std::size_t>(e.node)].h <= limit)) continue;
+    links_[begin_ + kept] = e;
+    g_[kept++] = g_[k];
+  }
+  const std::size_t dropped = links_.size() - begin_ - kept;
+  links_.shrink(begin_ + kept);
+  g_.resize(kept);
+  return dropped;
+}
+
+// A beam of `width` from the layer in hand (time step `layer` of the run):
+// its best states by g + h, with their g. A path it finds of cost c below
+// the limit lowers the limit to c with the run's slack. Returns its states.
+template <class Policy, class Bound>
+std::size_t RegionDp::tighten(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
+                              const RegionDpQuery& q, int layer, std::size_t width, double& limit,
+                              RegionDpResult& out) {
+  const Part& a = parts_[0];
+  std::vector<Candidate> top;
+  top.reserve(links_.size() - begin_);
+  for (std::size_t e = begin_; e < links_.size(); ++e) top.push_back({g_[e - begin_], links_[e].node, -1});
+  if (top.size() > width) {
+    auto f_of = [&](const Candidate& x) { return x.g + a.touch[static_cast<std::size_t>(x.node)].h; };
+    std::nth_element(top.begin(), top.begin() + static_cast<std::ptrdiff_t>(width), top.end(),
+                     [&](const Candidate& x, const Candidate& y) { return f_of(x) < f_of(y); });
+    top.resize(width);
+  }
+  if (!sub_) sub_ = std::make_unique<RegionDp>();
+  sub_->links_.clear();
+  sub_->g_.clear();
+  for (const Candidate& c : top) {
+    sub_->links_.push_back({c.node, -1});
+    sub_->g_.push_back(c.g);
+  }
+  RegionDpQuery b = q;
+  b.start = -1;
+  b.departure = q.departure + layer;
+  b.horizon = q.horizon - layer;
+  b.upper = limit;
+  b.beam = width;
+  b.tighten_width = 0;
+  b.max_states = 0;
+  const RegionDpResult r = sub_->run_layers(world, policy, h, to_goal, b);
+  out.tighten_states += r.states;
+  const double lowered = r.cost * (1.0 + 1e-9) + 1e-9;
+  if (r.found && lowered < limit) {
+    limit = lowered;
+    ++out.tightenings;
+    drop_above(limit);
+  }
+  return r.states;
 }
 
 }  // namespace stwo

@@ -1,0 +1,82 @@
+// The region DP on its own (region_dp.hpp), with the beams that lower U on
+// the way made to run after a few states: every UAV still gets its
+// brute-force optimum under its earlier UAVs' load, the beams do lower U and
+// drop states, and one and two threads give the same paths.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "stwo/model/optical.hpp"
+#include "stwo/search/heuristic.hpp"
+#include "stwo/search/planners.hpp"
+#include "stwo/search/policies.hpp"
+#include "stwo/search/region_dp.hpp"
+#include "support.hpp"
+
+using namespace stwo;
+using namespace stwo::test;
+
+namespace {
+
+constexpr int kDpScenarios = 40;
+
+TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
+  int checked = 0, tightened = 0, dropped = 0;
+  for (std::uint64_t seed = 0; seed < kDpScenarios; ++seed) {
+    Scenario s = random_scenario(900 + seed, cycled_options(seed));
+    s.cost.handover_cost = 0;          // the DP's states carry no serving BS,
+    s.cost.count_own_traffic = false;  // and own traffic is the planners' business
+    const World world(s);
+    const Reference ref(s);
+    LoadState load(world, time_steps_needed(world));
+    const StwoPolicy policy(world, load);
+    const auto nodes = validate_uavs(world);
+    std::vector<double> floor(static_cast<std::size_t>(world.node_count()));
+    for (int n = 0; n < world.node_count(); ++n) floor[static_cast<std::size_t>(n)] = policy.static_lower_bound(n);
+    std::vector<UavPlan> earlier;
+    RegionDp whole, tightened_dp;
+    for (std::size_t k = 0; k < s.uavs.size(); ++k) {
+      const StaticCostToGo to_goal = static_cost_to_go(world, nodes[k].goal, floor, s.cost.alpha);
+      const auto h = [&](int n, int, int) { return to_goal.cost[static_cast<std::size_t>(n)]; };
+      RegionDpQuery q{nodes[k].start, nodes[k].goal, s.uavs[k].departure, s.horizon(), s.motion.allow_wait};
+      const RegionDpResult all = whole.run(world, policy, h, to_goal, q);  // U = infinity: every state
+      q.tighten_width = 2;
+      q.tighten_cost = 1;
+      q.threads = seed % 2 == 1 ? 2 : 1;
+      q.parallel_min = 1;
+      const RegionDpResult r = tightened_dp.run(world, policy, h, to_goal, q);
+      ASSERT_EQ(r.found, all.found) << "seed " << seed << " uav " << k;
+      if (!r.found) continue;
+      const double brute = ref.brute_force_cost(Method::Stwo, earlier, s.uavs[k]);
+      ASSERT_TRUE(near(all.cost, brute)) << "seed " << seed << " uav " << k << ": " << all.cost << " vs " << brute;
+      ASSERT_TRUE(near(r.cost, brute)) << "seed " << seed << " uav " << k << ": " << r.cost << " vs " << brute;
+      // The path is legal and costs what the DP says, summed as it sums.
+      double cost = 0;
+      UavPlan plan;
+      plan.departure = s.uavs[k].departure;
+      plan.rate_mbps = s.uavs[k].rate_mbps;
+      plan.nodes = r.nodes;
+      ASSERT_EQ(r.nodes.front(), nodes[k].start);
+      ASSERT_EQ(r.nodes.back(), nodes[k].goal);
+      for (std::size_t j = 0; j < r.nodes.size(); ++j) {
+        const Serving sv = policy.serve(r.nodes[j], plan.departure + static_cast<int>(j));
+        plan.serving.push_back(sv.bs);
+        if (j == 0) continue;
+        const int m = world.move_between(r.nodes[j - 1], r.nodes[j]);
+        ASSERT_GE(m, 0) << "seed " << seed << " uav " << k << " step " << j;
+        cost += s.cost.alpha * world.move_length(m) + sv.cost;
+      }
+      ASSERT_TRUE(near(cost, r.cost)) << "seed " << seed << " uav " << k;
+      tightened += r.tightenings;
+      dropped += r.states < all.states;
+      ++checked;
+      load.add_traffic(plan.departure, plan.serving, plan.rate_mbps);
+      earlier.push_back(plan);
+    }
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(tightened, checked / 4);  // the beams on the way lowered U, often
+  EXPECT_GT(dropped, checked / 4);    // and the runs kept fewer states than the whole graph
+}
+
+}  // namespace
