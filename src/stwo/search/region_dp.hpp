@@ -240,13 +240,13 @@ void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, 
       if (m < kMoveCount && !(mask & (1u << m))) continue;
       const int n = world.move_target(p, m);
       const std::size_t nq = static_cast<std::size_t>(n);
-      if (tau + 1 + to_goal.steps[nq] > q.horizon) continue;
       Touch& x = part.touch[nq];
-      if (x.stamp != part.current) {
+      if (x.stamp != part.current) {  // first offer this layer: w, and h (+inf when it cannot arrive in time)
         x.stamp = part.current;
         x.index = -1;
-        x.w = policy.serve(n, t_next).cost;
-        x.h = n == q.goal ? 0.0 : h(n, t_next, k);
+        const bool in_time = tau + 1 + to_goal.steps[nq] <= q.horizon;
+        x.w = in_time ? policy.serve(n, t_next).cost : 0.0;
+        x.h = !in_time ? std::numeric_limits<double>::infinity() : n == q.goal ? 0.0 : h(n, t_next, k);
       }
       const double g = g0 + (alpha * world.move_length(m) + x.w);
       const double f = g + x.h;
