@@ -23,8 +23,9 @@ double CoarseCache::bytes_for(const World& world, int block, int goals, int time
   // data) and the H_bg they share.
   const double per_goal =
       2.0 * (2.0 * blocks * (time_steps / static_cast<double>(block) + 2.0) * 4.0 + blocks * 40.0) + nodes * 12.0;
-  // Per-node stamps, w and h, one set per thread; the states grow with the region.
-  const double dp = nodes * 48.0;
+  // Per-node stamps, w and h, one set per thread, for the DP and for the beams
+  // that lower its U on the way; the states grow with the region.
+  const double dp = 2.0 * nodes * 48.0;
   return 2 * charges + std::min<double>(goals, kMaxGoals) * per_goal + dp;
 }
 
