@@ -34,7 +34,7 @@ TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
     std::vector<double> floor(static_cast<std::size_t>(world.node_count()));
     for (int n = 0; n < world.node_count(); ++n) floor[static_cast<std::size_t>(n)] = policy.static_lower_bound(n);
     std::vector<UavPlan> earlier;
-    RegionDp whole, tightened_dp;
+    RegionDp whole, tightened_dp, two_threads;
     for (std::size_t k = 0; k < s.uavs.size(); ++k) {
       const StaticCostToGo to_goal = static_cost_to_go(world, nodes[k].goal, floor, s.cost.alpha);
       const auto h = [&](int n, int, int) { return to_goal.cost[static_cast<std::size_t>(n)]; };
@@ -42,10 +42,14 @@ TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
       const RegionDpResult all = whole.run(world, policy, h, to_goal, q);  // U = infinity: every state
       q.tighten_width = 2;
       q.tighten_cost = 1;
-      q.threads = seed % 2 == 1 ? 2 : 1;
-      q.parallel_min = 1;
       const RegionDpResult r = tightened_dp.run(world, policy, h, to_goal, q);
+      q.threads = 2;  // every layer split (the beams' too)
+      q.parallel_min = 1;
+      const RegionDpResult r2 = two_threads.run(world, policy, h, to_goal, q);
       ASSERT_EQ(r.found, all.found) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r2.nodes, r.nodes) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r2.cost, r.cost) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r2.states, r.states) << "seed " << seed << " uav " << k;
       if (!r.found) continue;
       const double brute = ref.brute_force_cost(Method::Stwo, earlier, s.uavs[k]);
       ASSERT_TRUE(near(all.cost, brute)) << "seed " << seed << " uav " << k << ": " << all.cost << " vs " << brute;
