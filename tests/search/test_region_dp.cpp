@@ -68,6 +68,7 @@ TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
         if (j == 0) continue;
         const int m = world.move_between(r.nodes[j - 1], r.nodes[j]);
         ASSERT_GE(m, 0) << "seed " << seed << " uav " << k << " step " << j;
+        ASSERT_TRUE(m != kWait || s.motion.allow_wait) << "seed " << seed << " uav " << k << " step " << j;
         cost += s.cost.alpha * world.move_length(m) + sv.cost;
       }
       ASSERT_TRUE(near(cost, r.cost)) << "seed " << seed << " uav " << k;
