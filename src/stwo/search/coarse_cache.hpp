@@ -111,8 +111,8 @@ class CoarseCache {
       if (!table_.uniform(b)) return std::max({simple, table_.at(node, t), increment_.at(node, t)});
       Memo& m = memo_[part][static_cast<std::size_t>(b)];
       if (m.t != t) m = {t, table_.block_part(b, t), increment_.block_part(b, t)};
-      return std::max({simple, table_.with_background(m.table, table_.background_to_go(node)),
-                       increment_.with_background(m.increment, increment_.background_to_go(node))});
+      const double bg = table_.background_to_go(node);  // the two bounds share H_bg (GoalEntry)
+      return std::max({simple, table_.with_background(m.table, bg), increment_.with_background(m.increment, bg)});
     }
 
    private:

@@ -169,9 +169,9 @@ class RegionDp {
   template <class Policy, class Bound>
   std::size_t tighten(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                       const RegionDpQuery& q, int layer, std::size_t width, double& limit, RegionDpResult& out);
-  std::size_t drop_above(double limit);
+  void drop_above(double limit);
   void merge_second_part();
-  void keep_beam(std::size_t beam);
+  void keep_least_f(std::vector<Candidate>& states, std::size_t m) const;
 
   Links links_;
   std::vector<double> g_;  // the current layer's g, by position in it
@@ -215,13 +215,14 @@ inline void RegionDp::merge_second_part() {
   a.least_failed = std::min(a.least_failed, b.least_failed);
 }
 
-inline void RegionDp::keep_beam(std::size_t beam) {
-  Part& a = parts_[0];
-  if (beam == 0 || a.next.size() <= beam) return;
+// Keeps the m states of least g + h (h of the layer just built), if more.
+inline void RegionDp::keep_least_f(std::vector<Candidate>& states, std::size_t m) const {
+  if (states.size() <= m) return;
+  const Part& a = parts_[0];
   auto f_of = [&](const Candidate& x) { return x.g + a.touch[static_cast<std::size_t>(x.node)].h; };
-  std::nth_element(a.next.begin(), a.next.begin() + static_cast<std::ptrdiff_t>(beam), a.next.end(),
+  std::nth_element(states.begin(), states.begin() + static_cast<std::ptrdiff_t>(m), states.end(),
                    [&](const Candidate& x, const Candidate& y) { return f_of(x) < f_of(y); });
-  a.next.resize(beam);
+  states.resize(m);
 }
 
 template <class Policy, class Bound>
@@ -324,7 +325,7 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
         limit = std::min(limit, best_cost);
       }
     }
-    keep_beam(q.beam);
+    if (q.beam > 0) keep_least_f(a.next, q.beam);
     begin_ = end;
     g_.resize(a.next.size());
     for (std::size_t k = 0; k < a.next.size(); ++k) {
@@ -361,7 +362,7 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
 }
 
 // The current layer [begin_, links_.size()) keeps its states of g + h <= limit, in order.
-inline std::size_t RegionDp::drop_above(double limit) {
+inline void RegionDp::drop_above(double limit) {
   const Part& a = parts_[0];
   std::size_t kept = 0;
   for (std::size_t k = 0; begin_ + k < links_.size(); ++k) {
@@ -370,10 +371,8 @@ inline std::size_t RegionDp::drop_above(double limit) {
     links_[begin_ + kept] = e;
     g_[kept++] = g_[k];
   }
-  const std::size_t dropped = links_.size() - begin_ - kept;
   links_.shrink(begin_ + kept);
   g_.resize(kept);
-  return dropped;
 }
 
 // A beam of `width` from the layer in hand (time step `layer` of the run):
@@ -383,16 +382,10 @@ template <class Policy, class Bound>
 std::size_t RegionDp::tighten(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                               const RegionDpQuery& q, int layer, std::size_t width, double& limit,
                               RegionDpResult& out) {
-  const Part& a = parts_[0];
   std::vector<Candidate> top;
   top.reserve(links_.size() - begin_);
   for (std::size_t e = begin_; e < links_.size(); ++e) top.push_back({g_[e - begin_], links_[e].node, -1});
-  if (top.size() > width) {
-    auto f_of = [&](const Candidate& x) { return x.g + a.touch[static_cast<std::size_t>(x.node)].h; };
-    std::nth_element(top.begin(), top.begin() + static_cast<std::ptrdiff_t>(width), top.end(),
-                     [&](const Candidate& x, const Candidate& y) { return f_of(x) < f_of(y); });
-    top.resize(width);
-  }
+  keep_least_f(top, width);
   if (!sub_) sub_ = std::make_unique<RegionDp>();
   sub_->links_.clear();
   sub_->g_.clear();
