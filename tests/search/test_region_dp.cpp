@@ -1,11 +1,13 @@
 // The region DP on its own (region_dp.hpp), with the beams that lower U on
 // the way made to run after a few states: every UAV still gets its
-// brute-force optimum under its earlier UAVs' load, the beams do lower U and
-// drop states, and one and two threads give the same paths.
+// brute-force optimum under its earlier UAVs' load, the paths pass the
+// independent evaluator, the beams do lower U and drop states, and one and
+// two threads give the same paths.
 #include <gtest/gtest.h>
 
 #include <vector>
 
+#include "stwo/eval/evaluate.hpp"
 #include "stwo/model/optical.hpp"
 #include "stwo/search/heuristic.hpp"
 #include "stwo/search/planners.hpp"
@@ -21,7 +23,7 @@ namespace {
 constexpr int kDpScenarios = 40;
 
 TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
-  int checked = 0, tightened = 0, dropped = 0;
+  int checked = 0, tightened = 0, dropped = 0, evaluated = 0;
   for (std::uint64_t seed = 0; seed < kDpScenarios; ++seed) {
     Scenario s = random_scenario(900 + seed, cycled_options(seed));
     s.cost.handover_cost = 0;          // the DP's states carry no serving BS,
@@ -54,32 +56,32 @@ TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
       const double brute = ref.brute_force_cost(Method::Stwo, earlier, s.uavs[k]);
       ASSERT_TRUE(near(all.cost, brute)) << "seed " << seed << " uav " << k << ": " << all.cost << " vs " << brute;
       ASSERT_TRUE(near(r.cost, brute)) << "seed " << seed << " uav " << k << ": " << r.cost << " vs " << brute;
-      // The path is legal and costs what the DP says, summed as it sums.
-      double cost = 0;
       UavPlan plan;
+      plan.id = s.uavs[k].id;
       plan.departure = s.uavs[k].departure;
+      plan.arrival = plan.departure + static_cast<int>(r.nodes.size()) - 1;
       plan.rate_mbps = s.uavs[k].rate_mbps;
       plan.nodes = r.nodes;
-      ASSERT_EQ(r.nodes.front(), nodes[k].start);
-      ASSERT_EQ(r.nodes.back(), nodes[k].goal);
-      for (std::size_t j = 0; j < r.nodes.size(); ++j) {
-        const Serving sv = policy.serve(r.nodes[j], plan.departure + static_cast<int>(j));
-        plan.serving.push_back(sv.bs);
-        if (j == 0) continue;
-        const int m = world.move_between(r.nodes[j - 1], r.nodes[j]);
-        ASSERT_GE(m, 0) << "seed " << seed << " uav " << k << " step " << j;
-        ASSERT_TRUE(m != kWait || s.motion.allow_wait) << "seed " << seed << " uav " << k << " step " << j;
-        cost += s.cost.alpha * world.move_length(m) + sv.cost;
-      }
-      ASSERT_TRUE(near(cost, r.cost)) << "seed " << seed << " uav " << k;
+      plan.cost = r.cost;
+      for (std::size_t j = 0; j < r.nodes.size(); ++j)
+        plan.serving.push_back(policy.serve(r.nodes[j], plan.departure + static_cast<int>(j)).bs);
       tightened += r.tightenings;
       dropped += r.states < all.states;
       ++checked;
       load.add_traffic(plan.departure, plan.serving, plan.rate_mbps);
       earlier.push_back(plan);
     }
+    // Every path legal (moves, waits only where allowed, the serving rule)
+    // and costing what the DP says, by the independent evaluator.
+    if (earlier.size() < s.uavs.size()) continue;  // a UAV without a path: nothing to evaluate
+    const Evaluation ev = evaluate_plans(world, Method::Stwo, earlier);
+    ASSERT_TRUE(ev.problems.empty()) << "seed " << seed << ": " << ev.problems.front();
+    for (std::size_t k = 0; k < earlier.size(); ++k)
+      ASSERT_TRUE(near(ev.costs[k], earlier[k].cost)) << "seed " << seed << " uav " << k;
+    ++evaluated;
   }
   EXPECT_GT(checked, 100);
+  EXPECT_GT(evaluated, kDpScenarios / 2);
   EXPECT_GT(tightened, checked / 4);  // the beams on the way lowered U, often
   EXPECT_GT(dropped, checked / 4);    // and the runs kept fewer states than the whole graph
 }
