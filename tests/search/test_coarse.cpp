@@ -22,7 +22,7 @@ namespace {
 
 constexpr int kScenarios = 48;
 // The measured share is printed by the test; the pin sits just below it.
-constexpr double kTightShare = 0.95;  // measured: mean 0.976, least 0.911
+constexpr double kTightShare = 0.95;  // measured: mean 0.972, least 0.909
 
 RandomOptions options_for(std::uint64_t seed) {
   RandomOptions o = cycled_options(seed);
@@ -92,8 +92,8 @@ TEST(Coarse, BoundNeverExceedsTheExactCostToGo) {
 }
 
 // What the DP's guide shares per block (coarse_cache.hpp) is what at() gives
-// each node: on every block at least K from the goal, for the block bound and
-// the increment bound, bit for bit, at every step (past quiet_from too).
+// each node: on every block at least K from the goal, bit for bit, at every
+// step (past quiet_from too).
 TEST(Coarse, BlockPartsGiveEachNodesBoundOnUniformBlocks) {
   int uniform = 0, near = 0;
   for (std::uint64_t seed = 0; seed < 8; ++seed) {
@@ -106,10 +106,9 @@ TEST(Coarse, BlockPartsGiveEachNodesBoundOnUniformBlocks) {
     const int goal = validate_uavs(world)[0].goal;
     const StaticCostToGo h_bg = static_cost_to_go(world, goal, bg, s.cost.alpha);
     for (int block : {2, 3}) {
-      const CoarseCharges plain(world, block, s.cost.beta, s.cost.gamma, load);
-      const CoarseCharges increments(world, block, s.cost.beta, s.cost.gamma, load, &bg);
-      for (const CoarseCharges* charges : {&plain, &increments}) {
-        const CoarseCostToGo table(world, goal, *charges, h_bg, load);
+      const CoarseCharges charges(world, block, s.cost.beta, s.cost.gamma, load);
+      {
+        const CoarseCostToGo table(world, goal, charges, h_bg, load);
         for (int p = 0; p < world.node_count(); ++p) {
           if (!world.passable(p)) continue;
           const int b = table.block_of(p);
@@ -125,42 +124,55 @@ TEST(Coarse, BlockPartsGiveEachNodesBoundOnUniformBlocks) {
       }
     }
   }
-  EXPECT_GT(uniform, 500);  // nodes, each at every step
+  EXPECT_GT(uniform, 300);  // nodes, each at every step (407 in all)
   EXPECT_GT(near, 0);
 }
 
 // Charges brought up to date booking by booking (only the blocks whose
 // attaining BS moved are recomputed) equal charges built afresh under the
-// final load, bit for bit, for the block bound and the increment bound.
+// final load, bit for bit, on one thread and with the steps split over two;
+// so does a table whose every layer is recomputed after each booking in two
+// halves of its rows.
 TEST(Coarse, ChargesUpdatedAfterBookingsEqualAFreshBuild) {
-  int compared = 0;
+  int compared = 0, tables = 0;
+  PairWorker worker;
   for (std::uint64_t seed = 0; seed < 16; ++seed) {
     const Scenario s = random_scenario(700 + seed, options_for(seed));
     const World world(s);
     const PlanResult r = plan(world, Method::Stwo);
     const int steps = time_steps_needed(world);
-    LoadState load(world, steps);
-    const auto background = background_costs(world, s.cost.beta, s.cost.gamma, load);
+    const int goal = validate_uavs(world)[0].goal;
     for (int block : {1, 2, 3}) {
       LoadState booked(world, steps);
       CoarseCharges charges(world, block, s.cost.beta, s.cost.gamma, booked);
-      CoarseCharges increments(world, block, s.cost.beta, s.cost.gamma, booked, &background);
+      CoarseCharges split(world, block, s.cost.beta, s.cost.gamma, booked);
+      const StaticCostToGo h_bg =
+          static_cost_to_go(world, goal, background_costs(world, s.cost.beta, s.cost.gamma, booked), s.cost.alpha);
+      CoarseCostToGo table(world, goal, split, h_bg, booked);
       for (const UavPlan& u : r.uavs) {
         booked.add_traffic(u.departure, u.serving, u.rate_mbps);
         charges.update(booked, u.departure, u.arrival + 1);
-        increments.update(booked, u.departure, u.arrival + 1);
+        split.update(booked, u.departure, u.arrival + 1, &worker);
+        table.update(booked, 0, steps + block, &worker, 1);
       }
       const CoarseCharges fresh(world, block, s.cost.beta, s.cost.gamma, booked);
-      const CoarseCharges fresh_increments(world, block, s.cost.beta, s.cost.gamma, booked, &background);
       for (int t = 0; t < charges.time_steps(); ++t)
         for (int b = 0; b < charges.block_count(); ++b) {
           ASSERT_EQ(charges.at(b, t), fresh.at(b, t)) << "seed " << seed << " block " << block << " t " << t;
-          ASSERT_EQ(increments.at(b, t), fresh_increments.at(b, t)) << "seed " << seed << " t " << t;
+          ASSERT_EQ(split.at(b, t), fresh.at(b, t)) << "seed " << seed << " block " << block << " t " << t;
           ++compared;
         }
+      const CoarseCostToGo fresh_table(world, goal, fresh, h_bg, booked);
+      for (int t = -1; t < steps; ++t)
+        for (int p = 0; p < world.node_count(); ++p)
+          if (world.passable(p)) {
+            ASSERT_EQ(table.at(p, t), fresh_table.at(p, t)) << "seed " << seed << " block " << block << " t " << t;
+            ++tables;
+          }
     }
   }
   EXPECT_GT(compared, 10000);
+  EXPECT_GT(tables, 10000);
 }
 
 // Every UAV planned through the coarse DP costs its brute-force optimum under
@@ -284,12 +296,10 @@ TEST(Coarse, CoupledBoundIsTightOnALoadedCity) {
       const int block = CoarseCache::default_block(world);
       const CoarseCharges charges(world, block, s.cost.beta, s.cost.gamma, load);
       const auto background = background_costs(world, s.cost.beta, s.cost.gamma, load);
-      const CoarseCharges increments(world, block, s.cost.beta, s.cost.gamma, load, &background);
       const StaticCostToGo h_bg = static_cost_to_go(world, nodes[k].goal, background, s.cost.alpha);
       const CoarseCostToGo a(world, nodes[k].goal, charges, h_bg, load);
-      const CoarseCostToGo b(world, nodes[k].goal, increments, h_bg, load);
       const int start = nodes[k].start, dep = s.uavs[k].departure;
-      const double h = std::max(a.at(start, dep), b.at(start, dep));
+      const double h = a.at(start, dep);
       EXPECT_LE(h, r.uavs[k].cost * (1 + 1e-12)) << k;
       share_sum += h / r.uavs[k].cost;
       share_min = std::min(share_min, h / r.uavs[k].cost);

@@ -14,15 +14,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr float kInfF = std::numeric_limits<float>::infinity();
 }  // namespace
 
-CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load,
-                             const std::vector<double>* increment_over)
-    : k_(block), gamma_(gamma), increments_(increment_over != nullptr) {
+CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load)
+    : k_(block), gamma_(gamma) {
   if (k_ < 1) throw std::invalid_argument("coarse block size must be >= 1");
   bx_ = (world.width() + k_ - 1) / k_;
   by_ = (world.height() + k_ - 1) / k_;
   steps_ = load.time_steps() + k_;  // J^ reads up to K steps past the last one (background there)
-  per_move_ =
-      increments_ || world.scenario().motion.allow_wait ? 0.0 : world.scenario().cost.alpha * world.move_length(0);
+  per_move_ = world.scenario().motion.allow_wait ? 0.0 : world.scenario().cost.alpha * world.move_length(0);
   block_of_.resize(static_cast<std::size_t>(world.node_count()));
   for (int n = 0; n < world.node_count(); ++n)
     block_of_[static_cast<std::size_t>(n)] = (world.node_j(n) / k_) * bx_ + world.node_i(n) / k_;
@@ -35,9 +33,8 @@ CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, d
     if (!world.passable(n)) continue;
     double* row = &own[static_cast<std::size_t>(block_of(n)) * static_cast<std::size_t>(n_bs)];
     const auto list = world.eligible(n);
-    const double over = increments_ ? (*increment_over)[static_cast<std::size_t>(n)] : 0.0;
     for (std::size_t k = 0; k < list.size(); ++k)
-      row[list[k]] = std::min(row[list[k]], term_scale * world.eligible_csig(n, k) - over);
+      row[list[k]] = std::min(row[list[k]], term_scale * world.eligible_csig(n, k));
   }
   start_.assign(n_blocks + 1, 0);
   std::vector<double> around(static_cast<std::size_t>(n_bs));
@@ -69,7 +66,7 @@ CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, d
   attained_.assign(charge_.size(), kNoBs);
   seen_.assign(static_cast<std::size_t>(steps_) * static_cast<std::size_t>(n_bs),
                std::numeric_limits<double>::quiet_NaN());
-  changed_.assign(static_cast<std::size_t>(n_bs), 0);
+  for (auto& c : changed_) c.assign(static_cast<std::size_t>(n_bs), 0);
   update(load, 0, steps_);
 }
 
@@ -77,13 +74,13 @@ CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, d
 // blocks whose charge may have moved are recomputed: where no BS's C_opt
 // fell, a block whose attaining BS kept its C_opt keeps its charge (every
 // other term of its minimum only rose).
-void CoarseCharges::refresh_step(int t, const double* copt, double least) {
+void CoarseCharges::refresh_step(int t, const double* copt, double least, std::vector<char>& changed) {
   const std::size_t n_bs = static_cast<std::size_t>(bs_count_);
   double* seen = &seen_[static_cast<std::size_t>(t) * n_bs];
   bool any = false, all = false;
   for (std::size_t b = 0; b < n_bs; ++b) {
-    changed_[b] = !(copt[b] == seen[b]);
-    any = any || changed_[b];
+    changed[b] = !(copt[b] == seen[b]);
+    any = any || changed[b];
     all = all || !(copt[b] >= seen[b]);  // fell, or never computed (NaN)
   }
   if (!any) return;
@@ -94,7 +91,7 @@ void CoarseCharges::refresh_step(int t, const double* copt, double least) {
   float* row = &charge_[static_cast<std::size_t>(t) * blocks];
   std::uint16_t* attained = &attained_[static_cast<std::size_t>(t) * blocks];
   for (std::size_t b = 0; b < blocks; ++b) {
-    if (!all && (attained[b] == kNoBs || !changed_[attained[b]])) continue;
+    if (!all && (attained[b] == kNoBs || !changed[attained[b]])) continue;
     double best = kInf;
     std::uint16_t by = kNoBs;
     for (std::uint32_t k = start_[b]; k < start_[b + 1]; ++k) {
@@ -108,7 +105,7 @@ void CoarseCharges::refresh_step(int t, const double* copt, double least) {
   std::copy(copt, copt + n_bs, seen);
 }
 
-void CoarseCharges::update(const LoadState& load, int t0, int t1) {
+void CoarseCharges::update(const LoadState& load, int t0, int t1, PairWorker* worker) {
   t0 = std::max(t0, 0);
   t1 = std::min(t1, steps_);
   if (t0 >= t1) return;
@@ -117,9 +114,17 @@ void CoarseCharges::update(const LoadState& load, int t0, int t1) {
   for (double c : background) background_floor = std::min(background_floor, c);
   // From quiet_from on every step sees the background: one value per block.
   const int quiet = std::clamp(load.quiet_from(), t0, t1);
-  for (int t = t0; t < quiet; ++t) refresh_step(t, load.c_opt_row(t), load.min_c_opt(t));
+  // Each step writes only its own rows: two halves of the steps on two threads.
+  auto steps = [&](int from, int to, int part) {
+    for (int t = from; t < to; ++t) refresh_step(t, load.c_opt_row(t), load.min_c_opt(t), changed_[part]);
+  };
+  const int mid = t0 + (quiet - t0) / 2;
+  if (worker != nullptr && quiet - t0 >= kParallelSteps)
+    worker->run([&](int part) { part == 0 ? steps(t0, mid, 0) : steps(mid, quiet, 1); });
+  else
+    steps(t0, quiet, 0);
   if (quiet < t1) {
-    refresh_step(quiet, background.data(), background_floor);
+    refresh_step(quiet, background.data(), background_floor, changed_[0]);
     const std::size_t blocks = static_cast<std::size_t>(block_count()), n_bs = static_cast<std::size_t>(bs_count_);
     const std::size_t q = static_cast<std::size_t>(quiet);
     for (std::size_t t = q + 1; t < static_cast<std::size_t>(t1); ++t) {
@@ -149,12 +154,11 @@ CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges
   if (h_bg_.goal != goal) throw std::invalid_argument("CoarseCostToGo: H_bg of another goal");
   // Layer A-1 stands at or past the last step of the load: background there.
   layers_ = (load.time_steps() + k_ - 1) / k_ + 1;
-  base_.assign(static_cast<std::size_t>(blocks_), charges.increments() ? 0.0f : kInfF);
-  if (!charges.increments())
-    for (int n = 0; n < world.node_count(); ++n) {
-      float& b = base_[static_cast<std::size_t>(charges.block_of(n))];
-      b = std::min(b, round_down_to_float(h_bg_.cost[static_cast<std::size_t>(n)]));
-    }
+  base_.assign(static_cast<std::size_t>(blocks_), kInfF);
+  for (int n = 0; n < world.node_count(); ++n) {
+    float& b = base_[static_cast<std::size_t>(charges.block_of(n))];
+    b = std::min(b, round_down_to_float(h_bg_.cost[static_cast<std::size_t>(n)]));
+  }
   const int bx = charges.blocks_x(), by = charges.blocks_y();
   dmin_.resize(static_cast<std::size_t>(blocks_));
   for (int bj = 0; bj < by; ++bj)
@@ -169,6 +173,7 @@ CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges
     }
   j_.resize(static_cast<std::size_t>(layers_) * static_cast<std::size_t>(blocks_));
   near_.resize(j_.size());
+  row_min_.resize(static_cast<std::size_t>(blocks_));
   // Every layer starts as the base, with its neighbourhood minima.
   std::copy(base_.begin(), base_.end(), j_.begin());
   neighbourhood(0);
@@ -177,7 +182,7 @@ CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges
     std::copy(near_.begin(), near_.begin() + blocks_, near_.begin() + static_cast<std::ptrdiff_t>(a) * blocks_);
   }
   quiet_layer_ = layers_ - 1;
-  update(charges, load, 0, load.time_steps() + k_);
+  update(load, 0, load.time_steps() + k_);
 }
 
 double CoarseCostToGo::terminal(int b, int t, int d) const {
@@ -186,35 +191,58 @@ double CoarseCostToGo::terminal(int b, int t, int d) const {
   return v;
 }
 
-// Layer a from layer a + 1, then its neighbourhood minima.
-void CoarseCostToGo::layer(int a) {
+// Layer a from layer a + 1, then its neighbourhood minima: two passes over
+// rows of blocks (the second needs the first's row minima above and below).
+void CoarseCostToGo::layer(int a, PairWorker* worker, int split_min) {
+  const int by = charges_.blocks_y(), mid = by / 2;
+  if (worker == nullptr || blocks_ < split_min || by < 2) {
+    layer_rows(a, 0, by);
+    neighbourhood_rows(a, 0, by);
+    return;
+  }
+  worker->run([&](int part) { part == 0 ? layer_rows(a, 0, mid) : layer_rows(a, mid, by); });
+  worker->run([&](int part) { part == 0 ? neighbourhood_rows(a, 0, mid) : neighbourhood_rows(a, mid, by); });
+}
+
+void CoarseCostToGo::layer_rows(int a, int j0, int j1) {
   const std::size_t n = static_cast<std::size_t>(blocks_);
+  const std::size_t b0 = static_cast<std::size_t>(j0) * static_cast<std::size_t>(charges_.blocks_x());
+  const std::size_t b1 = static_cast<std::size_t>(j1) * static_cast<std::size_t>(charges_.blocks_x());
   float* out = &j_[static_cast<std::size_t>(a) * n];
   const float* next = &near_[static_cast<std::size_t>(a + 1) * n];
   const int t = a * k_;
-  // The macro step's sum, in double, over whole rows of blocks (vectorised).
-  sum_.assign(n, k_ * charges_.per_move());
-  for (int j = 1; j <= k_; ++j) {
-    const float* w = charges_.step(t + j);
-    for (std::size_t b = 0; b < n; ++b) sum_[b] += static_cast<double>(w[b]);
+  // The macro step's sum, in double, over runs of blocks (vectorised).
+  constexpr std::size_t kRun = 256;
+  double sum[kRun];
+  for (std::size_t r0 = b0; r0 < b1; r0 += kRun) {
+    const std::size_t len = std::min(kRun, b1 - r0);
+    std::fill_n(sum, len, k_ * charges_.per_move());
+    for (int j = 1; j <= k_; ++j) {
+      const float* w = charges_.step(t + j) + r0;
+      for (std::size_t i = 0; i < len; ++i) sum[i] += static_cast<double>(w[i]);
+    }
+    for (std::size_t i = 0; i < len; ++i) out[r0 + i] = round_down_to_float(sum[i] + static_cast<double>(next[r0 + i]));
   }
-  for (std::size_t b = 0; b < n; ++b) out[b] = round_down_to_float(sum_[b] + static_cast<double>(next[b]));
   // Blocks within K - 1 of the goal: the terminal charge; the goal's block: 0.
   for (int b : near_goal_) {
+    if (static_cast<std::size_t>(b) < b0 || static_cast<std::size_t>(b) >= b1) continue;
     const int d = dmin_[static_cast<std::size_t>(b)];
     out[b] = d == 0 ? 0.0f : std::min(out[b], round_down_to_float(terminal(b, t, d)));
   }
-  neighbourhood(a);
+  row_minima(a, j0, j1);
 }
 
-// near_ of layer a: the minimum of J^_a over N(B), by rows then columns.
+// The minimum of J^_a over N(B), by rows then columns.
 void CoarseCostToGo::neighbourhood(int a) {
+  row_minima(a, 0, charges_.blocks_y());
+  neighbourhood_rows(a, 0, charges_.blocks_y());
+}
+
+void CoarseCostToGo::row_minima(int a, int j0, int j1) {
   const std::size_t n = static_cast<std::size_t>(blocks_);
   const float* out = &j_[static_cast<std::size_t>(a) * n];
-  float* nearest = &near_[static_cast<std::size_t>(a) * n];
-  const int bx = charges_.blocks_x(), by = charges_.blocks_y();
-  row_min_.resize(n);
-  for (int j = 0; j < by; ++j) {
+  const int bx = charges_.blocks_x();
+  for (int j = j0; j < j1; ++j) {
     const float* in = out + static_cast<std::size_t>(j) * static_cast<std::size_t>(bx);
     float* r = &row_min_[static_cast<std::size_t>(j) * static_cast<std::size_t>(bx)];
     for (int i = 0; i < bx; ++i) {
@@ -224,7 +252,13 @@ void CoarseCostToGo::neighbourhood(int a) {
       r[i] = m;
     }
   }
-  for (int j = 0; j < by; ++j) {
+}
+
+void CoarseCostToGo::neighbourhood_rows(int a, int j0, int j1) {
+  const std::size_t n = static_cast<std::size_t>(blocks_);
+  float* nearest = &near_[static_cast<std::size_t>(a) * n];
+  const int bx = charges_.blocks_x(), by = charges_.blocks_y();
+  for (int j = j0; j < j1; ++j) {
     const float* mid = &row_min_[static_cast<std::size_t>(j) * static_cast<std::size_t>(bx)];
     const float* up = j > 0 ? mid - bx : mid;
     const float* down = j + 1 < by ? mid + bx : mid;
@@ -233,19 +267,18 @@ void CoarseCostToGo::neighbourhood(int a) {
   }
 }
 
-void CoarseCostToGo::update(const CoarseCharges& charges, const LoadState& load, int from, int changed_until) {
-  (void)charges;
+void CoarseCostToGo::update(const LoadState& load, int from, int changed_until, PairWorker* worker, int split_min) {
   // Aligned layers at or past quiet_from see background load only: their
   // value is the base (set at construction; quiet_from only moves later).
   quiet_layer_ = std::min(layers_ - 1, (load.quiet_from() + k_ - 1) / k_);
   const int hi = std::min(quiet_layer_ - 1, changed_until / k_);
   const int lo = std::max(0, from / k_);
-  for (int a = hi; a >= lo; --a) layer(a);
+  for (int a = hi; a >= lo; --a) layer(a, worker, split_min);
 }
 
 double CoarseCostToGo::block_part(int b, int t) const {
   const int a = (t + k_ - 1) / k_;
-  if (t < 0 || a >= quiet_layer_) return charges_.increments() ? 0.0 : -std::numeric_limits<double>::infinity();
+  if (t < 0 || a >= quiet_layer_) return -std::numeric_limits<double>::infinity();
   const int r = a * k_ - t;
   if (r == 0)
     return static_cast<double>(

@@ -47,20 +47,6 @@
 // w^ and every table computed from older loads stay lower bounds: update()
 // recomputes only the layers a booking changed and the UAV will read.
 //
-// The increment bound. With w_bg(q) the node cost under background load
-// alone and H_bg the static cost to go under it, every path from (p, t)
-// costs sum [alpha*len + w_bg(q)] + sum Delta(q, t'), Delta = w - w_bg >= 0,
-// so J(p, t) >= H_bg(p) + D(p, t) with D any lower bound of the least
-// sum of Delta over paths from (p, t) (a sum of minima is <= the minimum of
-// the sum). D is the aligned table above with lam = 0, base 0 (Delta = 0
-// from quiet_from on) and the coupled charges
-//   Delta^(B, t) = min over b of [sigma'(B, b) + gamma*C_opt(b, t)],
-//   sigma'(B, b) = min over passable q in N(B) eligible to b of [term(q, b) - w_bg(q)],
-// a lower bound of Delta(q, t) for q in N(B): with b* serving q at t,
-// w(q, t) - w_bg(q) = term(q, b*) + gamma*C_opt(b*, t) - w_bg(q). It adds the
-// load's increment to the exact static part where the plain coupled bound
-// loses the fine signal detail, and the two are combined by a maximum.
-//
 // Floating point. Charges are stored as floats rounded down
 // (round_down_to_float), sums are formed in double. The bound is then below
 // the real-number bound up to double rounding (relative ~1e-15 over a few
@@ -70,7 +56,9 @@
 //
 // The cost of one update is the blocks times the changed steps (charges)
 // and times the changed aligned layers (tables): side^2/K^2 x T/K per goal
-// against side^2 x T for an exact table.
+// against side^2 x T for an exact table. Both are split in two halves on
+// two threads (steps for the charges, rows of blocks for a layer), each
+// writing only its own cells, so the result does not depend on the threads.
 #pragma once
 
 #include <algorithm>
@@ -79,6 +67,7 @@
 #include <vector>
 
 #include "stwo/model/optical.hpp"
+#include "stwo/model/parallel.hpp"
 #include "stwo/model/world.hpp"
 #include "stwo/search/heuristic.hpp"
 
@@ -88,13 +77,8 @@ namespace stwo {
 class CoarseCharges {
  public:
   // term_scale: beta for STWO, 0 for Optical-only (planners.hpp). Charges are
-  // computed for every step of `load` (full build). With `increment_over`
-  // (w_bg per node: the node cost under background load) the charges are the
-  // load increments Delta^ instead (see "The increment bound" above) and the
-  // per-move charge is 0.
-  CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load,
-                const std::vector<double>* increment_over = nullptr);
-  bool increments() const { return increments_; }
+  // computed for every step of `load` (full build).
+  CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load);
 
   int block() const { return k_; }
   int blocks_x() const { return bx_; }
@@ -113,18 +97,18 @@ class CoarseCharges {
   }
 
   // Recomputes the charges of steps [t0, t1) from `load` (after a booking
-  // whose steps lie there).
-  void update(const LoadState& load, int t0, int t1);
+  // whose steps lie there), with `worker` (if any) taking half the steps.
+  void update(const LoadState& load, int t0, int t1, PairWorker* worker = nullptr);
 
   double bytes() const;
 
  private:
   static constexpr std::uint16_t kNoBs = 0xFFFF;  // a block no BS serves
-  void refresh_step(int t, const double* copt, double least);
+  static constexpr int kParallelSteps = 8;        // fewer steps are not split
+  void refresh_step(int t, const double* copt, double least, std::vector<char>& changed);
 
   int k_, bx_, by_, steps_, bs_count_ = 0;
   double gamma_, per_move_;
-  bool increments_ = false;
   std::vector<int> block_of_;
   // Per block its (sigma, BS) pairs by ascending sigma: [start[b], start[b+1]).
   std::vector<std::uint32_t> start_;
@@ -133,7 +117,7 @@ class CoarseCharges {
   std::vector<float> charge_;            // [t][block]
   std::vector<std::uint16_t> attained_;  // [t][block]: the BS attaining the charge
   std::vector<double> seen_;             // [t][bs]: the C_opt the charges were computed from
-  std::vector<char> changed_;            // scratch: per BS, C_opt moved since
+  std::vector<char> changed_[2];         // scratch per thread: per BS, C_opt moved since
 };
 
 // The aligned table J^ of one goal and the bound h^(p, t) between aligned steps.
@@ -141,9 +125,7 @@ class CoarseCostToGo {
  public:
   // `background_to_go` is H_bg: static_cost_to_go to `goal` of w(q, t) under
   // background load alone (the node cost at any step from quiet_from on),
-  // kept by the caller, as the charges are, so the block bound and the
-  // increment bound of one goal share it. The table is built in full. With
-  // increment charges the table is D and at() gives H_bg + D.
+  // kept by the caller, as the charges are. The table is built in full.
   CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges, const StaticCostToGo& background_to_go,
                  const LoadState& load);
 
@@ -151,27 +133,34 @@ class CoarseCostToGo {
   int block_of(int node) const { return charges_.block_of(node); }
 
   // Brings the aligned layers that serve steps >= `from` up to the charges
-  // after bookings whose steps all lie before `changed_until`.
-  void update(const CoarseCharges& charges, const LoadState& load, int from, int changed_until);
+  // after bookings whose steps all lie before `changed_until`, with `worker`
+  // (if any) taking half of the rows of each layer of at least `split_min` blocks.
+  void update(const LoadState& load, int from, int changed_until, PairWorker* worker = nullptr,
+              int split_min = kSplitBlocks);
+  // Layers of fewer blocks are not split by default (the hand-over would cost more).
+  static constexpr int kSplitBlocks = 4096;
 
   // h^(p, t) <= J(p, t) (see above).
   double at(int node, int t) const;
   // A block at least K from the goal never takes the terminal charge, so
   // at(p, t) = with_background(block_part(B, t), background_to_go(p)) for
   // every p of it: what the nodes of a block share at t (its macro sum, the
-  // aligned layer; -inf or 0 where the table is past quiet_from).
+  // aligned layer; -inf where the table is past quiet_from).
   bool uniform(int block) const { return dmin_[static_cast<std::size_t>(block)] >= k_; }
   double block_part(int block, int t) const;
-  double with_background(double part, double bg) const {
-    return charges_.increments() ? bg + part : std::max(part, bg);
-  }
+  static double with_background(double part, double bg) { return std::max(part, bg); }
   // The exact static cost to go under background load: H_bg(p) <= J(p, t) for every t.
   double background_to_go(int node) const { return h_bg_.cost[static_cast<std::size_t>(node)]; }
   // The table's own arrays (not the charges, not H_bg).
   double bytes() const;
 
  private:
-  void layer(int a);
+  void layer(int a, PairWorker* worker, int split_min);
+  // Rows [j0, j1) of layer a: its values from layer a + 1, then their minima along rows.
+  void layer_rows(int a, int j0, int j1);
+  // Rows [j0, j1) of near_ for layer a, from the row minima.
+  void neighbourhood_rows(int a, int j0, int j1);
+  void row_minima(int a, int j0, int j1);
   void neighbourhood(int a);
   double terminal(int b, int t, int d) const;
 
@@ -184,7 +173,6 @@ class CoarseCostToGo {
   std::vector<float> base_;     // per block: min over its nodes of H_bg
   std::vector<int> dmin_;       // per block: min Chebyshev distance of its nodes to the goal
   std::vector<int> near_goal_;  // blocks with dmin < K
-  std::vector<double> sum_;     // scratch: one layer's macro sums
   std::vector<float> row_min_;  // scratch: minima along rows
   std::vector<float> j_;        // [a][block]
   std::vector<float> near_;     // [a][block]: min over N(B) of J^_a

@@ -49,15 +49,15 @@ class CoarseCache {
   static int default_block(const World& world);
 
   // `beam`: states per layer of the beam that finds U (0: none, U from the bound).
-  // `threads` (1 or more): the two bounds are kept up to date side by side,
-  // and the DP's layers of at least `parallel_min` states split in two.
+  // `threads` (1 or more): with 2, the charges and tables are brought up to
+  // date in two halves, and the DP's layers of at least `parallel_min` states
+  // split in two, all on one kept second thread.
   CoarseCache(int block, std::size_t beam, int threads = 1, std::size_t parallel_min = RegionDpQuery{}.parallel_min)
       : block_(block), beam_(beam), threads_(std::min(threads, 2)), parallel_min_(parallel_min) {}
 
   // Drops every table (after the load went down: cost.count_own_traffic with a new rate).
   void reset() {
     charges_.reset();
-    increments_.reset();
     goals_.clear();
   }
 
@@ -70,7 +70,7 @@ class CoarseCache {
   // After a booking whose steps are [departure, arrival] added traffic.
   void after_booking(const LoadState& load, int departure, int arrival) {
     if (!charges_) return;
-    both([&](int k) { (k == 0 ? charges_ : increments_)->update(load, departure, arrival + 1); });
+    charges_->update(load, departure, arrival + 1, worker());
     for (auto& [goal, entry] : goals_) entry.changed_until = std::max(entry.changed_until, arrival + 1);
   }
 
@@ -83,41 +83,38 @@ class CoarseCache {
 
  private:
   struct GoalEntry {
-    StaticCostToGo background_to_go;            // H_bg, shared by the two bounds
-    std::unique_ptr<CoarseCostToGo> table;      // the block bound
-    std::unique_ptr<CoarseCostToGo> increment;  // H_bg + the load-increment bound
+    StaticCostToGo background_to_go;        // H_bg
+    std::unique_ptr<CoarseCostToGo> table;  // the block bound
     int changed_until = 0;
     std::uint64_t used = 0;
   };
   std::uint64_t uses_ = 0;
-  // h of the DP: max(plain, h^, H_bg + D), the three admissible bounds,
-  // with each uniform block's parts of the two coarse bounds kept per calling
-  // part for the step in hand (a block's 16-100 nodes share them, so they
-  // are summed once instead of once per node; coarse_bound.hpp).
+  // h of the DP: max(plain, h^), two admissible bounds (h^ includes H_bg),
+  // with each uniform block's part of h^ kept per calling part for the step
+  // in hand (a block's 16-100 nodes share it, so it is summed once instead
+  // of once per node; coarse_bound.hpp).
   struct Memo {
     int t;
-    double table, increment;
+    double table;
   };
   class Guide {
    public:
-    Guide(const Heuristic& plain, const CoarseCostToGo& table, const CoarseCostToGo& increment, int blocks,
-          std::vector<Memo> (&memo)[2])
-        : plain_(plain), table_(table), increment_(increment), memo_(memo) {
-      for (auto& m : memo_) m.assign(static_cast<std::size_t>(blocks), Memo{std::numeric_limits<int>::min(), 0, 0});
+    Guide(const Heuristic& plain, const CoarseCostToGo& table, int blocks, std::vector<Memo> (&memo)[2])
+        : plain_(plain), table_(table), memo_(memo) {
+      for (auto& m : memo_) m.assign(static_cast<std::size_t>(blocks), Memo{std::numeric_limits<int>::min(), 0});
     }
     double operator()(int node, int t, int part) const {
       const double simple = plain_.simple(node, t);
       const int b = table_.block_of(node);
-      if (!table_.uniform(b)) return std::max({simple, table_.at(node, t), increment_.at(node, t)});
+      if (!table_.uniform(b)) return std::max(simple, table_.at(node, t));
       Memo& m = memo_[part][static_cast<std::size_t>(b)];
-      if (m.t != t) m = {t, table_.block_part(b, t), increment_.block_part(b, t)};
-      const double bg = table_.background_to_go(node);  // the two bounds share H_bg (GoalEntry)
-      return std::max({simple, table_.with_background(m.table, bg), increment_.with_background(m.increment, bg)});
+      if (m.t != t) m = {t, table_.block_part(b, t)};
+      return std::max(simple, CoarseCostToGo::with_background(m.table, table_.background_to_go(node)));
     }
 
    private:
     const Heuristic& plain_;
-    const CoarseCostToGo &table_, &increment_;
+    const CoarseCostToGo& table_;
     std::vector<Memo> (&memo_)[2];
   };
   std::vector<Memo> memo_[2];
@@ -134,21 +131,24 @@ class CoarseCache {
   template <class Policy>
   std::vector<double> background_costs(const World& world, const Policy& policy, const LoadState& load) const;
 
-  // f(0) and f(1), on two threads when threads_ > 1 (each touches one bound's data).
-  template <class F>
-  void both(F&& f) const {
-    parallel_slices(2, threads_, [&](long long b, long long e, int) {
-      for (long long k = b; k < e; ++k) f(static_cast<int>(k));
-    });
+  // The kept second thread (nullptr with one thread), shared with the DP.
+  PairWorker* worker() {
+    if (threads_ < 2) return nullptr;
+    if (!worker_) {
+      worker_ = std::make_unique<PairWorker>();
+      dp_.share_worker(worker_.get());
+    }
+    return worker_.get();
   }
 
   int block_;
   std::size_t beam_;
   int threads_;
   std::size_t parallel_min_;
-  std::unique_ptr<CoarseCharges> charges_, increments_;
+  std::unique_ptr<CoarseCharges> charges_;
   std::vector<double> background_;  // w_bg per node
   std::map<int, GoalEntry> goals_;
+  std::unique_ptr<PairWorker> worker_;  // declared before dp_: it outlives the DP's use of it
   RegionDp dp_;
 };
 
@@ -173,15 +173,10 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
                                const StaticCostToGo& to_goal, const Heuristic& plain, int start, int departure,
                                int horizon) {
   if (block_ <= 0) block_ = default_block(world);
+  worker();  // the DP shares it from the first UAV on
   if (!charges_) {
     background_ = background_costs(world, policy, load);
-    both([&](int k) {
-      if (k == 0)
-        charges_ = std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load);
-      else
-        increments_ =
-            std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load, &background_);
-    });
+    charges_ = std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load);
   }
   if (!goals_.count(to_goal.goal) && goals_.size() >= kMaxGoals) {
     auto oldest = goals_.begin();  // least recently used goal table goes
@@ -193,18 +188,14 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   entry.used = ++uses_;
   if (!entry.table) {
     entry.background_to_go = static_cost_to_go(world, to_goal.goal, background_, world.scenario().cost.alpha);
-    both([&](int k) {
-      (k == 0 ? entry.table : entry.increment) = std::make_unique<CoarseCostToGo>(
-          world, to_goal.goal, k == 0 ? *charges_ : *increments_, entry.background_to_go, load);
-    });
+    entry.table = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *charges_, entry.background_to_go, load);
   } else if (entry.changed_until > 0) {
-    both([&](int k) {
-      (k == 0 ? entry.table : entry.increment)
-          ->update(k == 0 ? *charges_ : *increments_, load, departure, entry.changed_until);
-    });
+    // Table layers split from 4 x the DP's threshold in blocks (4 096 by default; tests force splits).
+    const std::size_t split = std::min<std::size_t>(4 * parallel_min_, CoarseCostToGo::kSplitBlocks);
+    entry.table->update(load, departure, entry.changed_until, worker(), static_cast<int>(split));
   }
   entry.changed_until = 0;
-  const Guide bound(plain, *entry.table, *entry.increment, charges_->block_count(), memo_);
+  const Guide bound(plain, *entry.table, charges_->block_count(), memo_);
 
   CoarseSolve out;
   out.bound = bound(start, departure, 0);

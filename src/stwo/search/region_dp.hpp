@@ -115,6 +115,9 @@ class RegionDp {
   template <class Policy, class Bound>
   RegionDpResult run(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                      const RegionDpQuery& q);
+  // The second thread of split layers: `shared` (kept by the caller, idle
+  // between runs), or one of its own, started on the first split layer.
+  void share_worker(PairWorker* shared) { worker_ = shared; }
 
  private:
   // A state kept for the path: its node and its predecessor's index (-1: the start).
@@ -177,8 +180,13 @@ class RegionDp {
   std::vector<double> g_;  // the current layer's g, by position in it
   std::size_t begin_ = 0;  // the current layer's first link
   Part parts_[2];
-  std::unique_ptr<PairWorker> worker_;  // started on the first split layer
-  std::unique_ptr<RegionDp> sub_;       // runs the beams that lower U
+  PairWorker& worker() {
+    if (worker_ == nullptr) own_worker_ = std::make_unique<PairWorker>(), worker_ = own_worker_.get();
+    return *worker_;
+  }
+  PairWorker* worker_ = nullptr;
+  std::unique_ptr<PairWorker> own_worker_;
+  std::unique_ptr<RegionDp> sub_;  // runs the beams that lower U (on the same worker)
 };
 
 inline void RegionDp::Part::begin_layer(std::size_t n_nodes) {
@@ -304,8 +312,7 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
     if (q.threads > 1 && end - begin_ >= std::max<std::size_t>(q.parallel_min, 2)) {
       parts_[1].begin_layer(n_nodes);
       const std::size_t mid = begin_ + (end - begin_) / 2;
-      if (!worker_) worker_ = std::make_unique<PairWorker>();
-      worker_->run([&](int k) {
+      worker().run([&](int k) {
         if (k == 0)
           expand(world, policy, h, to_goal, q, tau, limit, begin_, mid, 0);
         else
@@ -386,7 +393,10 @@ std::size_t RegionDp::tighten(const World& world, const Policy& policy, const Bo
   top.reserve(links_.size() - begin_);
   for (std::size_t e = begin_; e < links_.size(); ++e) top.push_back({g_[e - begin_], links_[e].node, -1});
   keep_least_f(top, width);
-  if (!sub_) sub_ = std::make_unique<RegionDp>();
+  if (!sub_) {
+    sub_ = std::make_unique<RegionDp>();
+    if (q.threads > 1) sub_->share_worker(&worker());
+  }
   sub_->links_.clear();
   sub_->g_.clear();
   for (const Candidate& c : top) {
