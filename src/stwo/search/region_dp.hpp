@@ -149,23 +149,25 @@ class RegionDp {
     std::vector<std::unique_ptr<Link[]>> chunks_;
     std::size_t size_ = 0;
   };
-  // Per node, for the layer being filled: its w and h there and its candidate.
+  // Per node, for the layer being filled: its w and h there and the least g
+  // offered so far, with the state that offered it.
   struct Touch {
     std::uint32_t stamp;  // == Part::current when set for this layer
-    std::int32_t index;   // candidate in Part::next, -1 when none passed the test yet
-    double w, h;
+    std::int32_t parent;
+    double g, w, h;
   };
-  // What one slice of a layer offers the next layer.
+  // What one slice of a layer offers the next layer: the nodes it touched,
+  // in the order it first touched them, each with its least g.
   struct Part {
     std::vector<Touch> touch;
     std::uint32_t current = 0;
-    std::vector<Candidate> next;
-    double least_failed = std::numeric_limits<double>::infinity();
+    std::vector<std::int32_t> touched;
+    std::vector<Candidate> next;  // part 0 only: the layer's states that pass the test
     void begin_layer(std::size_t n_nodes);
   };
   template <class Policy, class Bound>
   void expand(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
-              const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, int k);
+              const RegionDpQuery& q, int tau, std::size_t begin, std::size_t end, int k);
   template <class Policy, class Bound>
   RegionDpResult run_layers(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                             const RegionDpQuery& q);
@@ -174,6 +176,7 @@ class RegionDp {
                       const RegionDpQuery& q, int layer, std::size_t width, double& limit, RegionDpResult& out);
   void drop_above(double limit);
   void merge_second_part();
+  double keep_passing(double limit);
   void keep_least_f(std::vector<Candidate>& states, std::size_t m) const;
 
   Links links_;
@@ -191,36 +194,51 @@ class RegionDp {
 
 inline void RegionDp::Part::begin_layer(std::size_t n_nodes) {
   if (touch.size() != n_nodes) {
-    touch.assign(n_nodes, Touch{0, -1, 0.0, 0.0});
+    touch.assign(n_nodes, Touch{0, -1, 0.0, 0.0, 0.0});
     current = 0;
   }
   if (++current == 0) {  // stamps wrapped: clear them once
     for (Touch& x : touch) x.stamp = 0;
     current = 1;
   }
+  touched.clear();
   next.clear();
-  least_failed = std::numeric_limits<double>::infinity();
 }
 
+// The second half's touches into the first's: a node keeps the first half's
+// g unless the second offers a strictly lower one; nodes only the second
+// half touched follow in its order. One thread touches in exactly this order.
 inline void RegionDp::merge_second_part() {
   Part& a = parts_[0];
   const Part& b = parts_[1];
-  for (const Candidate& c : b.next) {
-    Touch& x = a.touch[static_cast<std::size_t>(c.node)];
+  for (const std::int32_t n : b.touched) {
+    const Touch& y = b.touch[static_cast<std::size_t>(n)];
+    Touch& x = a.touch[static_cast<std::size_t>(n)];
     if (x.stamp != a.current) {
-      x = b.touch[static_cast<std::size_t>(c.node)];
+      x = y;
       x.stamp = a.current;
-      x.index = -1;
-    }
-    if (x.index < 0) {
-      x.index = static_cast<std::int32_t>(a.next.size());
-      a.next.push_back(c);
-    } else if (c.g < a.next[static_cast<std::size_t>(x.index)].g) {
-      a.next[static_cast<std::size_t>(x.index)].g = c.g;
-      a.next[static_cast<std::size_t>(x.index)].parent = c.parent;
+      a.touched.push_back(n);
+    } else if (y.g < x.g) {
+      x.g = y.g;
+      x.parent = y.parent;
     }
   }
-  a.least_failed = std::min(a.least_failed, b.least_failed);
+}
+
+// The next layer: the touched nodes whose least g passes g + h <= limit, in
+// touch order. Returns the least g + h of those that fail.
+inline double RegionDp::keep_passing(double limit) {
+  Part& a = parts_[0];
+  double least_failed = std::numeric_limits<double>::infinity();
+  for (const std::int32_t n : a.touched) {
+    const Touch& x = a.touch[static_cast<std::size_t>(n)];
+    const double f = x.g + x.h;
+    if (f <= limit)
+      a.next.push_back({x.g, n, x.parent});
+    else
+      least_failed = std::min(least_failed, f);
+  }
+  return least_failed;
 }
 
 // Keeps the m states of least g + h (h of the layer just built), if more.
@@ -235,7 +253,7 @@ inline void RegionDp::keep_least_f(std::vector<Candidate>& states, std::size_t m
 
 template <class Policy, class Bound>
 void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
-                      const RegionDpQuery& q, int tau, double limit, std::size_t begin, std::size_t end, int k) {
+                      const RegionDpQuery& q, int tau, std::size_t begin, std::size_t end, int k) {
   Part& part = parts_[k];
   const double alpha = world.scenario().cost.alpha;
   const int last_move = q.allow_wait ? kWait : kMoveCount - 1;
@@ -252,24 +270,18 @@ void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, 
       Touch& x = part.touch[nq];
       if (x.stamp != part.current) {  // first offer this layer: w, and h (+inf when it cannot arrive in time)
         x.stamp = part.current;
-        x.index = -1;
+        x.parent = -1;
+        x.g = std::numeric_limits<double>::infinity();
         const bool in_time = tau + 1 + to_goal.steps[nq] <= q.horizon;
         x.w = in_time ? policy.serve(n, t_next).cost : 0.0;
         x.h = !in_time ? std::numeric_limits<double>::infinity() : n == q.goal ? 0.0 : h(n, t_next, k);
+        part.touched.push_back(n);
       }
+      // The least g, the earliest offer among equals (a select, not a branch).
       const double g = g0 + (alpha * world.move_length(m) + x.w);
-      const double f = g + x.h;
-      if (!(f <= limit)) {
-        part.least_failed = std::min(part.least_failed, f);
-        continue;
-      }
-      if (x.index < 0) {
-        x.index = static_cast<std::int32_t>(part.next.size());
-        part.next.push_back({g, n, static_cast<std::int32_t>(e)});
-      } else if (g < part.next[static_cast<std::size_t>(x.index)].g) {
-        part.next[static_cast<std::size_t>(x.index)].g = g;
-        part.next[static_cast<std::size_t>(x.index)].parent = static_cast<std::int32_t>(e);
-      }
+      const bool better = g < x.g;
+      x.g = better ? g : x.g;
+      x.parent = better ? static_cast<std::int32_t>(e) : x.parent;
     }
   }
 }
@@ -314,23 +326,20 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
       const std::size_t mid = begin_ + (end - begin_) / 2;
       worker().run([&](int k) {
         if (k == 0)
-          expand(world, policy, h, to_goal, q, tau, limit, begin_, mid, 0);
+          expand(world, policy, h, to_goal, q, tau, begin_, mid, 0);
         else
-          expand(world, policy, h, to_goal, q, tau, limit, mid, end, 1);
+          expand(world, policy, h, to_goal, q, tau, mid, end, 1);
       });
       merge_second_part();
     } else {
-      expand(world, policy, h, to_goal, q, tau, limit, begin_, end, 0);
+      expand(world, policy, h, to_goal, q, tau, begin_, end, 0);
     }
-    least_failed = std::min(least_failed, a.least_failed);
+    least_failed = std::min(least_failed, keep_passing(limit));
     const Touch& goal = a.touch[static_cast<std::size_t>(q.goal)];
-    if (goal.stamp == a.current && goal.index >= 0) {
-      const Candidate& at = a.next[static_cast<std::size_t>(goal.index)];
-      if (at.g < best_cost) {
-        best = at.parent;  // previous layers never move
-        best_cost = at.g;
-        limit = std::min(limit, best_cost);
-      }
+    if (goal.stamp == a.current && goal.g <= limit && goal.g < best_cost) {
+      best = goal.parent;  // previous layers never move
+      best_cost = goal.g;
+      limit = std::min(limit, best_cost);
     }
     if (q.beam > 0) keep_least_f(a.next, q.beam);
     begin_ = end;
