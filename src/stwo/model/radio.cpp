@@ -44,7 +44,4 @@ double rsrp_dbm(double p0_dbm, double distance_m, bool blocked, double block_los
   return p0_dbm - 20.0 * std::log10(std::max(distance_m, 1.0)) - (blocked ? block_loss_db : 0.0);
 }
 
-// Eq. (4)
-double signal_cost(double rsrp_target_dbm, double rsrp) { return std::max(0.0, rsrp_target_dbm - rsrp); }
-
 }  // namespace stwo

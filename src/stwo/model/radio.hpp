@@ -1,6 +1,8 @@
 // Radio model: line of sight, RSRP (Eq. 3) and the RSRP deficit C_sig (Eq. 4).
 #pragma once
 
+#include <algorithm>
+
 #include "stwo/model/scenario.hpp"
 
 namespace stwo {
@@ -25,7 +27,7 @@ bool line_of_sight_blocked(const Point3& uav, const Point3& bs, const std::vecto
 // Eq. (3): RSRP = P0 - 20 log10(max(d, 1 m)) - L_block * [blocked].
 double rsrp_dbm(double p0_dbm, double distance_m, bool blocked, double block_loss_db);
 
-// Eq. (4): C_sig = max(0, RSRP_tar - RSRP).
-double signal_cost(double rsrp_target_dbm, double rsrp);
+// Eq. (4): C_sig = max(0, RSRP_tar - RSRP). Inline: the planners' inner loops call it per eligible BS.
+inline double signal_cost(double rsrp_target_dbm, double rsrp) { return std::max(0.0, rsrp_target_dbm - rsrp); }
 
 }  // namespace stwo
