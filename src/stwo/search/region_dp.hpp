@@ -48,18 +48,22 @@
 // region is small never runs one.
 //
 // Two threads. A large layer (q.parallel_min states or more) is split into
-// its first and second half, each expanded into its own candidates with its
-// own per-node stamps, and the halves merged: a node keeps the first half's
-// candidate unless the second half offers a strictly lower g, and the nodes
-// only the second half reached follow the first half's in their own order.
-// That is exactly what one thread does (it expands the first half before
-// the second, keeps the earliest of equal g and appends each node when it
-// first passes), so the layer, its order and every tie are the same for any
-// thread count; the least failed g + h is a minimum over the same offers.
+// its first and second half, each expanded with its own per-node stamps into
+// its touched nodes (in first-touch order, each with its least g), and the
+// halves merged: a node keeps the first half's g unless the second half
+// offers a strictly lower one, and the nodes only the second half touched
+// follow the first half's in their own order. That is exactly what one
+// thread does (it expands the first half before the second, keeps the
+// earliest of equal g and lists each node when first touched); the test
+// g + h <= U' then runs once per node on the merged layer, so the layer, its
+// order, every tie and the least failed g + h (a minimum over nodes' least g:
+// the argument of (1)-(2) needs only P*'s states) are the same for any
+// thread count.
 //
 // Work and memory are the visited states (8 bytes each for the path, plus
 // g for the two layers in hand), released or reused after the UAV; per layer
-// one dense stamp per node holds each touched node's w and h, so no hashing.
+// one dense stamp per node holds each touched node's w, h and least g, so no
+// hashing, and an offer is a select, not a branch.
 #pragma once
 
 #include <algorithm>
