@@ -14,7 +14,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr float kInfF = std::numeric_limits<float>::infinity();
 }  // namespace
 
-CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load)
+CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load,
+                             PairWorker* worker)
     : k_(block), gamma_(gamma) {
   if (k_ < 1) throw std::invalid_argument("coarse block size must be >= 1");
   bx_ = (world.width() + k_ - 1) / k_;
@@ -67,7 +68,7 @@ CoarseCharges::CoarseCharges(const World& world, int block, double term_scale, d
   seen_.assign(static_cast<std::size_t>(steps_) * static_cast<std::size_t>(n_bs),
                std::numeric_limits<double>::quiet_NaN());
   for (auto& c : changed_) c.assign(static_cast<std::size_t>(n_bs), 0);
-  update(load, 0, steps_);
+  update(load, 0, steps_, worker);
 }
 
 // Step t's charges from the C_opt row `copt` (least: its minimum). Only the
@@ -142,7 +143,7 @@ double CoarseCharges::bytes() const {
 }
 
 CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges,
-                               const StaticCostToGo& background_to_go, const LoadState& load)
+                               const StaticCostToGo& background_to_go, const LoadState& load, PairWorker* worker)
     : world_(world),
       charges_(charges),
       goal_(goal),
@@ -182,7 +183,7 @@ CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges
     std::copy(near_.begin(), near_.begin() + blocks_, near_.begin() + static_cast<std::ptrdiff_t>(a) * blocks_);
   }
   quiet_layer_ = layers_ - 1;
-  update(load, 0, load.time_steps() + k_);
+  update(load, 0, load.time_steps() + k_, worker);
 }
 
 double CoarseCostToGo::terminal(int b, int t, int d) const {

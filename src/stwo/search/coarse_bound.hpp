@@ -77,8 +77,9 @@ namespace stwo {
 class CoarseCharges {
  public:
   // term_scale: beta for STWO, 0 for Optical-only (planners.hpp). Charges are
-  // computed for every step of `load` (full build).
-  CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load);
+  // computed for every step of `load` (full build; `worker`, if any, takes half the steps).
+  CoarseCharges(const World& world, int block, double term_scale, double gamma, const LoadState& load,
+                PairWorker* worker = nullptr);
 
   int block() const { return k_; }
   int blocks_x() const { return bx_; }
@@ -125,9 +126,10 @@ class CoarseCostToGo {
  public:
   // `background_to_go` is H_bg: static_cost_to_go to `goal` of w(q, t) under
   // background load alone (the node cost at any step from quiet_from on),
-  // kept by the caller, as the charges are. The table is built in full.
+  // kept by the caller, as the charges are. The table is built in full
+  // (`worker`, if any, takes half the rows of each layer, as in update()).
   CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges, const StaticCostToGo& background_to_go,
-                 const LoadState& load);
+                 const LoadState& load, PairWorker* worker = nullptr);
 
   int goal() const { return goal_; }
   int block_of(int node) const { return charges_.block_of(node); }

@@ -176,7 +176,7 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   worker();  // the DP shares it from the first UAV on
   if (!charges_) {
     background_ = background_costs(world, policy, load);
-    charges_ = std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load);
+    charges_ = std::make_unique<CoarseCharges>(world, block_, policy.term_scale(), policy.gamma(), load, worker());
   }
   if (!goals_.count(to_goal.goal) && goals_.size() >= kMaxGoals) {
     auto oldest = goals_.begin();  // least recently used goal table goes
@@ -188,7 +188,8 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   entry.used = ++uses_;
   if (!entry.table) {
     entry.background_to_go = static_cost_to_go(world, to_goal.goal, background_, world.scenario().cost.alpha);
-    entry.table = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *charges_, entry.background_to_go, load);
+    entry.table =
+        std::make_unique<CoarseCostToGo>(world, to_goal.goal, *charges_, entry.background_to_go, load, worker());
   } else if (entry.changed_until > 0) {
     // Table layers split from 4 x the DP's threshold in blocks (4 096 by default; tests force splits).
     const std::size_t split = std::min<std::size_t>(4 * parallel_min_, CoarseCostToGo::kSplitBlocks);
