@@ -107,20 +107,18 @@ TEST(Coarse, BlockPartsGiveEachNodesBoundOnUniformBlocks) {
     const StaticCostToGo h_bg = static_cost_to_go(world, goal, bg, s.cost.alpha);
     for (int block : {2, 3}) {
       const CoarseCharges charges(world, block, s.cost.beta, s.cost.gamma, load);
-      {
-        const CoarseCostToGo table(world, goal, charges, h_bg, load);
-        for (int p = 0; p < world.node_count(); ++p) {
-          if (!world.passable(p)) continue;
-          const int b = table.block_of(p);
-          if (!table.uniform(b)) {
-            ++near;
-            continue;
-          }
-          ++uniform;
-          for (int t = -1; t < time_steps_needed(world); ++t)
-            ASSERT_EQ(table.at(p, t), table.with_background(table.block_part(b, t), table.background_to_go(p)))
-                << "seed " << seed << " block " << block << " node " << p << " t " << t;
+      const CoarseCostToGo table(world, goal, charges, h_bg, load);
+      for (int p = 0; p < world.node_count(); ++p) {
+        if (!world.passable(p)) continue;
+        const int b = table.block_of(p);
+        if (!table.uniform(b)) {
+          ++near;
+          continue;
         }
+        ++uniform;
+        for (int t = -1; t < time_steps_needed(world); ++t)
+          ASSERT_EQ(table.at(p, t), table.with_background(table.block_part(b, t), table.background_to_go(p)))
+              << "seed " << seed << " block " << block << " node " << p << " t " << t;
       }
     }
   }
