@@ -143,7 +143,8 @@ double CoarseCharges::bytes() const {
 }
 
 CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges,
-                               const StaticCostToGo& background_to_go, const LoadState& load, PairWorker* worker)
+                               const StaticCostToGo& background_to_go, const LoadState& load, PairWorker* worker,
+                               int split_min)
     : world_(world),
       charges_(charges),
       goal_(goal),
@@ -183,7 +184,7 @@ CoarseCostToGo::CoarseCostToGo(const World& world, int goal, const CoarseCharges
     std::copy(near_.begin(), near_.begin() + blocks_, near_.begin() + static_cast<std::ptrdiff_t>(a) * blocks_);
   }
   quiet_layer_ = layers_ - 1;
-  update(load, 0, load.time_steps() + k_, worker);
+  update(load, 0, load.time_steps() + k_, worker, split_min);
 }
 
 double CoarseCostToGo::terminal(int b, int t, int d) const {

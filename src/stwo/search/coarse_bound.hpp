@@ -129,7 +129,7 @@ class CoarseCostToGo {
   // kept by the caller, as the charges are. The table is built in full
   // (`worker`, if any, takes half the rows of each layer, as in update()).
   CoarseCostToGo(const World& world, int goal, const CoarseCharges& charges, const StaticCostToGo& background_to_go,
-                 const LoadState& load, PairWorker* worker = nullptr);
+                 const LoadState& load, PairWorker* worker = nullptr, int split_min = kSplitBlocks);
 
   int goal() const { return goal_; }
   int block_of(int node) const { return charges_.block_of(node); }

@@ -53,7 +53,12 @@ class CoarseCache {
   // date in two halves, and the DP's layers of at least `parallel_min` states
   // split in two, all on one kept second thread.
   CoarseCache(int block, std::size_t beam, int threads = 1, std::size_t parallel_min = RegionDpQuery{}.parallel_min)
-      : block_(block), beam_(beam), threads_(std::min(threads, 2)), parallel_min_(parallel_min) {}
+      : block_(block),
+        beam_(beam),
+        threads_(std::min(threads, 2)),
+        parallel_min_(parallel_min),
+        // Table layers split from 4 x the DP's threshold in blocks (4 096 by default; tests force splits).
+        table_split_(static_cast<int>(std::min<std::size_t>(4 * parallel_min, CoarseCostToGo::kSplitBlocks))) {}
 
   // Drops every table (after the load went down: cost.count_own_traffic with a new rate).
   void reset() {
@@ -145,6 +150,7 @@ class CoarseCache {
   std::size_t beam_;
   int threads_;
   std::size_t parallel_min_;
+  int table_split_;  // blocks from which a table layer is split over the worker
   std::unique_ptr<CoarseCharges> charges_;
   std::vector<double> background_;  // w_bg per node
   std::map<int, GoalEntry> goals_;
@@ -188,12 +194,10 @@ CoarseSolve CoarseCache::solve(const World& world, const Policy& policy, const L
   entry.used = ++uses_;
   if (!entry.table) {
     entry.background_to_go = static_cost_to_go(world, to_goal.goal, background_, world.scenario().cost.alpha);
-    entry.table =
-        std::make_unique<CoarseCostToGo>(world, to_goal.goal, *charges_, entry.background_to_go, load, worker());
+    entry.table = std::make_unique<CoarseCostToGo>(world, to_goal.goal, *charges_, entry.background_to_go, load,
+                                                   worker(), table_split_);
   } else if (entry.changed_until > 0) {
-    // Table layers split from 4 x the DP's threshold in blocks (4 096 by default; tests force splits).
-    const std::size_t split = std::min<std::size_t>(4 * parallel_min_, CoarseCostToGo::kSplitBlocks);
-    entry.table->update(load, departure, entry.changed_until, worker(), static_cast<int>(split));
+    entry.table->update(load, departure, entry.changed_until, worker(), table_split_);
   }
   entry.changed_until = 0;
   const Guide bound(plain, *entry.table, charges_->block_count(), memo_);
