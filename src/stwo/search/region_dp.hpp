@@ -58,7 +58,10 @@
 // g + h <= U' then runs once per node on the merged layer, so the layer, its
 // order, every tie and the least failed g + h (a minimum over nodes' least g:
 // the argument of (1)-(2) needs only P*'s states) are the same for any
-// thread count.
+// thread count. The merge and the test run on the two threads too, each over
+// its own half's touched nodes (keep_passing_half): the first half's nodes
+// with both halves' least g, then the nodes only the second half touched;
+// concatenated, that is the one-thread layer in its order.
 //
 // Work and memory are the visited states (8 bytes each for the path, plus
 // g for the two layers in hand), released or reused after the UAV; per layer
@@ -179,8 +182,8 @@ class RegionDp {
   std::size_t tighten(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                       const RegionDpQuery& q, int layer, std::size_t width, double& limit, RegionDpResult& out);
   void drop_above(double limit);
-  void merge_second_part();
   double keep_passing(double limit);
+  double keep_passing_half(int k, double limit);
   void keep_least_f(std::vector<Candidate>& states, std::size_t m) const;
 
   Links links_;
@@ -209,24 +212,44 @@ inline void RegionDp::Part::begin_layer(std::size_t n_nodes) {
   next.clear();
 }
 
-// The second half's touches into the first's: a node keeps the first half's
-// g unless the second offers a strictly lower one; nodes only the second
-// half touched follow in its order. One thread touches in exactly this order.
-inline void RegionDp::merge_second_part() {
+// The next layer of a split layer, each half on its own thread: the nodes
+// the first half touched with the least g of both halves (the first's unless
+// the second offers a strictly lower one), then the nodes only the second
+// half touched, in its order, copied into the first half's touches (their
+// w and h are read there later). One thread touches in exactly this order.
+// Each thread writes only its own nodes' entries and reads the other's
+// stamps and values, which the layer's expansion left fixed. Returns the
+// least g + h of the nodes that fail g + h <= limit.
+inline double RegionDp::keep_passing_half(int k, double limit) {
   Part& a = parts_[0];
-  const Part& b = parts_[1];
-  for (const std::int32_t n : b.touched) {
-    const Touch& y = b.touch[static_cast<std::size_t>(n)];
-    Touch& x = a.touch[static_cast<std::size_t>(n)];
-    if (x.stamp != a.current) {
-      x = y;
-      x.stamp = a.current;
-      a.touched.push_back(n);
-    } else if (y.g < x.g) {
-      x.g = y.g;
-      x.parent = y.parent;
+  Part& b = parts_[1];
+  double least_failed = std::numeric_limits<double>::infinity();
+  if (k == 0) {
+    for (const std::int32_t n : a.touched) {
+      Touch& x = a.touch[static_cast<std::size_t>(n)];
+      const Touch& y = b.touch[static_cast<std::size_t>(n)];
+      if (y.stamp == b.current && y.g < x.g) x.g = y.g, x.parent = y.parent;
+      const double f = x.g + x.h;
+      if (f <= limit)
+        a.next.push_back({x.g, n, x.parent});
+      else
+        least_failed = std::min(least_failed, f);
     }
+    return least_failed;
   }
+  for (const std::int32_t n : b.touched) {
+    Touch& x = a.touch[static_cast<std::size_t>(n)];
+    if (x.stamp == a.current) continue;  // the first half's node: its thread decides it
+    const Touch& y = b.touch[static_cast<std::size_t>(n)];
+    x = y;
+    x.stamp = a.current;
+    const double f = y.g + y.h;
+    if (f <= limit)
+      b.next.push_back({y.g, n, y.parent});
+    else
+      least_failed = std::min(least_failed, f);
+  }
+  return least_failed;
 }
 
 // The next layer: the touched nodes whose least g passes g + h <= limit, in
@@ -315,32 +338,45 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
   Part& a = parts_[0];
   for (int tau = 0; tau < q.horizon && begin_ < end; ++tau) {
     a.begin_layer(n_nodes);
-    if (q.threads > 1 && end - begin_ >= std::max<std::size_t>(q.parallel_min, 2)) {
-      parts_[1].begin_layer(n_nodes);
+    const bool split = q.threads > 1 && end - begin_ >= std::max<std::size_t>(q.parallel_min, 2);
+    Part& b = parts_[1];
+    if (split) {
+      b.begin_layer(n_nodes);
       const std::size_t mid = begin_ + (end - begin_) / 2;
+      double failed[2];
       worker().run([&](int k) {
         if (k == 0)
           expand(world, policy, h, to_goal, q, tau, begin_, mid, 0);
         else
           expand(world, policy, h, to_goal, q, tau, mid, end, 1);
       });
-      merge_second_part();
+      worker().run([&](int k) { failed[k] = keep_passing_half(k, limit); });
+      least_failed = std::min({least_failed, failed[0], failed[1]});
     } else {
       expand(world, policy, h, to_goal, q, tau, begin_, end, 0);
+      least_failed = std::min(least_failed, keep_passing(limit));
     }
-    least_failed = std::min(least_failed, keep_passing(limit));
     const Touch& goal = a.touch[static_cast<std::size_t>(q.goal)];
     if (goal.stamp == a.current && goal.g <= limit && goal.g < best_cost) {
       best = goal.parent;  // previous layers never move
       best_cost = goal.g;
       limit = std::min(limit, best_cost);
     }
+    if (split && q.beam > 0) {  // the beam selects over the whole layer
+      a.next.insert(a.next.end(), b.next.begin(), b.next.end());
+      b.next.clear();
+    }
     if (q.beam > 0) keep_least_f(a.next, q.beam);
     begin_ = end;
-    g_.resize(a.next.size());
-    for (std::size_t k = 0; k < a.next.size(); ++k) {
+    const std::size_t n0 = a.next.size(), n1 = split ? b.next.size() : 0;
+    g_.resize(n0 + n1);
+    for (std::size_t k = 0; k < n0; ++k) {
       links_.push_back({a.next[k].node, a.next[k].parent});
       g_[k] = a.next[k].g;
+    }
+    for (std::size_t k = 0; k < n1; ++k) {
+      links_.push_back({b.next[k].node, b.next[k].parent});
+      g_[n0 + k] = b.next[k].g;
     }
     end = links_.size();
     if (q.max_states > 0 && end > q.max_states) {
