@@ -46,6 +46,16 @@ if(STWO_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
+# `make tsan`: ThreadSanitizer over the tests that run two threads (the
+# kept worker, split DP layers, table rows, World lists, sweeps, NC).
+option(STWO_TSAN "Build with ThreadSanitizer" OFF)
+if(STWO_TSAN)
+  if(STWO_SANITIZE)
+    message(FATAL_ERROR "STWO_TSAN and STWO_SANITIZE cannot be combined (one sanitizer runtime per build)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 # `make fuzz`: libFuzzer harnesses in fuzz/ (clang); the library gets the
 # fuzzer's coverage instrumentation.
 option(STWO_FUZZ "Build the libFuzzer harnesses (fuzz/, clang only)" OFF)

@@ -31,7 +31,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 STWO_TESTS ?= $(if $(wildcard /usr/lib/*/cmake/GTest/GTestConfig.cmake /usr/lib/cmake/GTest/GTestConfig.cmake \
                    /usr/local/lib/cmake/GTest/GTestConfig.cmake),ON,OFF)
 
-.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize fuzz package tidy
+.PHONY: all deps deps-test configure build run test bench reproduce clean format sanitize tsan fuzz package tidy
 
 all: build
 
@@ -91,6 +91,17 @@ sanitize: deps-test
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_SKIP)'
+
+# ThreadSanitizer over every test that runs two threads (model, search, sweep
+# binaries: the kept worker, split DP layers and table rows, World lists, NC, sweeps).
+TSAN_BUILD ?= build-tsan
+TSAN_TESTS := ^(Coarse|RegionDp|Negotiated|Threads|SparseRadio|Heuristic)\.|^Sweep\.ResultsDoNotDependOnTheThreadCount$$
+tsan: deps-test
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+	  -DSTWO_TSAN=ON -DSTWO_NATIVE=OFF -DSTWO_BUILD_BENCH=OFF -DSTWO_BUILD_PYTHON=OFF
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target stwo_model_tests stwo_search_tests stwo_sweep_tests
+	cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --output-on-failure -j $(JOBS) -R '$(TSAN_TESTS)'
 
 # libFuzzer harnesses (fuzz/) built with clang-14 + ASan + UBSan in build-fuzz,
 # each run for FUZZ_SECONDS from its seed corpus (fuzz/corpus/<harness>/).
