@@ -51,14 +51,14 @@ class CoarseCache {
   // `beam`: states per layer of the beam that finds U (0: none, U from the bound).
   // `threads` (1 or more): with 2, the charges and tables are brought up to
   // date in two halves, and the DP's layers of at least `parallel_min` states
-  // split in two, all on one kept second thread.
+  // (by default none: region_dp.hpp) split in two, all on one kept second thread.
   CoarseCache(int block, std::size_t beam, int threads = 1, std::size_t parallel_min = RegionDpQuery{}.parallel_min)
       : block_(block),
         beam_(beam),
         threads_(std::min(threads, 2)),
         parallel_min_(parallel_min),
-        // Table layers split from 4 x the DP's threshold in blocks (4 096 by default; tests force splits).
-        table_split_(static_cast<int>(std::min<std::size_t>(4 * parallel_min, CoarseCostToGo::kSplitBlocks))) {}
+        // Table layers split from 4 x the DP's threshold in blocks, at most 4 096 (the default; tests force splits).
+        table_split_(static_cast<int>(4 * std::min<std::size_t>(parallel_min, CoarseCostToGo::kSplitBlocks / 4))) {}
 
   // Drops every table (after the load went down: cost.count_own_traffic with a new rate).
   void reset() {

@@ -114,7 +114,8 @@ struct PlanOptions {
   int threads = 0;
   // Grids with fewer padded cells compute their layers on one thread.
   std::size_t parallel_min_cells = CostToGoTable::kParallelMinCells;
-  // The coarse DP expands layers of fewer states on one thread (region_dp.hpp).
+  // The coarse DP expands layers of fewer states on one thread (by default
+  // every layer: region_dp.hpp says why; the charges and tables still split).
   std::size_t parallel_min_layer = RegionDpQuery{}.parallel_min;
   // When > 0, plan() refuses (InputError, before any table is built) a plan
   // whose engine_memory_bytes() exceed this many MiB.

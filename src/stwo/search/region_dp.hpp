@@ -47,7 +47,7 @@
 // the way cost at most about a quarter of the exact states, and a UAV whose
 // region is small never runs one.
 //
-// Two threads. A large layer (q.parallel_min states or more) is split into
+// Two threads. A large layer (q.parallel_min states or more; by default none) is split into
 // its first and second half, each expanded with its own per-node stamps into
 // its touched nodes (in first-touch order, each with its least g), and the
 // halves merged: a node keeps the first half's g unless the second half
@@ -91,9 +91,13 @@ struct RegionDpQuery {
   // > 0: a beam, keeping only this many states of least g + h per layer. Its
   // goal is then a real path's cost (an upper bound of C*), not C* itself.
   std::size_t beam = 0;
-  // Layers of at least `parallel_min` states are expanded on `threads` (1 or 2).
+  // Layers of at least `parallel_min` states are expanded on `threads` (1 or
+  // 2). By default none is: on this project's 2-core VM a split layer's
+  // hand-over and its halves' cross-core merge cost more than the second
+  // thread saves (docs/PERFORMANCE.md, "Tuning constants"); tests split every layer.
   int threads = 1;
-  std::size_t parallel_min = 1024;
+  static constexpr std::size_t kNeverSplit = std::numeric_limits<std::size_t>::max();
+  std::size_t parallel_min = kNeverSplit;
   // > 0: give up (capped, nothing proven) once this many states were entered.
   std::size_t max_states = 0;
   // > 0 (exact runs): the first width and expected states of the beams that
