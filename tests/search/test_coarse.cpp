@@ -191,9 +191,10 @@ TEST(Coarse, EveryUavCostEqualsBruteForce) {
         options.coarse_block = block;
         // Odd seeds: no beam, so U starts at the bound and is raised.
         if (seed % 2 == 1) options.coarse_beam = 0;
-        // Every third seed splits every DP layer over two threads (region_dp.hpp).
-        options.threads = seed % 3 == 1 ? 2 : 1;
-        options.parallel_min_layer = 1;
+        // Every third seed splits every DP layer over two threads, every third
+        // other runs the beams on the way beside the programme (region_dp.hpp).
+        options.threads = seed % 3 == 0 ? 1 : 2;
+        if (seed % 3 == 1) options.parallel_min_layer = 1;
         const PlanResult r = plan(world, method, options);
         solves += r.coarse_solves;
         raised += r.coarse_rounds > r.coarse_solves;
@@ -255,7 +256,8 @@ TEST(Coarse, GivesTheTablesCostsOnAMidSizeCity) {
 }
 
 // Results do not depend on the thread count, with every DP layer split in
-// two (region_dp.hpp: the merge keeps one thread's order and ties).
+// two (region_dp.hpp: the merge keeps one thread's order and ties), or with
+// none split (the default).
 TEST(Coarse, SameResultsForOneAndTwoThreads) {
   const World world(generate_city(loaded_city(50, 20, 9)));
   PlanOptions one, two;
@@ -263,11 +265,18 @@ TEST(Coarse, SameResultsForOneAndTwoThreads) {
   one.threads = 1;
   two.threads = 2;
   two.parallel_min_layer = 1;
-  const PlanResult a = plan(world, Method::Stwo, one), b = plan(world, Method::Stwo, two);
-  for (std::size_t k = 0; k < a.uavs.size(); ++k) {
-    EXPECT_EQ(a.uavs[k].nodes, b.uavs[k].nodes) << k;
-    EXPECT_EQ(a.uavs[k].serving, b.uavs[k].serving) << k;
-    EXPECT_EQ(a.uavs[k].cost, b.uavs[k].cost) << k;
+  PlanOptions beside = two;  // no layer split: the charges and tables split, any beam on the way runs beside
+  beside.parallel_min_layer = RegionDpQuery::kNeverSplit;
+  const PlanResult a = plan(world, Method::Stwo, one);
+  for (const PlanOptions& other : {two, beside}) {
+    const PlanResult b = plan(world, Method::Stwo, other);
+    EXPECT_EQ(a.coarse_states, b.coarse_states);
+    EXPECT_EQ(a.coarse_beam_states, b.coarse_beam_states);
+    for (std::size_t k = 0; k < a.uavs.size(); ++k) {
+      EXPECT_EQ(a.uavs[k].nodes, b.uavs[k].nodes) << k;
+      EXPECT_EQ(a.uavs[k].serving, b.uavs[k].serving) << k;
+      EXPECT_EQ(a.uavs[k].cost, b.uavs[k].cost) << k;
+    }
   }
 }
 

@@ -2,7 +2,8 @@
 // the way made to run after a few states: every UAV still gets its
 // brute-force optimum under its earlier UAVs' load, the paths pass the
 // independent evaluator, the beams do lower U and drop states, and one and
-// two threads give the same paths.
+// two threads (every layer split, or the beams beside the programme) give
+// the same paths.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -36,7 +37,7 @@ TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
     std::vector<double> floor(static_cast<std::size_t>(world.node_count()));
     for (int n = 0; n < world.node_count(); ++n) floor[static_cast<std::size_t>(n)] = policy.static_lower_bound(n);
     std::vector<UavPlan> earlier;
-    RegionDp whole, tightened_dp, two_threads;
+    RegionDp whole, tightened_dp, two_threads, beside;
     for (std::size_t k = 0; k < s.uavs.size(); ++k) {
       const StaticCostToGo to_goal = static_cost_to_go(world, nodes[k].goal, floor, s.cost.alpha);
       const auto h = [&](int n, int, int) { return to_goal.cost[static_cast<std::size_t>(n)]; };
@@ -48,6 +49,13 @@ TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
       q.threads = 2;  // every layer split (the beams' too)
       q.parallel_min = 1;
       const RegionDpResult r2 = two_threads.run(world, policy, h, to_goal, q);
+      q.parallel_min = RegionDpQuery::kNeverSplit;  // no layer split: each beam runs beside the programme
+      const RegionDpResult r3 = beside.run(world, policy, h, to_goal, q);
+      ASSERT_EQ(r3.nodes, r.nodes) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r3.cost, r.cost) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r3.states, r.states) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r3.tighten_states, r.tighten_states) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r3.tightenings, r.tightenings) << "seed " << seed << " uav " << k;
       ASSERT_EQ(r.found, all.found) << "seed " << seed << " uav " << k;
       ASSERT_EQ(r2.nodes, r.nodes) << "seed " << seed << " uav " << k;
       ASSERT_EQ(r2.cost, r.cost) << "seed " << seed << " uav " << k;

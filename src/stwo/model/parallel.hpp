@@ -57,6 +57,15 @@ class PairWorker {
     f(0);
     await(done_, round);
   }
+  // f(1) on the worker while the caller goes on; wait() returns once it is
+  // done. Neither run() nor start() may be called in between.
+  void start(std::function<void(int)> f) {
+    started_ = std::move(f);
+    task_ = &started_;
+    round_ = go_.fetch_add(1, std::memory_order_release) + 1;
+    go_.notify_one();
+  }
+  void wait() { await(done_, round_); }
 
  private:
   static constexpr int kSpins = 20000;
@@ -85,7 +94,9 @@ class PairWorker {
   std::atomic<std::uint32_t> go_{0}, done_{0};
   std::atomic<bool> stop_{false};
   const std::function<void(int)>* task_ = nullptr;
-  std::thread thread_;  // last: it starts once the counters exist
+  std::function<void(int)> started_;  // start()'s task
+  std::uint32_t round_ = 0;           // start()'s round
+  std::thread thread_;                // last: it starts once the counters exist
 };
 
 }  // namespace stwo

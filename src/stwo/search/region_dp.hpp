@@ -45,7 +45,12 @@
 // (or the start) reach four times its expected states (the first's is
 // q.tighten_cost, each later one's twice its predecessor's): the beams on
 // the way cost at most about a quarter of the exact states, and a UAV whose
-// region is small never runs one.
+// region is small never runs one. A beam's c lowers U' once the programme
+// has entered its expected states more (any layer may lower U', so this sets
+// only the work): with two threads and no split layers the beam runs on the
+// worker meanwhile, calling h with part 1; with one it runs at once and waits.
+// The layer is set by a count of states, not by time, so it is the same for
+// any thread count.
 //
 // Two threads. A large layer (q.parallel_min states or more; by default none) is split into
 // its first and second half, each expanded with its own per-node stamps into
@@ -104,6 +109,9 @@ struct RegionDpQuery {
   // lower U on the way (see "Lowering U on the way" above).
   std::size_t tighten_width = 0;
   std::size_t tighten_cost = 0;
+  // h is called with part (0 or 1 when layers split) + guide_part: 1 for a
+  // beam running on the worker beside the programme that launched it.
+  int guide_part = 0;
 };
 
 struct RegionDpResult {
@@ -183,8 +191,10 @@ class RegionDp {
   RegionDpResult run_layers(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                             const RegionDpQuery& q);
   template <class Policy, class Bound>
-  std::size_t tighten(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
-                      const RegionDpQuery& q, int layer, std::size_t width, double& limit, RegionDpResult& out);
+  void launch_beam(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
+                   const RegionDpQuery& q, int layer, std::size_t width, double limit, bool async);
+  std::size_t apply_beam(double& limit, RegionDpResult& out, bool async);
+  void finish_beam(RegionDpResult& out, bool async);
   void drop_above(double limit);
   double keep_passing(double limit);
   double keep_passing_half(int k, double limit);
@@ -201,6 +211,7 @@ class RegionDp {
   PairWorker* worker_ = nullptr;
   std::unique_ptr<PairWorker> own_worker_;
   std::unique_ptr<RegionDp> sub_;  // runs the beams that lower U (on the same worker)
+  RegionDpResult beam_result_;     // the last launched beam's
 };
 
 inline void RegionDp::Part::begin_layer(std::size_t n_nodes) {
@@ -295,7 +306,7 @@ void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, 
         x.g = std::numeric_limits<double>::infinity();
         const bool in_time = tau + 1 + to_goal.steps[nq] <= q.horizon;
         x.w = in_time ? policy.serve(n, t_next).cost : 0.0;
-        x.h = !in_time ? std::numeric_limits<double>::infinity() : n == q.goal ? 0.0 : h(n, t_next, k);
+        x.h = !in_time ? std::numeric_limits<double>::infinity() : n == q.goal ? 0.0 : h(n, t_next, k + q.guide_part);
         part.touched.push_back(n);
       }
       // The least g, the earliest offer among equals (a select, not a branch).
@@ -339,6 +350,11 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
   std::size_t width = q.tighten_width, expected = q.tighten_cost;  // the next beam on the way
   std::size_t next_tighten = 4 * expected;
   std::size_t dropped = 0;
+  // A launched beam is applied once the programme entered its expected states
+  // more (on two threads it runs beside them), at the same layer for any thread count.
+  const bool async = q.threads > 1 && q.parallel_min == RegionDpQuery::kNeverSplit;
+  bool pending = false;
+  std::size_t apply_at = 0;
   Part& a = parts_[0];
   for (int tau = 0; tau < q.horizon && begin_ < end; ++tau) {
     a.begin_layer(n_nodes);
@@ -384,19 +400,27 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
     }
     end = links_.size();
     if (q.max_states > 0 && end > q.max_states) {
+      if (pending) finish_beam(out, async);
       out.states = end;
       out.capped = true;
       return out;
     }
-    if (width > 0 && q.beam == 0 && begin_ < end && end >= next_tighten && tau + 1 < q.horizon) {
+    if (pending && end >= apply_at) {
       const std::size_t before = links_.size();
-      expected = 2 * tighten(world, policy, h, to_goal, q, tau + 1, width, limit, out);
+      expected = 2 * apply_beam(limit, out, async);
+      pending = false;
       end = links_.size();
       dropped += before - end;
       width *= 2;
       next_tighten = end + 4 * expected;
     }
+    if (!pending && width > 0 && q.beam == 0 && begin_ < end && end >= next_tighten && tau + 1 < q.horizon) {
+      launch_beam(world, policy, h, to_goal, q, tau + 1, width, limit, async);
+      pending = true;
+      apply_at = end + expected;
+    }
   }
+  if (pending) finish_beam(out, async);  // the programme ended first: only its states count
   out.states = links_.size() + dropped;
   if (!(best_cost < kInf)) {
     out.next_upper = least_failed;

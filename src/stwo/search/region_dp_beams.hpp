@@ -36,12 +36,12 @@ inline void RegionDp::drop_above(double limit) {
 }
 
 // A beam of `width` from the layer in hand (time step `layer` of the run):
-// its best states by g + h, with their g. A path it finds of cost c below
-// the limit lowers the limit to c with the run's slack. Returns its states.
+// its best states by g + h, with their g, under the limit in hand. With
+// `async` it runs on the worker (calling h with part 1) while the caller's
+// programme goes on; apply_beam() takes its result.
 template <class Policy, class Bound>
-std::size_t RegionDp::tighten(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
-                              const RegionDpQuery& q, int layer, std::size_t width, double& limit,
-                              RegionDpResult& out) {
+void RegionDp::launch_beam(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
+                           const RegionDpQuery& q, int layer, std::size_t width, double limit, bool async) {
   std::vector<Candidate> top;
   top.reserve(links_.size() - begin_);
   for (std::size_t e = begin_; e < links_.size(); ++e) top.push_back({g_[e - begin_], links_[e].node, -1});
@@ -64,7 +64,28 @@ std::size_t RegionDp::tighten(const World& world, const Policy& policy, const Bo
   b.beam = width;
   b.tighten_width = 0;
   b.max_states = 0;
-  const RegionDpResult r = sub_->run_layers(world, policy, h, to_goal, b);
+  if (!async) {
+    beam_result_ = sub_->run_layers(world, policy, h, to_goal, b);
+    return;
+  }
+  b.threads = 1;  // the beam keeps to the worker
+  b.guide_part = 1;
+  worker().start(
+      [this, &world, &policy, &h, &to_goal, b](int) { beam_result_ = sub_->run_layers(world, policy, h, to_goal, b); });
+}
+
+// Waits for a launched beam whose result is no longer wanted, counting its states.
+inline void RegionDp::finish_beam(RegionDpResult& out, bool async) {
+  if (async) worker().wait();
+  out.tighten_states += beam_result_.states;
+}
+
+// The launched beam's result: a path it found of cost c below the limit
+// lowers the limit to c with the run's slack, and the current layer drops
+// its states above it. Returns the beam's states.
+inline std::size_t RegionDp::apply_beam(double& limit, RegionDpResult& out, bool async) {
+  if (async) worker().wait();
+  const RegionDpResult& r = beam_result_;
   out.tighten_states += r.states;
   const double lowered = r.cost * (1.0 + 1e-9) + 1e-9;
   if (r.found && lowered < limit) {
