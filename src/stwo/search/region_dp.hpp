@@ -198,6 +198,15 @@ class RegionDp {
   void drop_above(double limit);
   double keep_passing(double limit);
   double keep_passing_half(int k, double limit);
+  // Node n (touch x) joins `next` when its g + h <= limit; else `least_failed` takes its g + h.
+  static void pass_test(const Touch& x, std::int32_t n, double limit, std::vector<Candidate>& next,
+                        double& least_failed) {
+    const double f = x.g + x.h;
+    if (f <= limit)
+      next.push_back({x.g, n, x.parent});
+    else
+      least_failed = std::min(least_failed, f);
+  }
   void keep_least_f(std::vector<Candidate>& states, std::size_t m) const;
 
   Links links_;
@@ -244,25 +253,16 @@ inline double RegionDp::keep_passing_half(int k, double limit) {
       Touch& x = a.touch[static_cast<std::size_t>(n)];
       const Touch& y = b.touch[static_cast<std::size_t>(n)];
       if (y.stamp == b.current && y.g < x.g) x.g = y.g, x.parent = y.parent;
-      const double f = x.g + x.h;
-      if (f <= limit)
-        a.next.push_back({x.g, n, x.parent});
-      else
-        least_failed = std::min(least_failed, f);
+      pass_test(x, n, limit, a.next, least_failed);
     }
     return least_failed;
   }
   for (const std::int32_t n : b.touched) {
     Touch& x = a.touch[static_cast<std::size_t>(n)];
     if (x.stamp == a.current) continue;  // the first half's node: its thread decides it
-    const Touch& y = b.touch[static_cast<std::size_t>(n)];
-    x = y;
+    x = b.touch[static_cast<std::size_t>(n)];
     x.stamp = a.current;
-    const double f = y.g + y.h;
-    if (f <= limit)
-      b.next.push_back({y.g, n, y.parent});
-    else
-      least_failed = std::min(least_failed, f);
+    pass_test(x, n, limit, b.next, least_failed);
   }
   return least_failed;
 }
@@ -272,14 +272,8 @@ inline double RegionDp::keep_passing_half(int k, double limit) {
 inline double RegionDp::keep_passing(double limit) {
   Part& a = parts_[0];
   double least_failed = std::numeric_limits<double>::infinity();
-  for (const std::int32_t n : a.touched) {
-    const Touch& x = a.touch[static_cast<std::size_t>(n)];
-    const double f = x.g + x.h;
-    if (f <= limit)
-      a.next.push_back({x.g, n, x.parent});
-    else
-      least_failed = std::min(least_failed, f);
-  }
+  for (const std::int32_t n : a.touched)
+    pass_test(a.touch[static_cast<std::size_t>(n)], n, limit, a.next, least_failed);
   return least_failed;
 }
 
