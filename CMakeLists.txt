@@ -89,7 +89,7 @@ target_compile_features(stwo_model PUBLIC cxx_std_20)
 target_compile_definitions(stwo_model PUBLIC STWO_VERSION="${PROJECT_VERSION}")
 stwo_layer(stwo_search DIR src/stwo/search
   FILES method_registry.hpp cost_policy.hpp policies.hpp state_table.hpp state_space.hpp search.hpp stay_bound.hpp heuristic.cpp heuristic.hpp
-        static_cost_to_go.cpp region_table.cpp region_table.hpp region_dp.hpp region_dp_beams.hpp coarse_bound.cpp
+        static_cost_to_go.cpp region_table.cpp region_table.hpp region_dp.hpp region_dp_beams.hpp region_dp_layers.hpp coarse_bound.cpp
         coarse_bound.hpp
         coarse_cache.cpp coarse_cache.hpp cost_to_go_cache.hpp planners.cpp planners.hpp spec_planner.cpp
         spec_planner.hpp memory_estimate.cpp memory_estimate.hpp bound.cpp bound.hpp order.cpp order.hpp

@@ -223,60 +223,6 @@ class RegionDp {
   RegionDpResult beam_result_;     // the last launched beam's
 };
 
-inline void RegionDp::Part::begin_layer(std::size_t n_nodes) {
-  if (touch.size() != n_nodes) {
-    touch.assign(n_nodes, Touch{0, -1, 0.0, 0.0, 0.0});
-    current = 0;
-  }
-  if (++current == 0) {  // stamps wrapped: clear them once
-    for (Touch& x : touch) x.stamp = 0;
-    current = 1;
-  }
-  touched.clear();
-  next.clear();
-}
-
-// The next layer of a split layer, each half on its own thread: the nodes
-// the first half touched with the least g of both halves (the first's unless
-// the second offers a strictly lower one), then the nodes only the second
-// half touched, in its order, copied into the first half's touches (their
-// w and h are read there later). One thread touches in exactly this order.
-// Each thread writes only its own nodes' entries and reads the other's
-// stamps and values, which the layer's expansion left fixed. Returns the
-// least g + h of the nodes that fail g + h <= limit.
-inline double RegionDp::keep_passing_half(int k, double limit) {
-  Part& a = parts_[0];
-  Part& b = parts_[1];
-  double least_failed = std::numeric_limits<double>::infinity();
-  if (k == 0) {
-    for (const std::int32_t n : a.touched) {
-      Touch& x = a.touch[static_cast<std::size_t>(n)];
-      const Touch& y = b.touch[static_cast<std::size_t>(n)];
-      if (y.stamp == b.current && y.g < x.g) x.g = y.g, x.parent = y.parent;
-      pass_test(x, n, limit, a.next, least_failed);
-    }
-    return least_failed;
-  }
-  for (const std::int32_t n : b.touched) {
-    Touch& x = a.touch[static_cast<std::size_t>(n)];
-    if (x.stamp == a.current) continue;  // the first half's node: its thread decides it
-    x = b.touch[static_cast<std::size_t>(n)];
-    x.stamp = a.current;
-    pass_test(x, n, limit, b.next, least_failed);
-  }
-  return least_failed;
-}
-
-// The next layer: the touched nodes whose least g passes g + h <= limit, in
-// touch order. Returns the least g + h of those that fail.
-inline double RegionDp::keep_passing(double limit) {
-  Part& a = parts_[0];
-  double least_failed = std::numeric_limits<double>::infinity();
-  for (const std::int32_t n : a.touched)
-    pass_test(a.touch[static_cast<std::size_t>(n)], n, limit, a.next, least_failed);
-  return least_failed;
-}
-
 template <class Policy, class Bound>
 void RegionDp::expand(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                       const RegionDpQuery& q, int tau, std::size_t begin, std::size_t end, int k) {
@@ -349,6 +295,15 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
   const bool async = q.threads > 1 && q.parallel_min == RegionDpQuery::kNeverSplit;
   bool pending = false;
   std::size_t apply_at = 0;
+  // Should anything throw, a running beam is waited for before the references it holds go.
+  struct Join {
+    RegionDp& dp;
+    const bool& pending;
+    bool async;
+    ~Join() {
+      if (pending && async) dp.worker().wait();
+    }
+  } join{*this, pending, async};
   Part& a = parts_[0];
   for (int tau = 0; tau < q.horizon && begin_ < end; ++tau) {
     a.begin_layer(n_nodes);
@@ -394,7 +349,10 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
     }
     end = links_.size();
     if (q.max_states > 0 && end > q.max_states) {
-      if (pending) finish_beam(out, async);
+      if (pending) {
+        finish_beam(out, async);
+        pending = false;
+      }
       out.states = end;
       out.capped = true;
       return out;
@@ -414,7 +372,10 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
       apply_at = end + expected;
     }
   }
-  if (pending) finish_beam(out, async);  // the programme ended first: only its states count
+  if (pending) {  // the programme ended first: only the beam's states count
+    finish_beam(out, async);
+    pending = false;
+  }
   out.states = links_.size() + dropped;
   if (!(best_cost < kInf)) {
     out.next_upper = least_failed;
@@ -431,4 +392,5 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
 
 }  // namespace stwo
 
-#include "stwo/search/region_dp_beams.hpp"  // the beams' members (they use the class above)
+#include "stwo/search/region_dp_beams.hpp"   // the beams' members (they use the class above)
+#include "stwo/search/region_dp_layers.hpp"  // a layer's stamps and its g + h test
