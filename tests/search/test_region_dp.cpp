@@ -6,6 +6,7 @@
 // the same paths.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <vector>
 
 #include "stwo/eval/evaluate.hpp"
@@ -60,6 +61,8 @@ TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
       ASSERT_EQ(r2.nodes, r.nodes) << "seed " << seed << " uav " << k;
       ASSERT_EQ(r2.cost, r.cost) << "seed " << seed << " uav " << k;
       ASSERT_EQ(r2.states, r.states) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r2.tighten_states, r.tighten_states) << "seed " << seed << " uav " << k;
+      ASSERT_EQ(r2.tightenings, r.tightenings) << "seed " << seed << " uav " << k;
       if (!r.found) continue;
       const double brute = ref.brute_force_cost(Method::Stwo, earlier, s.uavs[k]);
       ASSERT_TRUE(near(all.cost, brute)) << "seed " << seed << " uav " << k << ": " << all.cost << " vs " << brute;
@@ -92,6 +95,30 @@ TEST(RegionDp, BeamsOnTheWayKeepEveryUavOptimal) {
   EXPECT_GT(evaluated, kDpScenarios / 2);
   EXPECT_GT(tightened, checked / 4);  // the beams on the way lowered U, often
   EXPECT_GT(dropped, checked / 4);    // and the runs kept fewer states than the whole graph
+}
+
+// What a beam on the worker throws reaches the caller, as it would on one
+// thread, and the DP is usable afterwards (the worker waited for, not left running).
+TEST(RegionDp, ABeamBesideTheProgrammeRethrowsOnTheCaller) {
+  const Scenario s = random_scenario(900, cycled_options(0));
+  const World world(s);
+  LoadState load(world, time_steps_needed(world));
+  const StwoPolicy policy(world, load);
+  const auto nodes = validate_uavs(world);
+  std::vector<double> floor(static_cast<std::size_t>(world.node_count()), 0.0);
+  const StaticCostToGo to_goal = static_cost_to_go(world, nodes[0].goal, floor, s.cost.alpha);
+  const auto throwing = [&](int n, int, int part) {
+    if (part == 1) throw std::runtime_error("beam on the worker");
+    return to_goal.cost[static_cast<std::size_t>(n)];
+  };
+  RegionDpQuery q{nodes[0].start, nodes[0].goal, s.uavs[0].departure, s.horizon(), s.motion.allow_wait};
+  q.tighten_width = 2;
+  q.tighten_cost = 1;
+  q.threads = 2;  // no split layers (the default): the beams run beside the programme
+  RegionDp dp;
+  EXPECT_THROW(dp.run(world, policy, throwing, to_goal, q), std::runtime_error);
+  const auto h = [&](int n, int, int) { return to_goal.cost[static_cast<std::size_t>(n)]; };
+  EXPECT_TRUE(dp.run(world, policy, h, to_goal, q).found);
 }
 
 }  // namespace

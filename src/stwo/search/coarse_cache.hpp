@@ -51,7 +51,8 @@ class CoarseCache {
   // `beam`: states per layer of the beam that finds U (0: none, U from the bound).
   // `threads` (1 or more): with 2, the charges and tables are brought up to
   // date in two halves, and the DP's layers of at least `parallel_min` states
-  // (by default none: region_dp.hpp) split in two, all on one kept second thread.
+  // (by default none: region_dp.hpp) split in two, all on one kept second
+  // thread, which otherwise runs the DP's beams on the way beside it.
   CoarseCache(int block, std::size_t beam, int threads = 1, std::size_t parallel_min = RegionDpQuery{}.parallel_min)
       : block_(block),
         beam_(beam),

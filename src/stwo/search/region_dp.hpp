@@ -42,15 +42,16 @@
 // an exact layer starts on P*'s prefix, which is why it often reaches C*
 // where a beam from the start overshoots. The j-th such beam is 2^j times
 // q.tighten_width wide and runs once the states entered since the last one
-// (or the start) reach four times its expected states (the first's is
+// was applied (or the start) reach four times its expected states (the first's is
 // q.tighten_cost, each later one's twice its predecessor's): the beams on
 // the way cost at most about a quarter of the exact states, and a UAV whose
 // region is small never runs one. A beam's c lowers U' once the programme
 // has entered its expected states more (any layer may lower U', so this sets
 // only the work): with two threads and no split layers the beam runs on the
-// worker meanwhile, calling h with part 1; with one it runs at once and waits.
+// worker meanwhile, calling h with part 1; with one it runs at once and its
+// result waits for that layer too (so one thread keeps the states two do).
 // The layer is set by a count of states, not by time, so it is the same for
-// any thread count.
+// any thread count. Whatever the beam throws is rethrown on the caller.
 //
 // Two threads. A large layer (q.parallel_min states or more; by default none) is split into
 // its first and second half, each expanded with its own per-node stamps into
@@ -76,6 +77,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -181,7 +183,7 @@ class RegionDp {
     std::vector<Touch> touch;
     std::uint32_t current = 0;
     std::vector<std::int32_t> touched;
-    std::vector<Candidate> next;  // part 0 only: the layer's states that pass the test
+    std::vector<Candidate> next;  // the layer's states that pass the test (part 1: those only it touched)
     void begin_layer(std::size_t n_nodes);
   };
   template <class Policy, class Bound>
@@ -195,6 +197,7 @@ class RegionDp {
                    const RegionDpQuery& q, int layer, std::size_t width, double limit, bool async);
   std::size_t apply_beam(double& limit, RegionDpResult& out, bool async);
   void finish_beam(RegionDpResult& out, bool async);
+  void take_beam(bool async);
   void drop_above(double limit);
   double keep_passing(double limit);
   double keep_passing_half(int k, double limit);
@@ -221,6 +224,7 @@ class RegionDp {
   std::unique_ptr<PairWorker> own_worker_;
   std::unique_ptr<RegionDp> sub_;  // runs the beams that lower U (on the same worker)
   RegionDpResult beam_result_;     // the last launched beam's
+  std::exception_ptr beam_error_;  // what it threw on the worker, if anything
 };
 
 template <class Policy, class Bound>

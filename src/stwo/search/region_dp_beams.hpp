@@ -4,7 +4,9 @@
 #pragma once
 
 #include <algorithm>
+#include <exception>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "stwo/search/region_dp.hpp"
@@ -70,21 +72,34 @@ void RegionDp::launch_beam(const World& world, const Policy& policy, const Bound
   }
   b.threads = 1;  // the beam keeps to the worker
   b.guide_part = 1;
-  worker().start(
-      [this, &world, &policy, &h, &to_goal, b](int) { beam_result_ = sub_->run_layers(world, policy, h, to_goal, b); });
+  beam_error_ = nullptr;
+  worker().start([this, &world, &policy, &h, &to_goal, b](int) {
+    try {  // the worker must not throw: the caller rethrows it (take_beam)
+      beam_result_ = sub_->run_layers(world, policy, h, to_goal, b);
+    } catch (...) {
+      beam_error_ = std::current_exception();
+    }
+  });
 }
 
 // Waits for a launched beam whose result is no longer wanted, counting its states.
 inline void RegionDp::finish_beam(RegionDpResult& out, bool async) {
-  if (async) worker().wait();
+  take_beam(async);
   out.tighten_states += beam_result_.states;
+}
+
+// Waits for a beam on the worker, and rethrows what it threw.
+inline void RegionDp::take_beam(bool async) {
+  if (!async) return;
+  worker().wait();
+  if (beam_error_) std::rethrow_exception(std::exchange(beam_error_, nullptr));
 }
 
 // The launched beam's result: a path it found of cost c below the limit
 // lowers the limit to c with the run's slack, and the current layer drops
 // its states above it. Returns the beam's states.
 inline std::size_t RegionDp::apply_beam(double& limit, RegionDpResult& out, bool async) {
-  if (async) worker().wait();
+  take_beam(async);
   const RegionDpResult& r = beam_result_;
   out.tighten_states += r.states;
   const double lowered = r.cost * (1.0 + 1e-9) + 1e-9;
