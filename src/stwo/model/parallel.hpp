@@ -37,9 +37,10 @@ void parallel_slices(long long count, int parts, F&& f) {
 // A second thread kept for work split in two many times over (the coarse
 // option's charges and tables, and its DP's layers where they split):
 // run(f) calls f(1) on it and f(0) on the caller and returns when both are
-// done; start(f) and wait() run one f(1) beside the caller (the DP's beams). Handing over costs a few microseconds
-// where starting a thread costs about 40 (this VM); the worker spins briefly, then sleeps on the counter (C++20 atomic
-// wait). f must not throw.
+// done; start(f) and wait() run one f(1) beside the caller (the DP's
+// beams). Handing over costs a few microseconds where starting a thread
+// costs about 40 (this VM); the worker spins briefly, then sleeps on the
+// counter (C++20 atomic wait). f must not throw.
 class PairWorker {
  public:
   PairWorker() : thread_([this] { loop(); }) {}

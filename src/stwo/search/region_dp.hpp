@@ -196,7 +196,7 @@ class RegionDp {
   void launch_beam(const World& world, const Policy& policy, const Bound& h, const StaticCostToGo& to_goal,
                    const RegionDpQuery& q, int layer, std::size_t width, double limit, bool async);
   std::size_t apply_beam(double& limit, RegionDpResult& out, bool async);
-  void finish_beam(RegionDpResult& out, bool async);
+  void finish_beam(RegionDpResult& out, bool async, bool& pending);
   void take_beam(bool async);
   void drop_above(double limit);
   double keep_passing(double limit);
@@ -211,6 +211,13 @@ class RegionDp {
       least_failed = std::min(least_failed, f);
   }
   void keep_least_f(std::vector<Candidate>& states, std::size_t m) const;
+  // The next layer's states after the current one's: their links, and their g by position.
+  void append_layer(const std::vector<Candidate>& states) {
+    for (const Candidate& c : states) {
+      links_.push_back({c.node, c.parent});
+      g_.push_back(c.g);
+    }
+  }
 
   Links links_;
   std::vector<double> g_;  // the current layer's g, by position in it
@@ -341,22 +348,12 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
     }
     if (q.beam > 0) keep_least_f(a.next, q.beam);
     begin_ = end;
-    const std::size_t n0 = a.next.size(), n1 = split ? b.next.size() : 0;
-    g_.resize(n0 + n1);
-    for (std::size_t k = 0; k < n0; ++k) {
-      links_.push_back({a.next[k].node, a.next[k].parent});
-      g_[k] = a.next[k].g;
-    }
-    for (std::size_t k = 0; k < n1; ++k) {
-      links_.push_back({b.next[k].node, b.next[k].parent});
-      g_[n0 + k] = b.next[k].g;
-    }
+    g_.clear();
+    append_layer(a.next);
+    if (split) append_layer(b.next);
     end = links_.size();
     if (q.max_states > 0 && end > q.max_states) {
-      if (pending) {
-        finish_beam(out, async);
-        pending = false;
-      }
+      finish_beam(out, async, pending);
       out.states = end;
       out.capped = true;
       return out;
@@ -376,10 +373,7 @@ RegionDpResult RegionDp::run_layers(const World& world, const Policy& policy, co
       apply_at = end + expected;
     }
   }
-  if (pending) {  // the programme ended first: only the beam's states count
-    finish_beam(out, async);
-    pending = false;
-  }
+  finish_beam(out, async, pending);  // the programme ended first: only the beam's states count
   out.states = links_.size() + dropped;
   if (!(best_cost < kInf)) {
     out.next_upper = least_failed;

@@ -82,8 +82,10 @@ void RegionDp::launch_beam(const World& world, const Policy& policy, const Bound
   });
 }
 
-// Waits for a launched beam whose result is no longer wanted, counting its states.
-inline void RegionDp::finish_beam(RegionDpResult& out, bool async) {
+// Waits for a launched beam (if `pending`) whose result is no longer wanted, counting its states.
+inline void RegionDp::finish_beam(RegionDpResult& out, bool async, bool& pending) {
+  if (!pending) return;
+  pending = false;
   take_beam(async);
   out.tighten_states += beam_result_.states;
 }
